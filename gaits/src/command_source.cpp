@@ -1,0 +1,56 @@
+#include "legwheel/gaits/command_source.hpp"
+
+#include <cmath>
+
+#include "legwheel/config_reader.hpp"
+
+namespace legwheel::gaits {
+namespace {
+
+/// Holds every leg at one (theta, beta): the standing robot.
+class FixedPoseSource final : public CommandSource {
+ public:
+  FixedPoseSource(std::string name, const RobotDescription& robot, const InitialPose& pose)
+      : name_(std::move(name)), pose_(pose) {
+    for (int i = 0; i < kNumLegs; ++i) {
+      const MotorAngles m = ToMotorAngles(pose.legs[i], robot.linkage.theta0);
+      target_[2 * i] = m.phi_R_rad;
+      target_[2 * i + 1] = m.phi_L_rad;
+    }
+  }
+  const std::string& Name() const override { return name_; }
+  InitialPose Initial() const override { return pose_; }
+  void Command(double, const SensorSample&, MotorCommand* out) override {
+    out->motor_angle_rad = target_;
+  }
+
+ private:
+  std::string name_;
+  InitialPose pose_;
+  std::array<double, kNumMotors> target_{};
+};
+
+}  // namespace
+
+std::array<const char*, 6> ScenarioNames() {
+  return {"stand", "walk", "hybrid", "trot", "climb", "wheel"};
+}
+
+std::unique_ptr<CommandSource> CreateCommandSource(const std::string& scenario,
+                                                   const RobotDescription& robot,
+                                                   const GaitOptions& options) {
+  if (scenario == "stand") {
+    // Toe stance at theta = 100 deg: hip height = |OG| + r.
+    InitialPose pose;
+    const double theta = 100.0 * M_PI / 180.0;
+    for (auto& leg : pose.legs) leg = {theta, 0.0};
+    const LegPoints lp = ComputeLegPoints(robot.linkage, theta, 0.0);
+    pose.body_height_m = lp.side[0].G.norm() + robot.linkage.r - robot.p_BoH_B[0].z();
+    return std::make_unique<FixedPoseSource>("stand", robot, pose);
+  }
+  std::string names;
+  for (const char* n : ScenarioNames()) names += std::string(names.empty() ? "" : ", ") + n;
+  throw ConfigError("scenario '" + scenario + "' is not implemented; known: " + names);
+}
+
+}  // namespace legwheel::gaits

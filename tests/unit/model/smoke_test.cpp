@@ -1,0 +1,3 @@
+#include <gtest/gtest.h>
+#include "legwheel/mass_properties.hpp"
+TEST(Smoke, Builds) { SUCCEED(); }
