@@ -9,7 +9,7 @@ target_compile_definitions(model_tests PRIVATE LEGWHEEL_TEST_CONFIG_DIR="${LEGWH
 gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
 
 # Further test folders add themselves when their libraries exist.
-foreach(sub estimator sim gaits transport)
+foreach(sub estimator sim gaits transport evaluation)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${sub}/CMakeLists.txt)
     add_subdirectory(unit/${sub})
   endif()
