@@ -1,3 +1,0 @@
-#include <gtest/gtest.h>
-#include "legwheel/mass_properties.hpp"
-TEST(Smoke, Builds) { SUCCEED(); }
