@@ -1,0 +1,37 @@
+# Contact estimator (issue 5). One set of values for every gait. SI units except angles in
+# degrees (converted at load). Every key is range-checked; unknown keys are rejected.
+sample_period_s: 0.001
+observer:
+  cutoff_hz: 30.0              # GMO cut-off, lambda = 2 pi f
+  warmup_time_constants: 5.0   # status kEstimateWarmUp for this many 1/lambda after a reset
+velocity:                      # steady-state Kalman filter per encoder coordinate
+  encoder_noise_rad: 0.0015
+  accel_noise_radps2: 300.0
+attitude:
+  time_constant_s: 0.05        # complementary filter gyro/attitude; 0 = raw attitude
+detector:
+  mode: final                  # paper | final
+  eps_tau_beta_nm: 1.0
+  eps_force_n: 10.0
+  min_drm_dtheta_m: 0.02
+  score_slope: 3.0
+  p_touchdown: 0.02
+  p_liftoff: 0.02
+  p_enter: 0.6
+  p_exit: 0.4
+  min_stance_s: 0.02
+  min_swing_s: 0.02
+localisation:
+  enabled: true
+  search: fast                 # fast | brute
+  grid_step_deg: 5.0
+  upper_rim_max_deg: 135.0
+  torque_weight: 10.0
+  min_jacobian_cond: 0.001
+  refine: true
+  refine_iterations: 4
+limits:
+  max_abs_torque_nm: 100.0
+  max_abs_gyro_radps: 50.0
+  max_abs_accel_mps2: 300.0
+  max_stamp_gap_s: 0.05

@@ -1,0 +1,138 @@
+// Public API of the contact estimator (issue 5): simplified 12-DOF dynamics, discrete
+// generalized momentum observer, contact state detector, contact point localisation.
+// This is the only header the service (DDS), the offline replay, the tests and the benchmarks
+// need. Plain C++17, no DDS, no Bullet.
+//
+// Real-time contract: the constructor and LoadEstimatorConfig allocate and may throw
+// (ConfigError, std::invalid_argument). Step() and Reset() never allocate, never throw and
+// never log; faults come back as EstimateStatus bits (common/include/legwheel/types.hpp).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "legwheel/robot_description.hpp"
+#include "legwheel/types.hpp"
+
+namespace legwheel {
+
+/// Which contact-state detector produces LegEstimate::state.
+enum class DetectorMode : int {
+  kPaper = 0,  ///< paper eq. (12): bare thresholds on |tau_beta| and |F_Rm|, no memory
+  kFinal = 1,  ///< default: two-state HMM (Bayes filter) on the same normalised wrench, with
+               ///< hysteresis and minimum dwell times; also gives P(stance)
+};
+
+/// Which search over the 5 deg candidate grid (paper eq. 18).
+enum class SearchMode : int {
+  kBruteForce = 0,  ///< the paper's exhaustive search, N^|C| evaluations (reference)
+  kFast = 1,        ///< exact search of the same grid (meet-in-the-middle), same minimiser
+};
+
+/// Discrete generalized momentum observer (paper eq. 11, sign corrected).
+struct ObserverConfig {
+  double cutoff_hz = 30.0;          ///< lambda = 2 pi cutoff_hz, rad/s
+  double warmup_time_constants = 5.0;  ///< kEstimateWarmUp for this many 1/lambda after reset
+};
+
+/// Encoder-velocity filter: a steady-state 2-state Kalman filter (angle, rate) per coordinate
+/// (theta, beta of every leg) with a white-acceleration process model.
+struct VelocityFilterConfig {
+  double encoder_noise_rad = 0.0015;      ///< measurement noise std of theta and beta, rad
+  double accel_noise_radps2 = 300.0;      ///< process noise: white angular acceleration, rad/s^2
+};
+
+/// Roll/pitch: complementary filter, gyro integrated, pulled toward the attitude measurement.
+struct AttitudeFilterConfig {
+  double time_constant_s = 0.05;  ///< 0: use the measured attitude directly
+};
+
+/// Contact-state thresholds, one set for every gait.
+struct DetectorConfig {
+  DetectorMode mode = DetectorMode::kFinal;
+  double eps_tau_beta_nm = 1.0;     ///< paper eps_tau on |tau_hat_beta|, N m
+  double eps_force_n = 10.0;        ///< paper eps_F on |F_hat_Rm|, N
+  double min_drm_dtheta_m = 0.02;   ///< |dR_m/dtheta| below this: F_Rm undefined, the theta row
+                                    ///< is scaled with this value instead, m/rad
+  // Final detector (HMM on the score s = max(|tau_beta|/eps_tau, |F_Rm|/eps_F)).
+  double score_slope = 3.0;         ///< log-likelihood ratio = slope * (s - 1)
+  double p_touchdown = 0.02;        ///< P(swing -> stance) per sample
+  double p_liftoff = 0.02;          ///< P(stance -> swing) per sample
+  double p_enter = 0.6;             ///< enter stance when P(stance) > p_enter
+  double p_exit = 0.4;              ///< leave stance when P(stance) < p_exit
+  double min_stance_s = 0.02;       ///< minimum dwell in stance before lift-off, s
+  double min_swing_s = 0.02;        ///< minimum dwell in swing before touchdown, s
+};
+
+/// Contact point localisation (paper eqs. 13-18).
+struct LocalisationConfig {
+  bool enabled = true;
+  SearchMode search = SearchMode::kFast;
+  double grid_step_deg = 5.0;         ///< candidate spacing (paper: 5 deg)
+  double upper_rim_max_deg = 135.0;   ///< |alpha| limit on the upper rims (paper: 55 points)
+  double torque_weight = 10.0;        ///< w of W = diag(1, 1, w, w), > 0 (paper: w > 1)
+  double min_jacobian_cond = 1e-3;    ///< skip candidates with sigma_min/sigma_max(J_p) below
+  bool refine = true;                 ///< continuous refinement of alpha after the grid search
+  int refine_iterations = 4;          ///< coordinate sweeps over the stance legs
+};
+
+/// Input sanity limits: beyond them the sample is rejected (kEstimateBadInput).
+struct InputLimits {
+  double max_abs_torque_nm = 100.0;
+  double max_abs_gyro_radps = 50.0;
+  double max_abs_accel_mps2 = 300.0;
+  double max_stamp_gap_s = 0.05;  ///< a larger jump in stamp_s resets the observer
+};
+
+/// Everything the estimator reads from config/estimator.yaml.
+struct EstimatorConfig {
+  double sample_period_s = 0.001;  ///< nominal dt of the 1 kHz stream, s
+  ObserverConfig observer;
+  VelocityFilterConfig velocity;
+  AttitudeFilterConfig attitude;
+  DetectorConfig detector;
+  LocalisationConfig localisation;
+  InputLimits limits;
+};
+
+/// Loads and range-checks an estimator config (YAML, see config/estimator.yaml). Throws
+/// ConfigError naming the file, key, value and range; unknown keys are rejected.
+EstimatorConfig LoadEstimatorConfig(const std::string& path);
+/// Same from YAML text; `source` names it in error messages.
+EstimatorConfig LoadEstimatorConfigFromString(const std::string& yaml, const std::string& source);
+/// Throws ConfigError if a programmatically built config is out of range.
+void ValidateEstimatorConfig(const EstimatorConfig& config);
+
+/// The estimator. One instance per robot; not thread-safe (call Step from one thread).
+class Estimator {
+ public:
+  /// Needs a valid robot description (LoadRobotDescription) and config; fits R_m, I_c,
+  /// allocates all scratch. Throws ConfigError on an invalid config.
+  Estimator(const RobotDescription& robot, const EstimatorConfig& config);
+  ~Estimator();
+  Estimator(const Estimator&) = delete;
+  Estimator& operator=(const Estimator&) = delete;
+  Estimator(Estimator&&) noexcept;
+  Estimator& operator=(Estimator&&) noexcept;
+
+  /// Processes one 1 kHz sensor sample and fills *out (seq, stamp, robot_id copied; per-leg
+  /// state, probability, wrench, contact point and force; w_body; residual; compute time).
+  /// Returns the EstimateStatus bits also written to out->status. Never allocates or throws.
+  /// A sample with NaN/inf/out-of-range fields is not used: the internal state is kept, the
+  /// output holds the last good estimate with kEstimateBadInput set.
+  uint32_t Step(const SensorSample& sample, ContactEstimate* out);
+
+  /// Re-initialises the filters and the observer; the next Step starts a new warm-up.
+  void Reset();
+
+  /// The config in use.
+  const EstimatorConfig& config() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace legwheel
