@@ -9,6 +9,41 @@
 #include "legwheel/mass_properties.hpp"
 #include "legwheel/rim.hpp"
 
+namespace {
+
+// {"theta_rad":..,"beta_rad":..,"points":{"R":{"A":[x,z],..},"L":{..}},
+//  "segments":{"upper_L":[[x,z],..],..}} with 16 surface points per segment.
+void PrintJson(const legwheel::RobotDescription& robot, const legwheel::LegPoints& lp,
+               double theta, double beta) {
+  using namespace legwheel;
+  std::printf("{\"theta_rad\": %.9f, \"beta_rad\": %.9f, \"points\": {", theta, beta);
+  const char* names[] = {"A", "B", "C", "D", "E", "F", "G", "H", "U", "L"};
+  for (int s = 0; s < 2; ++s) {
+    const SidePoints& p = lp.side[s];
+    const Vec2* pts[] = {&p.A, &p.B, &p.C, &p.D, &p.E, &p.F, &p.G, &p.H, &p.U, &p.L};
+    std::printf("%s\"%s\": {", s ? ", " : "", s == 0 ? "R" : "L");
+    for (int k = 0; k < 10; ++k) {
+      std::printf("%s\"%s\": [%.6f, %.6f]", k ? ", " : "", names[k], pts[k]->x(), pts[k]->y());
+    }
+    std::printf("}");
+  }
+  std::printf("}, \"segments\": {");
+  const RimGeometry rim = ComputeRimGeometry(robot.linkage, theta);
+  for (int s = 0; s < kNumSegments; ++s) {
+    const SegmentFrame& f = rim.seg[s];
+    std::printf("%s\"%s\": [", s ? ", " : "", kSegmentNames[s]);
+    for (int k = 0; k < 16; ++k) {
+      const double alpha = f.alpha_min + (f.alpha_max - f.alpha_min) * k / 15.0;
+      const Vec2 p = EvaluateRimPoint(rim, static_cast<RimSegment>(s), alpha, beta).p_H;
+      std::printf("%s[%.6f, %.6f]", k ? ", " : "", p.x(), p.y());
+    }
+    std::printf("]");
+  }
+  std::printf("}}\n");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace legwheel;
   CLI::App app{"Leg-wheel model: kinematics and mass-property fits at one theta"};
@@ -17,6 +52,10 @@ int main(int argc, char** argv) {
   app.add_option("--theta", theta_deg, "linkage half-opening theta, deg")->capture_default_str();
   app.add_option("--beta", beta_deg, "leg rotation beta, deg")->capture_default_str();
   app.add_option("--robot", robot_path, "robot description YAML")->capture_default_str();
+  bool json = false;
+  app.add_flag("--json", json,
+               "print the joint points and the tyre-surface outline of every segment as JSON "
+               "(hip frame, m), for plots");
   CLI11_PARSE(app, argc, argv);
   auto log = GetLogger("model_info");
   try {
@@ -29,6 +68,10 @@ int main(int argc, char** argv) {
       return 2;
     }
     const LegPoints lp = ComputeLegPoints(robot.linkage, theta, beta);
+    if (json) {
+      PrintJson(robot, lp, theta, beta);
+      return 0;
+    }
     std::printf("Joint points at theta = %.3f deg, beta = %.3f deg (hip frame x, z; m)\n",
                 theta_deg, beta_deg);
     const char* names[] = {"A", "B", "C", "D", "E", "F", "G", "H", "U", "L"};
@@ -41,7 +84,7 @@ int main(int argc, char** argv) {
     }
     std::printf("  |OG| = %.5f m\n", lp.side[0].G.norm());
     const RimGeometry rim = ComputeRimGeometry(robot.linkage, theta);
-    std::printf("Contact segments (alpha range, deg; lowest point of the segment in the hip frame)\n");
+    std::printf("Contact segments (alpha range, deg)\n");
     for (int s = 0; s < kNumSegments; ++s) {
       const SegmentFrame& f = rim.seg[s];
       std::printf("  %-8s alpha in [%+7.2f, %+7.2f]\n", kSegmentNames[s], f.alpha_min / deg,
