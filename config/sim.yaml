@@ -1,0 +1,39 @@
+# Simulation settings for sim_server (physics, solver, motors, sensors, terrain). Angles in
+# degrees at this edge only; everything else SI. Every value is range-checked at load.
+physics:
+  control_rate_hz: 1000      # sensor / command / truth rate (one Step())
+  substeps: 1                # physics steps per control tick (dt = 1 / (rate * substeps))
+  solver_iterations: 20
+  erp_closure: 0.9           # solver m_erp: loop closures and the hip fixed constraints
+  erp_contact: 0.2           # solver m_erp2: contacts
+  erp_friction: 0.2          # solver m_frictionERP
+  two_friction_directions: true
+  closure_max_impulse_ns: 1.0  # blow-up guard only (impulse = force x dt)
+  hip_mount_mass: 0.5        # part of the 19 kg body carried by each leg's hip mount, kg
+motor:
+  kp: 200.0                  # N m / rad
+  ki: 0.0                    # N m / (rad s)
+  kd: 2.0                    # N m s / rad
+  integral_limit_nm: 5.0     # |ki * integral| clamp
+  theta_stop_margin_deg: 1.0 # commands hold theta at least this far above theta_min (wheel mode)
+sensors:
+  seed: 1
+  gyro_sigma: 0.01           # rad/s (paper Table III)
+  accel_sigma: 0.008         # m/s^2
+  attitude_sigma: 0.00873    # rad
+  encoder_sigma: 0.0015      # rad
+  torque_sigma: 0.01         # N m
+terrain:
+  type: flat                 # flat | stairs
+  friction: 0.8
+  restitution: 0.0
+  stairs:
+    count: 3
+    height: 0.12
+    depth: 0.30
+    start_x: 0.6             # x of the first riser in {W}
+    edge_radius: 0.01        # box collision margin (rounded edges)
+truth:
+  contact_threshold_n: 1.0
+  fall_tilt_deg: 30
+  fall_height_m: 0.08

@@ -1,0 +1,19 @@
+# legwheel_sim: the Bullet simulation of the full robot (every bar a rigid body, closed loops,
+# smooth tyred rims), motors, sensors, ground truth, run summary. sim_server: the executable.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
+
+add_library(legwheel_sim
+  src/sim_config.cpp
+  src/arc_shape.cpp
+  src/planar_point_constraint.cpp
+  src/simulation.cpp
+  src/run_summary.cpp)
+target_include_directories(legwheel_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(legwheel_sim PUBLIC legwheel_model legwheel_gaits PRIVATE PkgConfig::BULLET64)
+target_compile_definitions(legwheel_sim PRIVATE BT_USE_DOUBLE_PRECISION)
+target_compile_options(legwheel_sim PRIVATE -O3)
+
+add_executable(sim_server main.cpp)
+target_link_libraries(sim_server PRIVATE legwheel_sim CLI11::CLI11)

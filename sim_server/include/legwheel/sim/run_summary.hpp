@@ -1,0 +1,61 @@
+// Run statistics of a simulation, derived from the per-tick ground truth, written as
+// summary.json next to the CSV recordings.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "legwheel/sim/sim_config.hpp"
+#include "legwheel/sim/simulation.hpp"
+
+namespace legwheel::sim {
+
+/// Accumulates per-tick figures; Add() does not allocate.
+///
+/// steps_climbed (stairs terrain only; 0 on flat ground): the number of step tops k (1..count)
+/// such that every one of the four legs has been in contact at a height of at least
+/// k * step_height - 2 cm at some time during the run. "fell": roll or pitch beyond
+/// truth.fall_tilt (30 deg) or the body COM lower than truth.fall_height (0.08 m) above the
+/// terrain under it at any tick.
+class RunSummary {
+ public:
+  RunSummary(const SimConfig& config, double total_weight_n, double commanded_speed_mps);
+  /// Adds one tick (its truth) and the closure error at its end, m.
+  void Add(const TickOutput& tick, double closure_error_m);
+  /// Wall-clock time spent stepping, s (for the real-time factor).
+  void SetWallTimeS(double wall_s) { wall_s_ = wall_s; }
+
+  double DurationS() const { return duration_s_; }
+  double RealtimeFactor() const { return wall_s_ > 0.0 ? duration_s_ / wall_s_ : 0.0; }
+  double MaxClosureErrorM() const { return max_closure_m_; }
+  double MeanTotalNormalForceN() const { return n_ ? sum_fn_ / n_ : 0.0; }
+  double MeanForwardSpeedMps() const;
+  bool Fell() const { return fell_; }
+  double MaxRollRad() const { return max_roll_; }
+  double MaxPitchRad() const { return max_pitch_; }
+  int StepsClimbed() const;
+  double StanceFraction(int leg) const { return n_ ? double(stance_[leg]) / n_ : 0.0; }
+
+  /// Writes summary.json; `scenario` and `seed` are echoed. Throws std::runtime_error if the
+  /// file cannot be written.
+  void WriteJson(const std::string& path, const std::string& scenario, uint64_t seed) const;
+
+ private:
+  SimConfig config_;
+  double weight_n_ = 0.0, commanded_speed_ = 0.0;
+  long n_ = 0;
+  double duration_s_ = 0.0, wall_s_ = 0.0;
+  double sum_fn_ = 0.0, max_closure_m_ = 0.0, sum_closure_m_ = 0.0;
+  double x0_ = 0.0, x_last_ = 0.0, t0_ = 0.0, t_last_ = 0.0;
+  bool fell_ = false;
+  double max_roll_ = 0.0, max_pitch_ = 0.0;
+  std::array<long, kNumLegs> stance_{};
+  std::array<long, kNumSegments> segment_count_{};
+  long stance_total_ = 0;
+  std::array<double, kNumLegs> max_contact_z_{};
+};
+
+/// Roll and pitch (ZYX Euler) of a (w, x, y, z) quaternion, rad.
+void RollPitch(const std::array<double, 4>& q_WB, double* roll, double* pitch);
+
+}  // namespace legwheel::sim

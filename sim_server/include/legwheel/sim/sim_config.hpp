@@ -1,0 +1,79 @@
+// Settings of the Bullet simulation (config/sim.yaml): physics step and solver, motor PID,
+// sensor noise, terrain, ground-truth thresholds. Plain struct with defaults; SI units, radians.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace legwheel::sim {
+
+enum class TerrainType : int { kFlat = 0, kStairs = 1 };
+
+struct PhysicsConfig {
+  double control_rate_hz = 1000.0;  ///< one Step() per control tick
+  int substeps = 1;                 ///< physics steps (and motor PID updates) per control tick
+  int solver_iterations = 20;
+  double erp_closure = 0.9;          ///< Bullet m_erp: loop closures and hip mounts
+  double erp_contact = 0.2;          ///< Bullet m_erp2: contacts
+  double erp_friction = 0.2;         ///< Bullet m_frictionERP
+  bool two_friction_directions = true;
+  double closure_max_impulse_ns = 1.0;  ///< per-row impulse guard, N s
+  double hip_mount_mass_kg = 0.5;       ///< body mass carried by each leg's hip mount
+  bool fixed_body = false;  ///< tests: the body is held in space (huge mass, no gravity)
+  double PhysicsDt() const { return 1.0 / (control_rate_hz * substeps); }
+  double ControlDt() const { return 1.0 / control_rate_hz; }
+};
+
+struct MotorConfig {
+  double kp = 200.0;  ///< N m / rad
+  double ki = 0.0;    ///< N m / (rad s)
+  double kd = 2.0;    ///< N m s / rad
+  double integral_limit_nm = 5.0;
+  double theta_stop_margin_rad = 0.01745;  ///< commanded theta >= theta_min + margin
+  bool enabled = true;                     ///< false: motors apply no torque (tests)
+};
+
+struct NoiseConfig {
+  uint64_t seed = 1;
+  double gyro_sigma = 0.01;         ///< rad/s
+  double accel_sigma = 0.008;       ///< m/s^2
+  double attitude_sigma = 0.00873;  ///< rad
+  double encoder_sigma = 0.0015;    ///< rad
+  double torque_sigma = 0.01;       ///< N m
+};
+
+struct StairsConfig {
+  int count = 3;
+  double height_m = 0.12;
+  double depth_m = 0.30;
+  double start_x_m = 0.6;
+  double edge_radius_m = 0.01;
+};
+
+struct TerrainConfig {
+  TerrainType type = TerrainType::kFlat;
+  double friction = 0.8;
+  double restitution = 0.0;
+  StairsConfig stairs;
+};
+
+struct TruthConfig {
+  double contact_threshold_n = 1.0;
+  double fall_tilt_rad = 0.5235987755982988;
+  double fall_height_m = 0.08;
+};
+
+struct SimConfig {
+  PhysicsConfig physics;
+  MotorConfig motor;
+  NoiseConfig noise;
+  TerrainConfig terrain;
+  TruthConfig truth;
+};
+
+/// Loads config/sim.yaml-style YAML. Throws ConfigError naming key, value and range.
+SimConfig LoadSimConfig(const std::string& path);
+/// Same from YAML text (tests); `source` names it in errors.
+SimConfig LoadSimConfigFromString(const std::string& yaml, const std::string& source);
+
+}  // namespace legwheel::sim

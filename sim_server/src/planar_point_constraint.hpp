@@ -1,0 +1,31 @@
+// Loop closure of a planar linkage: a 2-row point-to-point constraint between two links of one
+// btMultiBody, enforcing coincidence of two pivots only in the plane of the linkage (spanned
+// by the x and z axes of the multibody's base). The tree's parallel revolute axes already keep
+// the leg planar, so the lateral row of btMultiBodyPoint2Point is redundant and costs ~1/3 more.
+#pragma once
+
+#include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
+
+namespace legwheel::sim {
+
+class PlanarPointConstraint final : public btMultiBodyConstraint {
+ public:
+  /// pivot_A / pivot_B: the closing pin in the link frames of link_a / link_b of `body`.
+  PlanarPointConstraint(btMultiBody* body, int link_a, int link_b, const btVector3& pivot_A,
+                        const btVector3& pivot_B, double max_impulse_ns);
+
+  void finalizeMultiDof() override;
+  int getIslandIdA() const override;
+  int getIslandIdB() const override;
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override;
+  void debugDraw(btIDebugDraw*) override {}
+
+  /// Current closure error |p_A - p_B| in the world, m (needs up-to-date link transforms).
+  double ErrorM() const;
+
+ private:
+  btVector3 pivot_A_, pivot_B_;
+};
+
+}  // namespace legwheel::sim

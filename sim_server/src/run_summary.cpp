@@ -1,0 +1,114 @@
+#include "legwheel/sim/run_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <stdexcept>
+
+namespace legwheel::sim {
+
+void RollPitch(const std::array<double, 4>& q, double* roll, double* pitch) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  *roll = std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
+  *pitch = std::asin(std::clamp(2.0 * (w * y - z * x), -1.0, 1.0));
+}
+
+RunSummary::RunSummary(const SimConfig& config, double total_weight_n, double commanded_speed_mps)
+    : config_(config), weight_n_(total_weight_n), commanded_speed_(commanded_speed_mps) {}
+
+void RunSummary::Add(const TickOutput& tick, double closure_error_m) {
+  const GroundTruth& t = tick.truth;
+  if (n_ == 0) {
+    x0_ = t.p_WB[0];
+    t0_ = t.stamp_s - config_.physics.ControlDt();
+  }
+  x_last_ = t.p_WB[0];
+  t_last_ = t.stamp_s;
+  duration_s_ = t_last_ - t0_;
+  ++n_;
+  double fn = 0.0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const LegTruth& l = t.legs[leg];
+    fn += l.normal_force_n;
+    if (l.contact) {
+      ++stance_[leg];
+      ++stance_total_;
+      if (l.segment != RimSegment::kNone) ++segment_count_[static_cast<int>(l.segment)];
+      max_contact_z_[leg] = std::max(max_contact_z_[leg], l.p_contact_W[2]);
+    }
+  }
+  sum_fn_ += fn;
+  max_closure_m_ = std::max(max_closure_m_, closure_error_m);
+  sum_closure_m_ += closure_error_m;
+  double roll, pitch;
+  RollPitch(t.q_WB, &roll, &pitch);
+  max_roll_ = std::max(max_roll_, std::abs(roll));
+  max_pitch_ = std::max(max_pitch_, std::abs(pitch));
+  // Height of the terrain under the body COM.
+  double ground_z = 0.0;
+  if (config_.terrain.type == TerrainType::kStairs) {
+    const StairsConfig& s = config_.terrain.stairs;
+    const double k = std::floor((t.p_WB[0] - s.start_x_m) / s.depth_m) + 1.0;
+    ground_z = std::clamp(k, 0.0, double(s.count)) * s.height_m;
+  }
+  if (std::abs(roll) > config_.truth.fall_tilt_rad || std::abs(pitch) > config_.truth.fall_tilt_rad ||
+      t.p_WB[2] - ground_z < config_.truth.fall_height_m) {
+    fell_ = true;
+  }
+}
+
+double RunSummary::MeanForwardSpeedMps() const {
+  return duration_s_ > 0.0 ? (x_last_ - x0_) / duration_s_ : 0.0;
+}
+
+int RunSummary::StepsClimbed() const {
+  if (config_.terrain.type != TerrainType::kStairs) return 0;
+  const StairsConfig& s = config_.terrain.stairs;
+  double min_z = max_contact_z_[0];
+  for (double z : max_contact_z_) min_z = std::min(min_z, z);
+  const int k = static_cast<int>(std::floor((min_z + 0.02) / s.height_m));
+  return std::clamp(k, 0, s.count);
+}
+
+void RunSummary::WriteJson(const std::string& path, const std::string& scenario,
+                           uint64_t seed) const {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  f << std::setprecision(10);
+  f << "{\n";
+  f << "  \"scenario\": \"" << scenario << "\",\n";
+  f << "  \"seed\": " << seed << ",\n";
+  f << "  \"terrain\": \"" << (config_.terrain.type == TerrainType::kStairs ? "stairs" : "flat")
+    << "\",\n";
+  f << "  \"duration_s\": " << duration_s_ << ",\n";
+  f << "  \"samples\": " << n_ << ",\n";
+  f << "  \"physics_dt_s\": " << config_.physics.PhysicsDt() << ",\n";
+  f << "  \"solver_iterations\": " << config_.physics.solver_iterations << ",\n";
+  f << "  \"wall_time_s\": " << wall_s_ << ",\n";
+  f << "  \"realtime_factor\": " << RealtimeFactor() << ",\n";
+  f << "  \"max_loop_closure_error_m\": " << max_closure_m_ << ",\n";
+  f << "  \"mean_loop_closure_error_m\": " << (n_ ? sum_closure_m_ / n_ : 0.0) << ",\n";
+  f << "  \"mean_total_normal_force_n\": " << MeanTotalNormalForceN() << ",\n";
+  f << "  \"total_weight_n\": " << weight_n_ << ",\n";
+  f << "  \"commanded_speed_mps\": " << commanded_speed_ << ",\n";
+  f << "  \"mean_forward_speed_mps\": " << MeanForwardSpeedMps() << ",\n";
+  f << "  \"fell\": " << (fell_ ? "true" : "false") << ",\n";
+  f << "  \"max_roll_rad\": " << max_roll_ << ",\n";
+  f << "  \"max_pitch_rad\": " << max_pitch_ << ",\n";
+  f << "  \"stance_fraction\": {";
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    f << (leg ? ", " : "") << "\"" << kLegNames[leg] << "\": " << StanceFraction(leg);
+  }
+  f << "},\n";
+  f << "  \"segment_fraction\": {";
+  for (int s = 0; s < kNumSegments; ++s) {
+    f << (s ? ", " : "") << "\"" << kSegmentNames[s] << "\": "
+      << (stance_total_ ? double(segment_count_[s]) / stance_total_ : 0.0);
+  }
+  f << "},\n";
+  f << "  \"steps_climbed\": " << StepsClimbed() << "\n";
+  f << "}\n";
+}
+
+}  // namespace legwheel::sim

@@ -1,0 +1,81 @@
+#include "legwheel/sim/sim_config.hpp"
+
+#include <cmath>
+
+#include "legwheel/config_reader.hpp"
+
+namespace legwheel::sim {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+SimConfig Load(const ConfigReader& c) {
+  c.RejectUnknownKeys({"physics.control_rate_hz", "physics.substeps", "physics.solver_iterations",
+                       "physics.erp_closure", "physics.erp_contact", "physics.erp_friction",
+                       "physics.two_friction_directions", "physics.closure_max_impulse_ns",
+                       "physics.hip_mount_mass", "motor.kp", "motor.ki", "motor.kd",
+                       "motor.integral_limit_nm", "motor.theta_stop_margin_deg", "sensors.seed",
+                       "sensors.gyro_sigma", "sensors.accel_sigma", "sensors.attitude_sigma",
+                       "sensors.encoder_sigma", "sensors.torque_sigma", "terrain.type",
+                       "terrain.friction", "terrain.restitution", "terrain.stairs.count",
+                       "terrain.stairs.height", "terrain.stairs.depth", "terrain.stairs.start_x",
+                       "terrain.stairs.edge_radius", "truth.contact_threshold_n",
+                       "truth.fall_tilt_deg", "truth.fall_height_m"});
+  SimConfig s;
+  PhysicsConfig& p = s.physics;
+  p.control_rate_hz = c.Number("physics.control_rate_hz", 100.0, 10000.0, p.control_rate_hz);
+  p.substeps = static_cast<int>(c.Integer("physics.substeps", 1, 20, p.substeps));
+  p.solver_iterations =
+      static_cast<int>(c.Integer("physics.solver_iterations", 1, 500, p.solver_iterations));
+  p.erp_closure = c.Number("physics.erp_closure", 0.0, 1.0, p.erp_closure);
+  p.erp_contact = c.Number("physics.erp_contact", 0.0, 1.0, p.erp_contact);
+  p.erp_friction = c.Number("physics.erp_friction", 0.0, 1.0, p.erp_friction);
+  p.two_friction_directions =
+      c.Bool("physics.two_friction_directions", p.two_friction_directions);
+  p.closure_max_impulse_ns =
+      c.Number("physics.closure_max_impulse_ns", 1e-3, 1e3, p.closure_max_impulse_ns);
+  p.hip_mount_mass_kg = c.Number("physics.hip_mount_mass", 0.01, 2.0, p.hip_mount_mass_kg);
+  MotorConfig& m = s.motor;
+  m.kp = c.Number("motor.kp", 0.0, 5000.0, m.kp);
+  m.ki = c.Number("motor.ki", 0.0, 1e5, m.ki);
+  m.kd = c.Number("motor.kd", 0.0, 100.0, m.kd);
+  m.integral_limit_nm = c.Number("motor.integral_limit_nm", 0.0, 100.0, m.integral_limit_nm);
+  m.theta_stop_margin_rad =
+      kDeg * c.Number("motor.theta_stop_margin_deg", 0.0, 10.0, m.theta_stop_margin_rad / kDeg);
+  NoiseConfig& n = s.noise;
+  n.seed = static_cast<uint64_t>(c.Integer("sensors.seed", 0, 2147483647L, 1));
+  n.gyro_sigma = c.Number("sensors.gyro_sigma", 0.0, 1.0, n.gyro_sigma);
+  n.accel_sigma = c.Number("sensors.accel_sigma", 0.0, 10.0, n.accel_sigma);
+  n.attitude_sigma = c.Number("sensors.attitude_sigma", 0.0, 0.5, n.attitude_sigma);
+  n.encoder_sigma = c.Number("sensors.encoder_sigma", 0.0, 0.5, n.encoder_sigma);
+  n.torque_sigma = c.Number("sensors.torque_sigma", 0.0, 10.0, n.torque_sigma);
+  TerrainConfig& t = s.terrain;
+  t.type = c.String("terrain.type", {"flat", "stairs"}, "flat") == "stairs" ? TerrainType::kStairs
+                                                                            : TerrainType::kFlat;
+  t.friction = c.Number("terrain.friction", 0.0, 5.0, t.friction);
+  t.restitution = c.Number("terrain.restitution", 0.0, 1.0, t.restitution);
+  t.stairs.count = static_cast<int>(c.Integer("terrain.stairs.count", 1, 50, t.stairs.count));
+  t.stairs.height_m = c.Number("terrain.stairs.height", 0.01, 0.5, t.stairs.height_m);
+  t.stairs.depth_m = c.Number("terrain.stairs.depth", 0.05, 5.0, t.stairs.depth_m);
+  t.stairs.start_x_m = c.Number("terrain.stairs.start_x", -10.0, 10.0, t.stairs.start_x_m);
+  t.stairs.edge_radius_m =
+      c.Number("terrain.stairs.edge_radius", 0.0, 0.05, t.stairs.edge_radius_m);
+  TruthConfig& tr = s.truth;
+  tr.contact_threshold_n = c.Number("truth.contact_threshold_n", 0.0, 100.0, tr.contact_threshold_n);
+  tr.fall_tilt_rad = kDeg * c.Number("truth.fall_tilt_deg", 1.0, 90.0, 30.0);
+  tr.fall_height_m = c.Number("truth.fall_height_m", 0.0, 1.0, tr.fall_height_m);
+  if (t.stairs.edge_radius_m * 2.0 >= t.stairs.height_m) {
+    throw ConfigError(c.source() + ": terrain.stairs.edge_radius must be < height / 2");
+  }
+  return s;
+}
+
+}  // namespace
+
+SimConfig LoadSimConfig(const std::string& path) { return Load(ConfigReader::FromFile(path)); }
+
+SimConfig LoadSimConfigFromString(const std::string& yaml, const std::string& source) {
+  return Load(ConfigReader::FromString(yaml, source));
+}
+
+}  // namespace legwheel::sim
