@@ -1,0 +1,86 @@
+// The simulator's side of the DDS link: publishes every SensorSample (+ GroundTruth, and the
+// standard sensor_msgs/Imu, sensor_msgs/JointState and rosgraph_msgs/Clock for ROS 2 tools),
+// receives the ContactEstimates and measures, per sample, the time from publishing it to
+// receiving its estimate.
+//
+// Clock modes (driven by sim_server/main.cpp):
+//  - lockstep: WaitForEstimator() once, then per step Publish(k) and WaitForEstimate(k, timeout);
+//    a false return is fatal (DescribeLink() says why).
+//  - realtime: Publish(k) every 1 ms, PollEstimates() whenever convenient; never waits.
+//  - fast: like realtime without the wall clock.
+//
+// Threading: Publish/WaitForEstimate/PollEstimates from one (the simulation) thread. Estimates
+// are taken by a Cyclone listener thread, time-stamped on arrival and queued in a fixed ring, so
+// the latency measured does not depend on how often the simulation polls.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "legwheel/transport/latency_stats.hpp"
+#include "legwheel/transport/transport_options.hpp"
+#include "legwheel/types.hpp"
+
+namespace legwheel::transport {
+
+/// Counters of the sim side (monotonic over a run).
+struct SimBridgeCounters {
+  uint64_t samples_published = 0;
+  uint64_t publish_failures = 0;     ///< dds_write refused (any of the topics)
+  uint64_t estimates_received = 0;   ///< estimates of this robot id
+  uint64_t estimates_foreign = 0;    ///< estimates of another robot id, ignored
+  uint64_t estimates_unmatched = 0;  ///< no publish record for that seq (too old / not ours)
+  uint64_t estimates_bad_input = 0;  ///< answers with kEstimateBadInput (sample rejected)
+  uint64_t estimates_dropped = 0;    ///< arrival ring full (poll more often)
+  uint64_t wait_timeouts = 0;        ///< WaitForEstimate calls that timed out
+};
+
+class SimBridge {
+ public:
+  /// Creates the participant on options.domain_id and every writer/reader in namespace
+  /// options.ns. Throws TransportError naming what could not be created.
+  explicit SimBridge(const TransportOptions& options);
+  ~SimBridge();
+  SimBridge(const SimBridge&) = delete;
+  SimBridge& operator=(const SimBridge&) = delete;
+
+  /// Waits until an estimator is connected both ways (its sample reader matches our writer and
+  /// its estimate writer matches our reader). Call before the first lockstep Publish. True if
+  /// connected within `timeout_s`.
+  bool WaitForEstimator(double timeout_s);
+  /// True if at least one estimator is currently connected both ways.
+  bool EstimatorConnected() const;
+
+  /// Publishes `sample` (robot_id overwritten with options.robot_id) on sensor_sample, `truth`
+  /// on ground_truth, and, if enabled, Imu, JointState and Clock derived from the sample.
+  /// Records the publish time of sample.seq for the latency statistics. Never blocks (KEEP_LAST
+  /// writers); returns false if any write failed (counted).
+  bool Publish(const SensorSample& sample, const GroundTruth& truth);
+
+  /// Waits up to `timeout_s` for the estimate answering sample `seq`; estimates of older seqs
+  /// that arrive meanwhile are consumed (they count for latency). True and *out filled if it
+  /// came; false on timeout (counted).
+  bool WaitForEstimate(uint64_t seq, double timeout_s, ContactEstimate* out);
+
+  /// Moves every estimate that has arrived into out[0..capacity); returns how many. Never
+  /// blocks, never allocates. Estimates beyond `capacity` stay queued for the next call.
+  int PollEstimates(ContactEstimate* out, int capacity);
+
+  /// Publish -> receive latency over every estimate received so far, us.
+  LatencySummary LatencyStats() const;
+  /// The estimator's own compute time (ContactEstimate::compute_time_us) over the same estimates.
+  LatencySummary ComputeTimeStats() const;
+  SimBridgeCounters counters() const;
+
+  /// One line for error messages: topics, matched readers/writers, last seq published and
+  /// received, e.g. "rt/corgi/sensor_sample: 0 readers; rt/corgi/contact_estimate: 0 writers; ...".
+  std::string DescribeLink() const;
+  const TransportOptions& options() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace legwheel::transport
