@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "legwheel/config_reader.hpp"
+#include "legwheel/gaits/gait_plan.hpp"
 
 namespace legwheel::gaits {
 namespace {
@@ -30,6 +31,30 @@ class FixedPoseSource final : public CommandSource {
   std::array<double, kNumMotors> target_{};
 };
 
+/// Runs a planned gait: table look-up of the plan at every tick (no allocation).
+class GaitSource final : public CommandSource {
+ public:
+  explicit GaitSource(GaitPlan plan) : plan_(std::move(plan)) {
+    pose_.legs = plan_.neutral;
+    pose_.body_height_m = plan_.body_height_m;
+  }
+  const std::string& Name() const override { return plan_.gait.name; }
+  InitialPose Initial() const override { return pose_; }
+  void Command(double t_s, const SensorSample&, MotorCommand* out) override {
+    PlannedMotorAngles(plan_, t_s, &out->motor_angle_rad);
+  }
+  bool Done(double t_s) const override {
+    const Gait& g = plan_.gait;
+    if (g.kind == GaitKind::kClimb) return t_s >= plan_.end_time_s;
+    return g.stop_time_s > 0.0 && t_s >= g.stop_time_s + g.ramp_s;
+  }
+  double CommandedSpeed() const override { return plan_.gait.speed_mps; }
+
+ private:
+  GaitPlan plan_;
+  InitialPose pose_;
+};
+
 }  // namespace
 
 std::array<const char*, 6> ScenarioNames() {
@@ -47,6 +72,11 @@ std::unique_ptr<CommandSource> CreateCommandSource(const std::string& scenario,
     const LegPoints lp = ComputeLegPoints(robot.linkage, theta, 0.0);
     pose.body_height_m = lp.side[0].G.norm() + robot.linkage.r - robot.p_BoH_B[0].z();
     return std::make_unique<FixedPoseSource>("stand", robot, pose);
+  }
+  for (const char* n : ScenarioNames()) {
+    if (scenario != n) continue;
+    const Gait gait = LoadGait(GaitFilePath(scenario, options.gait_dir), options);
+    return std::make_unique<GaitSource>(MakeGaitPlan(robot, gait));
   }
   std::string names;
   for (const char* n : ScenarioNames()) names += std::string(names.empty() ? "" : ", ") + n;

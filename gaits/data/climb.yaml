@@ -1,0 +1,32 @@
+# Stair climb (paper Sec. IV: 3 steps of 0.12 m): an open-loop static walk (lateral sequence,
+# toe stance) whose footholds are planned on the treads, away from the risers and nosings,
+# while the hips keep stand_height_m above the line through the tread centres and the body
+# pitches with the stair. The stair must match the simulator's (config/sim.yaml
+# terrain.stairs); the body COM starts at x = 0.
+name: climb
+kind: climb
+timing:
+  period_s: 3.2             # long swings: the toe lifts 0.18 m onto a step
+  duty_factor: 0.8
+  phase_offset: [0.75, 0.25, 0.5, 0.0]
+motion:
+  speed_mps: 0.06
+  stand_height_m: 0.285
+  swing_height_m: 0.03      # toe clearance above the higher of the two treads
+stance:
+  segment: toe
+  foot_x_m: 0.0
+stairs:
+  num_steps: 3
+  rise_m: 0.12
+  depth_m: 0.30
+  start_x_m: 0.6            # x of the first riser in the world
+  top_depth_m: 1.5
+climb:
+  edge_margin_m: 0.06       # toe centre at least this far in front of a riser face
+  nosing_margin_m: 0.05     # and this far behind a tread's front edge
+  end_x_m: 0                # 0: stop with the rear hips 0.15 m past the last nosing
+  pitch_gain: 1.0
+start:
+  delay_s: 0.2
+  ramp_s: 1.0

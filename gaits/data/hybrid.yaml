@@ -1,0 +1,20 @@
+# Hybrid gait (paper Sec. IV: 0.12 m/s, stance mostly on the lower rims): a static walk whose
+# legs are tilted back so that the lower L rim (the arc from the toe G up towards F on the
+# front side of the leg) rolls on the ground in stance, like a wheel segment.
+name: hybrid
+kind: legged
+timing:
+  period_s: 0.8
+  duty_factor: 0.8
+  phase_offset: [0.75, 0.25, 0.5, 0.0]
+motion:
+  speed_mps: 0.12
+  stand_height_m: 0.185
+  swing_height_m: 0.05      # lift of the rim centre in swing
+stance:
+  segment: lower_L
+  theta_deg: 80             # linkage opening at mid-stance
+start:
+  delay_s: 0.2
+  ramp_s: 1.0
+  stop_time_s: 0

@@ -1,0 +1,18 @@
+# Trot (paper Sec. IV: 0.4 m/s): diagonal pairs LF+RH and RF+LH, half a period apart.
+name: trot
+kind: legged
+timing:
+  period_s: 0.5
+  duty_factor: 0.55
+  phase_offset: [0.0, 0.5, 0.0, 0.5]   # LF, RF, RH, LH
+motion:
+  speed_mps: 0.4
+  stand_height_m: 0.25
+  swing_height_m: 0.05
+stance:
+  segment: toe
+  foot_x_m: 0.0
+start:
+  delay_s: 0.2
+  ramp_s: 1.0
+  stop_time_s: 0

@@ -1,0 +1,21 @@
+# Static walk (paper Sec. IV: 0.1 m/s, toe contact). Lateral sequence LF -> RH -> RF -> LH with
+# one leg in the air at a time (duty 0.85 > 0.75), so at least three legs are always in stance.
+# Phases: a leg is in stance for phase in [0, duty), in swing after; phase_offset is the phase
+# of each leg at t = 0 (order LF, RF, RH, LH).
+name: walk
+kind: legged
+timing:
+  period_s: 1.6
+  duty_factor: 0.85
+  phase_offset: [0.75, 0.25, 0.5, 0.0]
+motion:
+  speed_mps: 0.1
+  stand_height_m: 0.25      # hip above the ground
+  swing_height_m: 0.04      # toe clearance in swing
+stance:
+  segment: toe              # toe tyre about G rolls on the ground
+  foot_x_m: 0.0             # toe below the hip at mid-stance
+start:
+  delay_s: 0.2
+  ramp_s: 1.0
+  stop_time_s: 0            # 0: run until the simulation ends

@@ -1,0 +1,105 @@
+// Gaits as data (OCS2 style): a Gait is a plain struct loaded from a YAML file in gaits/data/,
+// validated at load, with the user's GaitOptions applied on top. Angles are radians here and
+// degrees (keys *_deg) only in the files. Everything else about a gait (its per-leg joint
+// trajectories) is derived from this struct by the free functions of gait_plan.hpp.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "legwheel/gaits/command_source.hpp"
+#include "legwheel/types.hpp"
+
+namespace legwheel::gaits {
+
+/// How the legs produce the motion.
+enum class GaitKind : int {
+  kLegged = 0,  ///< periodic stepping: stance on a toe or lower rim, swing through the air
+  kWheel,       ///< wheel mode: theta held at ~theta0, every leg rotates beta continuously
+  kClimb,       ///< stair climb: a static walk whose footholds are planned on the step tops
+};
+const char* ToString(GaitKind kind);
+
+/// The stair the climb is planned for (world frame {W}: x forward, z up, ground at z = 0).
+struct StairGeometry {
+  int num_steps = 3;          ///< number of steps
+  double rise_m = 0.12;       ///< height of every step
+  double depth_m = 0.3;       ///< run (tread depth) of every step but the top one
+  double start_x_m = 0.8;     ///< x of the first riser in {W}; the body COM starts at x = 0
+  double top_depth_m = 1.0;   ///< tread depth of the top step (landing)
+  /// Terrain height at world x: 0 before the first riser, k * rise on the k-th tread.
+  double HeightAt(double x_W_m) const;
+  /// x of the riser (front face) of step k = 1..num_steps, m.
+  double RiserX(int k) const { return start_x_m + (k - 1) * depth_m; }
+};
+
+/// Extra parameters of the climb gait.
+struct ClimbParams {
+  double edge_margin_m = 0.05;     ///< keep footholds at least this far behind a riser face
+  double nosing_margin_m = 0.04;   ///< and this far in front of a tread's front edge
+  double end_x_m = 0.0;            ///< 0: stop when all hips are well over the top tread
+  double pitch_gain = 1.0;         ///< fraction of the stair slope the body pitches
+};
+
+/// One gait, as read from a gait file (plus options). All lengths m, angles rad, times s.
+struct Gait {
+  std::string name;                 ///< scenario name, e.g. "walk"
+  std::string source;               ///< file it was read from (for error messages)
+  GaitKind kind = GaitKind::kLegged;
+  // Timing (legged and climb).
+  double period_s = 1.0;            ///< cycle duration
+  double duty_factor = 0.5;         ///< stance fraction of the cycle, (0, 1)
+  /// Phase of each leg at t = 0 as a cycle fraction in [0, 1), leg order LF, RF, RH, LH.
+  /// Within a cycle a leg is in stance for phase in [0, duty_factor), in swing after.
+  std::array<double, kNumLegs> phase_offset{};
+  // Motion.
+  double speed_mps = 0.0;           ///< commanded forward body speed
+  double stand_height_m = 0.25;     ///< hip height above the ground in stance
+  double swing_height_m = 0.04;     ///< clearance of the stance point in swing
+  // Stance (legged and climb).
+  RimSegment stance_segment = RimSegment::kToe;  ///< toe, lower_L or lower_R
+  double stance_theta_rad = 0.0;    ///< lower-rim stance: theta at mid-stance
+  double foot_x_m = 0.0;            ///< toe stance: x of the toe below the hip at mid-stance
+  // Wheel mode.
+  double wheel_theta_rad = 0.0;     ///< theta held in wheel mode (just above theta0)
+  // Start and stop.
+  double start_delay_s = 0.2;       ///< stand still this long first
+  double ramp_s = 1.0;              ///< blend from the standing pose into the gait over this time
+  double stop_time_s = 0.0;         ///< > 0: blend back to standing from this time, then Done()
+  // Climb.
+  StairGeometry stairs;
+  ClimbParams climb;
+};
+
+/// Path of the shipped gait file of `scenario` (gaits/data/<scenario>.yaml) or, when `gait_dir`
+/// is not empty, of <gait_dir>/<scenario>.yaml.
+std::string GaitFilePath(const std::string& scenario, const std::string& gait_dir = "");
+
+/// Loads and validates a gait file, then applies the options that are not NaN and validates
+/// again. Throws ConfigError naming the file, the key and its allowed range on any missing,
+/// unknown or out-of-range value, and naming the option when an override is out of range.
+Gait LoadGait(const std::string& path, const GaitOptions& options = {});
+/// Same, from YAML text; `source` names it in errors.
+Gait LoadGaitFromString(const std::string& yaml, const std::string& source,
+                        const GaitOptions& options = {});
+
+/// Structural checks of a gait (also run by LoadGait after applying options): positive
+/// period, duty in (0, 1), phases in [0, 1), heights and speeds in range. Throws ConfigError
+/// naming the gait's source and the offending field.
+void ValidateGait(const Gait& gait);
+
+/// True when the schedule puts `leg` in stance at gait time t_s (legged and climb gaits).
+bool ScheduledStance(const Gait& gait, int leg, double t_s);
+
+/// Phase of `leg` at gait time t_s, a cycle fraction in [0, 1).
+double LegPhase(const Gait& gait, int leg, double t_s);
+
+/// Blend weight in [0, 1] of the gait against the standing pose at time t_s: 0 before
+/// start_delay_s, a smooth (C1) ramp over ramp_s, 1 while running, and back to 0 over ramp_s
+/// after stop_time_s (when > 0).
+double GaitWeight(const Gait& gait, double t_s);
+
+/// Integral of GaitWeight from 0 to t_s, s (distance travelled at unit commanded speed).
+double GaitWeightIntegral(const Gait& gait, double t_s);
+
+}  // namespace legwheel::gaits

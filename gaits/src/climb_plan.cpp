@@ -1,0 +1,251 @@
+// Stair climb: an open-loop static walk (toe stance, lateral sequence) whose footholds are
+// planned in the world on the step treads, clear of the nosings and risers, while the body
+// follows the stair: hip heights keep stand_height_m above the line through the tread centres
+// and the body pitches with it. Everything is planned once on a 5 ms grid; the 1 kHz path
+// interpolates. The body's world position is not measured: the plan trusts that toe stance
+// does not slip (position-controlled legs, three or four toes on the ground at all times).
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "legwheel/leg_ik.hpp"
+#include "plan_internal.hpp"
+
+namespace legwheel::gaits {
+namespace {
+
+constexpr double kDt = 0.005;  // planning grid, s
+
+double Smooth(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * (3.0 - 2.0 * u);
+}
+
+// C1 clamp of u to [0, n] with quadratic corners of half-width w.
+double SoftClamp(double u, double n, double w) {
+  if (u <= -w) return 0.0;
+  if (u < w) return (u + w) * (u + w) / (4.0 * w);
+  if (u <= n - w) return u;
+  if (u < n + w) return n - (n + w - u) * (n + w - u) / (4.0 * w);
+  return n;
+}
+
+struct BodyPose {
+  double x = 0, z = 0, pitch = 0;  // COM (x, z) in {W}; pitch nose-up, rad (CCW in x-z)
+};
+
+struct Foothold {
+  double t_td = 0.0;  // touch-down time (0 for the initial stance)
+  double t_lo = 0.0;  // lift-off time (end of plan for the last one)
+  Vec2 p_W;           // toe centre G in the world (x, z)
+};
+
+class ClimbPlanner {
+ public:
+  ClimbPlanner(const RobotDescription& robot, GaitPlan* plan)
+      : robot_(robot), plan_(*plan), g_(plan->gait), s_(g_.stairs) {}
+
+  void Run() {
+    const double hx = robot_.p_BoH_B[0].x();
+    // Stop the body once its rear hips are well over the top tread.
+    const double x_end = g_.climb.end_x_m > 0.0
+                             ? g_.climb.end_x_m
+                             : s_.RiserX(s_.num_steps) + hx + g_.climb.nosing_margin_m + 0.15;
+    if (x_end <= 0.0) PlanFail(g_, "climb.end_x_m", "the climb must end ahead of the start");
+    if (s_.start_x_m < hx + 0.2) {
+      PlanFail(g_, "stair_start_x_m", "the first riser must be at least 0.2 m ahead of the front hips");
+    }
+    // Body runs at speed_mps with a C1 ramp up and down: x(t) = v * integral of the weight.
+    g_.stop_time_s = g_.start_delay_s + x_end / g_.speed_mps;
+    plan_.gait.stop_time_s = g_.stop_time_s;
+    const double t_body_stop = g_.stop_time_s + g_.ramp_s;
+    const double t_end = t_body_stop + g_.period_s + 0.5;
+    const int n = static_cast<int>(std::ceil(t_end / kDt)) + 1;
+    plan_.timeline_dt_s = kDt;
+    plan_.body_timeline.assign(n, {0.0, 0.0, 0.0});
+    for (int k = 0; k < n; ++k) {
+      const BodyPose b = Body(k * kDt);
+      plan_.body_timeline[k] = {b.x, b.z, b.pitch};
+    }
+    plan_.body_height_m = Body(0.0).z;
+    double t_done = 0.0;
+    // Toe targets in the hip frames first, so that a plan out of reach is reported as a whole.
+    const double d_lo = ToeDistance(robot_.theta_min + 3.0 * M_PI / 180.0);
+    const double d_hi = ToeDistance(robot_.theta_max - 3.0 * M_PI / 180.0);
+    double d_min = 1e9, d_max = 0.0;
+    std::string where_min, where_max;
+    std::array<std::vector<Vec2>, kNumLegs> targets;
+    std::array<std::vector<bool>, kNumLegs> stances;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const std::vector<Foothold> holds = Footholds(leg, t_body_stop, t_end);
+      t_done = std::max(t_done, holds.back().t_td);
+      targets[leg].resize(n);
+      stances[leg].resize(n);
+      size_t j = 0;
+      for (int k = 0; k < n; ++k) {
+        const double t = k * kDt;
+        while (j + 1 < holds.size() && t >= holds[j + 1].t_td) ++j;
+        Vec2 p_W = holds[j].p_W;
+        bool stance = true;
+        if (t >= holds[j].t_lo && j + 1 < holds.size()) {
+          stance = false;
+          const double s = (t - holds[j].t_lo) / (holds[j + 1].t_td - holds[j].t_lo);
+          p_W = SwingPoint(holds[j].p_W, holds[j + 1].p_W, s);
+        }
+        targets[leg][k] = WorldToHip(leg, Body(t), p_W);
+        stances[leg][k] = stance;
+        const double d = targets[leg][k].norm();
+        std::ostringstream os;
+        if (d < d_min || d > d_max) os << kLegNames[leg] << (stance ? " stance" : " swing") << " t " << t;
+        if (d < d_min) d_min = d, where_min = os.str();
+        if (d > d_max) d_max = d, where_max = os.str();
+      }
+    }
+    if (d_min < d_lo || d_max > d_hi) {
+      std::ostringstream os;
+      os << "toe targets span " << d_min << " m (" << where_min << ") to " << d_max << " m ("
+         << where_max << ") from the hip; the leg reaches " << d_lo << " to " << d_hi << " m";
+      PlanFail(g_, "stand_height_m / swing_height_m / speed_mps / stair geometry", os.str());
+    }
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      auto& tl = plan_.timeline[leg];
+      tl.assign(n, LegSample{});
+      LegAngles prev{};
+      for (int k = 0; k < n; ++k) {
+        const double t = k * kDt;
+        const Vec2& p_H = targets[leg][k];
+        const IkResult ik = SolveToeIk(robot_, p_H);
+        if (!ik.ok()) {
+          std::ostringstream os;
+          os << kLegNames[leg] << " at t = " << t << " s: toe target (" << p_H.x() << ", "
+             << p_H.y() << ") in the hip frame: " << ToString(ik.status);
+          PlanFail(g_, "stand_height_m / stair geometry", os.str());
+        }
+        LegSample& out = tl[k];
+        out.angles = ik.angles;
+        out.stance = stances[leg][k];
+        // Toe normal straight down in the world: beta plus the body pitch.
+        out.contact_alpha_rad = -(ik.angles.beta_rad + Body(t).pitch);
+        out.p_HoC_H = p_H;
+        if (k > 0 && std::abs(ik.angles.theta_rad - prev.theta_rad) > 0.1) {
+          std::ostringstream os;
+          os << kLegNames[leg] << " at t = " << t << " s: theta jumps from "
+             << prev.theta_rad * 180.0 / M_PI << " to " << ik.angles.theta_rad * 180.0 / M_PI
+             << " deg in " << kDt << " s";
+          PlanFail(g_, "speed_mps / swing_height_m", os.str());
+        }
+        prev = ik.angles;
+      }
+    }
+    plan_.neutral = {};
+    for (int leg = 0; leg < kNumLegs; ++leg) plan_.neutral[leg] = plan_.timeline[leg][0].angles;
+    plan_.end_time_s = std::min(t_end, t_done + 0.5);
+  }
+
+ private:
+  double ToeDistance(double theta) const {
+    return ComputeLegPoints(robot_.linkage, theta, 0.0).side[0].G.norm();
+  }
+
+  // Height of the line through the tread centres (ground: 0, top: N * rise), C1 at both ends.
+  double StairLine(double x_W) const {
+    const double u = (x_W - (s_.start_x_m - 0.5 * s_.depth_m)) / s_.depth_m;
+    return s_.rise_m * SoftClamp(u, s_.num_steps, 0.5);
+  }
+
+  BodyPose Body(double t) const {
+    const double hx = robot_.p_BoH_B[0].x();
+    BodyPose b;
+    b.x = g_.speed_mps * GaitWeightIntegral(g_, t);
+    const double z_f = StairLine(b.x + hx) + g_.stand_height_m;
+    const double z_r = StairLine(b.x - hx) + g_.stand_height_m;
+    b.pitch = g_.climb.pitch_gain * std::atan2(z_f - z_r, 2.0 * hx);
+    b.z = 0.5 * (z_f + z_r) - robot_.p_BoH_B[0].z();
+    return b;
+  }
+
+  Vec2 HipW(int leg, const BodyPose& b) const {
+    const Vec2 p_BoH(robot_.p_BoH_B[leg].x(), robot_.p_BoH_B[leg].z());
+    return Vec2(b.x, b.z) + RotBeta(b.pitch) * p_BoH;
+  }
+
+  Vec2 WorldToHip(int leg, const BodyPose& b, const Vec2& p_W) const {
+    return RotBeta(-b.pitch) * (p_W - HipW(leg, b));
+  }
+
+  // Moves a nominal foothold x off the forbidden bands next to each riser.
+  double SafeFootX(double x) const {
+    for (int k = 1; k <= s_.num_steps; ++k) {
+      const double lo = s_.RiserX(k) - g_.climb.edge_margin_m;  // toe in front of the riser face
+      const double hi = s_.RiserX(k) + g_.climb.nosing_margin_m;  // toe behind the nosing
+      if (x > lo && x < hi) return (x - lo < hi - x) ? lo : hi;
+    }
+    return x;
+  }
+
+  std::vector<Foothold> Footholds(int leg, double t_body_stop, double t_end) const {
+    const double r = robot_.linkage.r;
+    std::vector<Foothold> holds;
+    Foothold first;
+    first.t_td = 0.0;
+    const double x0 = HipW(leg, Body(0.0)).x() + g_.foot_x_m;
+    first.p_W = Vec2(x0, s_.HeightAt(x0) + r);
+    holds.push_back(first);
+    const double T = g_.period_s, t0 = g_.start_delay_s;
+    const double t_swing = (1.0 - g_.duty_factor) * T;
+    // Lift-offs: gait time tau = t - t0 with phase(tau) = duty.
+    double m = std::ceil(-(g_.duty_factor - g_.phase_offset[leg]));
+    for (;; m += 1.0) {
+      const double t_lo = t0 + (g_.duty_factor - g_.phase_offset[leg] + m) * T;
+      if (t_lo < t0) continue;
+      if (t_lo > t_body_stop) break;
+      holds.back().t_lo = t_lo;
+      Foothold h;
+      h.t_td = t_lo + t_swing;
+      const double t_mid = std::min(h.t_td + 0.5 * g_.duty_factor * T, t_end);
+      // Below the hip along the body's (pitched) vertical at mid-stance.
+      const BodyPose b_mid = Body(t_mid);
+      const Vec2 hip = HipW(leg, b_mid);
+      double x = hip.x() + g_.foot_x_m;
+      for (int it = 0; it < 3; ++it) {
+        x = hip.x() + g_.foot_x_m + std::tan(b_mid.pitch) * (hip.y() - s_.HeightAt(x) - r);
+      }
+      x = SafeFootX(x);
+      h.p_W = Vec2(x, s_.HeightAt(x) + r);
+      holds.push_back(h);
+    }
+    holds.back().t_lo = t_end + 1.0;
+    return holds;
+  }
+
+  // Toe path in the world from a to b: straight up to clear every edge in between, across,
+  // and down (x waits for the lift; C1 at both ends).
+  Vec2 SwingPoint(const Vec2& a, const Vec2& b, double s) const {
+    const double r = robot_.linkage.r;
+    double z_top = std::max(a.y(), b.y());
+    for (double x = std::min(a.x(), b.x()) - 0.03; x <= std::max(a.x(), b.x()) + 0.03; x += 0.005) {
+      z_top = std::max(z_top, s_.HeightAt(x) + r);
+    }
+    z_top += g_.swing_height_m;
+    const double x = a.x() + (b.x() - a.x()) * Smooth((s - 0.1) / 0.65);
+    const double z = s < 0.5 ? a.y() + (z_top - a.y()) * Smooth(s / 0.35)
+                             : b.y() + (z_top - b.y()) * Smooth((1.0 - s) / 0.25);
+    return Vec2(x, z);
+  }
+
+  const RobotDescription& robot_;
+  GaitPlan& plan_;
+  Gait g_;
+  StairGeometry s_;
+};
+
+}  // namespace
+
+void PlanClimb(const RobotDescription& robot, GaitPlan* plan) {
+  plan->rho_m = robot.linkage.r;
+  ClimbPlanner(robot, plan).Run();
+}
+
+}  // namespace legwheel::gaits

@@ -1,0 +1,204 @@
+#include "legwheel/gaits/gait.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "legwheel/config_reader.hpp"
+
+#ifndef LEGWHEEL_GAIT_DIR
+#define LEGWHEEL_GAIT_DIR "gaits/data"
+#endif
+
+namespace legwheel::gaits {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+RimSegment ParseSegment(const std::string& s) {
+  if (s == "toe") return RimSegment::kToe;
+  if (s == "lower_L") return RimSegment::kLowerL;
+  return RimSegment::kLowerR;  // the reader only lets "lower_R" through otherwise
+}
+
+[[noreturn]] void Bad(const Gait& g, const std::string& field, const std::string& what) {
+  throw ConfigError(g.source + ": gait '" + g.name + "': " + field + ": " + what);
+}
+
+void CheckRange(const Gait& g, const std::string& field, double v, double lo, double hi) {
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    std::ostringstream os;
+    os << "value " << v << " is outside the allowed range [" << lo << ", " << hi << "]";
+    Bad(g, field, os.str());
+  }
+}
+
+// Smooth step 3u^2 - 2u^3 on [0, 1] and its integral u^3 - u^4 / 2.
+double Smooth(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * (3.0 - 2.0 * u);
+}
+double SmoothIntegral(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * u - 0.5 * u * u * u * u;
+}
+
+}  // namespace
+
+const char* ToString(GaitKind kind) {
+  switch (kind) {
+    case GaitKind::kLegged: return "legged";
+    case GaitKind::kWheel: return "wheel";
+    case GaitKind::kClimb: return "climb";
+  }
+  return "unknown";
+}
+
+double StairGeometry::HeightAt(double x_W_m) const {
+  if (x_W_m < start_x_m) return 0.0;
+  const int k = std::min(num_steps, 1 + static_cast<int>(std::floor((x_W_m - start_x_m) / depth_m)));
+  return k * rise_m;
+}
+
+std::string GaitFilePath(const std::string& scenario, const std::string& gait_dir) {
+  const std::string dir = gait_dir.empty() ? std::string(LEGWHEEL_GAIT_DIR) : gait_dir;
+  return dir + "/" + scenario + ".yaml";
+}
+
+namespace {
+
+Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
+                    const GaitOptions& options) {
+  Gait g;
+  g.source = source;
+  g.name = cfg.String("name");
+  const std::string kind = cfg.String("kind", {"legged", "wheel", "climb"});
+  g.kind = kind == "legged" ? GaitKind::kLegged : kind == "wheel" ? GaitKind::kWheel : GaitKind::kClimb;
+
+  std::vector<std::string> known = {"name", "kind", "motion.speed_mps", "start.delay_s",
+                                    "start.ramp_s", "start.stop_time_s"};
+  g.speed_mps = cfg.Number("motion.speed_mps", 0.0, 1.5);
+  g.start_delay_s = cfg.Number("start.delay_s", 0.0, 5.0, 0.2);
+  g.ramp_s = cfg.Number("start.ramp_s", 0.1, 5.0, 1.0);
+  g.stop_time_s = cfg.Number("start.stop_time_s", 0.0, 1.0e5, 0.0);
+
+  if (g.kind == GaitKind::kWheel) {
+    g.wheel_theta_rad = cfg.Number("wheel.theta_deg", 17.0, 25.0) * kDeg;
+    known.push_back("wheel.theta_deg");
+  } else {
+    g.period_s = cfg.Number("timing.period_s", 0.2, 10.0);
+    g.duty_factor = cfg.Number("timing.duty_factor", 0.3, 0.95);
+    const std::vector<double> ph = cfg.Numbers("timing.phase_offset", kNumLegs, 0.0, 0.999999);
+    std::copy(ph.begin(), ph.end(), g.phase_offset.begin());
+    g.stand_height_m = cfg.Number("motion.stand_height_m", 0.1, 0.36);
+    g.swing_height_m = cfg.Number("motion.swing_height_m", 0.005, 0.25);
+    const std::string seg = cfg.String("stance.segment", {"toe", "lower_L", "lower_R"});
+    g.stance_segment = ParseSegment(seg);
+    if (g.stance_segment == RimSegment::kToe) {
+      g.foot_x_m = cfg.Number("stance.foot_x_m", -0.1, 0.1, 0.0);
+    } else {
+      g.stance_theta_rad = cfg.Number("stance.theta_deg", 30.0, 160.0) * kDeg;
+    }
+    known.insert(known.end(), {"timing.period_s", "timing.duty_factor", "timing.phase_offset",
+                               "motion.stand_height_m", "motion.swing_height_m", "stance.segment",
+                               "stance.foot_x_m", "stance.theta_deg"});
+  }
+  if (g.kind == GaitKind::kClimb) {
+    if (g.stance_segment != RimSegment::kToe) Bad(g, "stance.segment", "the climb needs toe stance");
+    g.stairs.num_steps = static_cast<int>(cfg.Integer("stairs.num_steps", 1, 10));
+    g.stairs.rise_m = cfg.Number("stairs.rise_m", 0.02, 0.2);
+    g.stairs.depth_m = cfg.Number("stairs.depth_m", 0.2, 1.0);
+    g.stairs.start_x_m = cfg.Number("stairs.start_x_m", 0.4, 5.0);
+    g.stairs.top_depth_m = cfg.Number("stairs.top_depth_m", 0.6, 10.0, 1.5);
+    g.climb.edge_margin_m = cfg.Number("climb.edge_margin_m", 0.0, 0.2, 0.05);
+    g.climb.nosing_margin_m = cfg.Number("climb.nosing_margin_m", 0.0, 0.2, 0.04);
+    g.climb.end_x_m = cfg.Number("climb.end_x_m", 0.0, 20.0, 0.0);
+    g.climb.pitch_gain = cfg.Number("climb.pitch_gain", 0.0, 1.5, 1.0);
+    known.insert(known.end(), {"stairs.num_steps", "stairs.rise_m", "stairs.depth_m",
+                               "stairs.start_x_m", "stairs.top_depth_m", "climb.edge_margin_m",
+                               "climb.nosing_margin_m", "climb.end_x_m", "climb.pitch_gain"});
+  }
+  cfg.RejectUnknownKeys(known);
+  ValidateGait(g);
+
+  // User overrides (NaN keeps the file's value); validated with the option's name.
+  auto apply = [&](double opt, double* field) {
+    if (!std::isnan(opt)) *field = opt;
+  };
+  apply(options.speed_mps, &g.speed_mps);
+  apply(options.stand_height_m, &g.stand_height_m);
+  apply(options.swing_height_m, &g.swing_height_m);
+  apply(options.stair_height_m, &g.stairs.rise_m);
+  apply(options.stair_depth_m, &g.stairs.depth_m);
+  apply(options.stair_start_x_m, &g.stairs.start_x_m);
+  g.source += " (with options)";
+  ValidateGait(g);
+  return g;
+}
+
+}  // namespace
+
+Gait LoadGait(const std::string& path, const GaitOptions& options) {
+  return GaitFromReader(ConfigReader::FromFile(path), path, options);
+}
+
+Gait LoadGaitFromString(const std::string& yaml, const std::string& source,
+                        const GaitOptions& options) {
+  return GaitFromReader(ConfigReader::FromString(yaml, source), source, options);
+}
+
+void ValidateGait(const Gait& g) {
+  CheckRange(g, "speed_mps", g.speed_mps, 0.0, 1.5);
+  CheckRange(g, "start.delay_s", g.start_delay_s, 0.0, 5.0);
+  CheckRange(g, "start.ramp_s", g.ramp_s, 0.1, 5.0);
+  if (g.stop_time_s > 0.0 && g.stop_time_s < g.start_delay_s + g.ramp_s) {
+    Bad(g, "start.stop_time_s", "must be 0 (never) or after start.delay_s + start.ramp_s");
+  }
+  if (g.kind == GaitKind::kWheel) {
+    CheckRange(g, "wheel.theta_deg", g.wheel_theta_rad / kDeg, 17.0, 25.0);
+    return;
+  }
+  CheckRange(g, "timing.period_s", g.period_s, 0.2, 10.0);
+  CheckRange(g, "timing.duty_factor", g.duty_factor, 0.3, 0.95);
+  for (int i = 0; i < kNumLegs; ++i) {
+    CheckRange(g, std::string("timing.phase_offset[") + kLegNames[i] + "]", g.phase_offset[i], 0.0,
+               0.999999);
+  }
+  CheckRange(g, "stand_height_m", g.stand_height_m, 0.1, 0.36);
+  CheckRange(g, "swing_height_m", g.swing_height_m, 0.005, 0.25);
+  if (g.kind == GaitKind::kClimb) {
+    CheckRange(g, "stair_height_m", g.stairs.rise_m, 0.02, 0.2);
+    CheckRange(g, "stair_depth_m", g.stairs.depth_m, 0.2, 1.0);
+    CheckRange(g, "stair_start_x_m", g.stairs.start_x_m, 0.4, 5.0);
+    if (g.speed_mps <= 0.0) Bad(g, "speed_mps", "the climb needs a positive speed");
+  }
+}
+
+double LegPhase(const Gait& gait, int leg, double t_s) {
+  const double p = t_s / gait.period_s + gait.phase_offset[leg];
+  return p - std::floor(p);
+}
+
+bool ScheduledStance(const Gait& gait, int leg, double t_s) {
+  return LegPhase(gait, leg, t_s) < gait.duty_factor;
+}
+
+double GaitWeight(const Gait& gait, double t_s) {
+  const double up = Smooth((t_s - gait.start_delay_s) / gait.ramp_s);
+  if (gait.stop_time_s <= 0.0) return up;
+  return up * (1.0 - Smooth((t_s - gait.stop_time_s) / gait.ramp_s));
+}
+
+double GaitWeightIntegral(const Gait& gait, double t_s) {
+  const double T = gait.ramp_s;
+  const double u = (t_s - gait.start_delay_s) / T;
+  double d = T * SmoothIntegral(u) + std::max(0.0, t_s - gait.start_delay_s - T);
+  if (gait.stop_time_s > 0.0) {
+    // Subtract the integral of the ramp-down 1 - w over [stop, t].
+    const double v = (t_s - gait.stop_time_s) / T;
+    d -= T * SmoothIntegral(v) + std::max(0.0, t_s - gait.stop_time_s - T);
+  }
+  return d;
+}
+
+}  // namespace legwheel::gaits

@@ -1,0 +1,6 @@
+# Unit tests of legwheel_gaits: gait files, planning, schedules, 1 kHz command path.
+file(GLOB GAITS_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(gaits_tests ${GAITS_TESTS})
+target_link_libraries(gaits_tests PRIVATE legwheel_gaits GTest::gtest_main)
+target_compile_definitions(gaits_tests PRIVATE LEGWHEEL_TEST_CONFIG_DIR="${LEGWHEEL_CONFIG_DIR}")
+gtest_discover_tests(gaits_tests DISCOVERY_TIMEOUT 60)

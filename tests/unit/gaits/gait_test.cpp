@@ -1,0 +1,375 @@
+// Gait files, their validation, the planned trajectories and the 1 kHz command path.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <string>
+
+#include "legwheel/config_reader.hpp"
+#include "legwheel/gaits/command_source.hpp"
+#include "legwheel/gaits/gait.hpp"
+#include "legwheel/gaits/gait_plan.hpp"
+#include "legwheel/rim.hpp"
+
+// Allocation counter for the no-allocation test (counts only while armed).
+namespace {
+std::atomic<bool> g_count_allocs{false};
+std::atomic<long> g_allocs{0};
+}  // namespace
+void* operator new(std::size_t n) {
+  if (g_count_allocs) ++g_allocs;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace legwheel::gaits {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+const RobotDescription& Robot() {
+  static const RobotDescription robot =
+      LoadRobotDescription(std::string(LEGWHEEL_TEST_CONFIG_DIR) + "/robot.yaml");
+  return robot;
+}
+
+GaitPlan Plan(const std::string& name, const GaitOptions& opt = {}) {
+  return MakeGaitPlan(Robot(), LoadGait(GaitFilePath(name), opt));
+}
+
+// Time after the start-up blend.
+double RunStart(const Gait& g) { return g.start_delay_s + g.ramp_s + 1e-3; }
+
+const char* const kValidWalk = R"(
+name: test
+kind: legged
+timing:
+  period_s: 1.6
+  duty_factor: 0.85
+  phase_offset: [0.75, 0.25, 0.5, 0.0]
+motion:
+  speed_mps: 0.1
+  stand_height_m: 0.25
+  swing_height_m: 0.04
+stance:
+  segment: toe
+)";
+
+std::string ErrorOf(const std::string& yaml) {
+  try {
+    LoadGaitFromString(yaml, "bad.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(GaitFile, ShippedGaitsLoadAndPlan) {
+  for (const char* name : {"walk", "trot", "hybrid", "wheel", "climb"}) {
+    SCOPED_TRACE(name);
+    const Gait g = LoadGait(GaitFilePath(name));
+    EXPECT_EQ(g.name, name);
+    EXPECT_NO_THROW(MakeGaitPlan(Robot(), g));
+  }
+}
+
+TEST(GaitFile, ValidTextLoads) {
+  const Gait g = LoadGaitFromString(kValidWalk, "ok.yaml");
+  EXPECT_DOUBLE_EQ(g.period_s, 1.6);
+  EXPECT_DOUBLE_EQ(g.phase_offset[1], 0.25);
+  EXPECT_EQ(g.stance_segment, RimSegment::kToe);
+}
+
+TEST(GaitFile, OutOfRangeValueNamesKeyAndRange) {
+  std::string y = kValidWalk;
+  y.replace(y.find("0.85"), 4, "1.50");
+  const std::string e = ErrorOf(y);
+  EXPECT_NE(e.find("bad.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("timing.duty_factor"), std::string::npos) << e;
+  EXPECT_NE(e.find("[0.3, 0.95]"), std::string::npos) << e;
+}
+
+TEST(GaitFile, UnknownKeyRejected) {
+  const std::string e = ErrorOf(std::string(kValidWalk) + "  swing_heigth_m: 0.05\n");
+  EXPECT_NE(e.find("stance.swing_heigth_m"), std::string::npos) << e;
+}
+
+TEST(GaitFile, MissingKeyAndBadSegmentRejected) {
+  std::string y = kValidWalk;
+  y.erase(y.find("  period_s: 1.6\n"), std::string("  period_s: 1.6\n").size());
+  EXPECT_NE(ErrorOf(y).find("timing.period_s"), std::string::npos);
+  std::string z = kValidWalk;
+  z.replace(z.find("segment: toe"), 12, "segment: hoof");
+  EXPECT_NE(ErrorOf(z).find("stance.segment"), std::string::npos);
+  std::string w = kValidWalk;
+  w.replace(w.find("[0.75, 0.25, 0.5, 0.0]"), 22, "[0.75, 0.25, 0.5]");
+  EXPECT_NE(ErrorOf(w).find("timing.phase_offset"), std::string::npos);
+}
+
+TEST(GaitFile, OptionsOverrideAndAreValidated) {
+  GaitOptions opt;
+  opt.speed_mps = 0.125;
+  opt.stand_height_m = 0.27;
+  opt.swing_height_m = 0.03;
+  const Gait g = LoadGaitFromString(kValidWalk, "ok.yaml", opt);
+  EXPECT_DOUBLE_EQ(g.speed_mps, 0.125);
+  EXPECT_DOUBLE_EQ(g.stand_height_m, 0.27);
+  EXPECT_DOUBLE_EQ(g.swing_height_m, 0.03);
+  opt.speed_mps = 3.0;
+  try {
+    LoadGaitFromString(kValidWalk, "ok.yaml", opt);
+    FAIL() << "speed 3 m/s accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("speed_mps"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GaitFile, UnreachableStandHeightFailsAtPlanning) {
+  GaitOptions opt;
+  opt.stand_height_m = 0.36;  // toe cannot reach 0.341 m below the hip
+  EXPECT_THROW(MakeGaitPlan(Robot(), LoadGaitFromString(kValidWalk, "ok.yaml", opt)), ConfigError);
+}
+
+TEST(GaitFile, FactoryKnowsEveryScenarioAndRejectsOthers) {
+  for (const char* name : ScenarioNames()) {
+    SCOPED_TRACE(name);
+    auto src = CreateCommandSource(name, Robot());
+    EXPECT_EQ(src->Name(), name);
+  }
+  EXPECT_THROW(CreateCommandSource("moonwalk", Robot()), ConfigError);
+  EXPECT_NEAR(CreateCommandSource("trot", Robot())->CommandedSpeed(), 0.4, 1e-12);
+}
+
+// Commands at 1 kHz: continuous (below the motor speed limit per tick), within the joint
+// limits, and starting exactly at the initial pose.
+TEST(GaitCommands, ContinuousAndWithinLimits) {
+  const RobotDescription& robot = Robot();
+  for (const char* name : {"walk", "trot", "hybrid", "wheel", "climb"}) {
+    SCOPED_TRACE(name);
+    auto src = CreateCommandSource(name, robot);
+    const InitialPose pose = src->Initial();
+    SensorSample s;
+    MotorCommand prev, cur;
+    src->Command(0.0, s, &prev);
+    for (int i = 0; i < kNumLegs; ++i) {
+      const MotorAngles m = ToMotorAngles(pose.legs[i], robot.linkage.theta0);
+      EXPECT_NEAR(prev.motor_angle_rad[2 * i], m.phi_R_rad, 1e-9);
+      EXPECT_NEAR(prev.motor_angle_rad[2 * i + 1], m.phi_L_rad, 1e-9);
+    }
+    double max_step = 0.0;
+    const int ticks = std::string(name) == "climb" ? 60000 : 20000;
+    for (int k = 1; k <= ticks; ++k) {
+      const double t = k * 1e-3;
+      src->Command(t, s, &cur);
+      for (int j = 0; j < kNumMotors; ++j) {
+        max_step = std::max(max_step, std::abs(cur.motor_angle_rad[j] - prev.motor_angle_rad[j]));
+      }
+      for (int i = 0; i < kNumLegs; ++i) {
+        const LegAngles a = ToLegAngles({cur.motor_angle_rad[2 * i], cur.motor_angle_rad[2 * i + 1]},
+                                        robot.linkage.theta0);
+        ASSERT_GE(a.theta_rad, robot.theta_min) << "t " << t;
+        ASSERT_LE(a.theta_rad, robot.theta_max) << "t " << t;
+        if (std::string(name) != "wheel") {
+          ASSERT_GE(a.beta_rad, robot.beta_min);
+          ASSERT_LE(a.beta_rad, robot.beta_max);
+        }
+      }
+      prev = cur;
+      if (src->Done(t)) break;
+    }
+    // 20 mrad per ms = 20 rad/s, below the 30 rad/s motor limit.
+    EXPECT_LT(max_step, 0.020);
+    std::printf("[ info ] %s: largest motor command step %.2f mrad/ms\n", name, max_step * 1e3);
+  }
+}
+
+TEST(GaitCommands, CommandDoesNotAllocate) {
+  for (const char* name : {"walk", "hybrid", "wheel", "climb"}) {
+    auto src = CreateCommandSource(name, Robot());
+    SensorSample s;
+    MotorCommand out;
+    g_allocs = 0;
+    g_count_allocs = true;
+    for (int k = 0; k < 3000; ++k) src->Command(k * 1e-3, s, &out);
+    g_count_allocs = false;
+    EXPECT_EQ(g_allocs.load(), 0) << name;
+  }
+}
+
+// The planned stance moves the hip at the commanded speed relative to the ground contact,
+// computed independently from the model's rim point (rolling: the contact advances by
+// (contact radius) x (change of contact alpha)), at constant height.
+void ExpectStanceSpeed(const std::string& name, double speed_scale) {
+  SCOPED_TRACE(name + " x" + std::to_string(speed_scale));
+  GaitOptions opt;
+  opt.speed_mps = LoadGait(GaitFilePath(name)).speed_mps * speed_scale;
+  const GaitPlan plan = Plan(name, opt);
+  const Gait& g = plan.gait;
+  const auto& lk = Robot().linkage;
+  const double rho = g.stance_segment == RimSegment::kToe ? lk.r : lk.R + lk.r;
+  const double dt = g.period_s / plan.cycle.size();
+  int checked = 0;
+  for (size_t k = 0; k + 1 < plan.cycle.size(); ++k) {
+    const LegSample& a = plan.cycle[k];
+    const LegSample& b = plan.cycle[k + 1];
+    if (!a.stance || !b.stance) continue;
+    const RimPoint pa = ComputeRimPoint(lk, g.stance_segment, a.contact_alpha_rad,
+                                        a.angles.theta_rad, a.angles.beta_rad);
+    const RimPoint pb = ComputeRimPoint(lk, g.stance_segment, b.contact_alpha_rad,
+                                        b.angles.theta_rad, b.angles.beta_rad);
+    // Contact point at the stand height, normal straight down.
+    ASSERT_NEAR(pa.p_H.y(), -g.stand_height_m, 1e-6);
+    ASSERT_NEAR(pa.n_H.y(), -1.0, 1e-6);
+    const double v_hip =
+        (rho * (b.contact_alpha_rad - a.contact_alpha_rad) - (pb.p_H.x() - pa.p_H.x())) / dt;
+    ASSERT_NEAR(v_hip, g.speed_mps, 0.01 * g.speed_mps + 1e-6) << "sample " << k;
+    ++checked;
+  }
+  EXPECT_GT(checked, static_cast<int>(0.5 * plan.cycle.size() * g.duty_factor));
+}
+
+TEST(GaitPlanTest, StanceMovesHipAtCommandedSpeed) {
+  for (const char* name : {"walk", "trot", "hybrid"}) {
+    for (double s : {0.75, 1.0, 1.25}) ExpectStanceSpeed(name, s);
+  }
+}
+
+TEST(GaitPlanTest, SwingClearsTheGround) {
+  for (const char* name : {"walk", "trot", "hybrid"}) {
+    SCOPED_TRACE(name);
+    const GaitPlan plan = Plan(name);
+    const Gait& g = plan.gait;
+    const size_t n = plan.cycle.size();
+    // Middle half of the swing: the lowest point of the whole leg is well above the ground.
+    const size_t k0 = static_cast<size_t>(n * (g.duty_factor + 0.25 * (1.0 - g.duty_factor)));
+    const size_t k1 = static_cast<size_t>(n * (g.duty_factor + 0.75 * (1.0 - g.duty_factor)));
+    for (size_t k = k0; k < k1; ++k) {
+      const double z = LowestLegPointZ(Robot(), plan.cycle[k].angles);
+      ASSERT_GT(z, -g.stand_height_m + 0.4 * g.swing_height_m) << "sample " << k;
+    }
+    // In stance, nothing of the leg is below the planned contact.
+    for (size_t k = 0; k < n; ++k) {
+      if (!plan.cycle[k].stance) continue;
+      ASSERT_GT(LowestLegPointZ(Robot(), plan.cycle[k].angles), -g.stand_height_m - 1e-3);
+    }
+  }
+}
+
+TEST(GaitSchedule, WalkHasThreeLegsInStanceAlways) {
+  const GaitPlan plan = Plan("walk");
+  const Gait& g = plan.gait;
+  int min_stance = kNumLegs;
+  for (double t = RunStart(g); t < 40.0; t += 1e-3) {
+    int n = 0;
+    for (int i = 0; i < kNumLegs; ++i) n += PlannedStance(plan, i, t) ? 1 : 0;
+    min_stance = std::min(min_stance, n);
+  }
+  EXPECT_GE(min_stance, 3);
+  EXPECT_GE(g.duty_factor, 0.75);
+}
+
+// Static stability of the walk: the body COM stays inside the triangle of the stance toes with
+// a margin (planned toe positions, body frame, leg masses ignored).
+TEST(GaitSchedule, WalkComInsideSupportPolygon) {
+  const GaitPlan plan = Plan("walk");
+  const Gait& g = plan.gait;
+  const RobotDescription& robot = Robot();
+  double worst = 1.0;
+  for (double t = RunStart(g); t < RunStart(g) + g.period_s; t += 2e-3) {
+    Vec2 feet[kNumLegs];
+    int n = 0;
+    for (int i : {kLF, kRF, kRH, kLH}) {  // polygon order around the body
+      if (!PlannedStance(plan, i, t)) continue;
+      const LegAngles a = PlannedLegAngles(plan, i, t);
+      const Vec2 g_H = ComputeLegPoints(robot.linkage, a.theta_rad, a.beta_rad).side[0].G;
+      feet[n++] = Vec2(robot.p_BoH_B[i].x() + g_H.x(), robot.p_BoH_B[i].y());
+    }
+    if (n < 3) continue;
+    // Signed distance of the origin to each edge (polygon is clockwise seen from above:
+    // LF(+x,+y) -> RF(+x,-y) -> RH -> LH).
+    double margin = 1.0;
+    for (int e = 0; e < n; ++e) {
+      const Vec2 p = feet[e], q = feet[(e + 1) % n];
+      const Vec2 d = (q - p).normalized();
+      const double cross = d.x() * (-p.y()) - d.y() * (-p.x());  // >0: origin left of edge
+      margin = std::min(margin, -cross);
+    }
+    worst = std::min(worst, margin);
+  }
+  std::printf("[ info ] walk static stability margin %.1f mm\n", worst * 1e3);
+  EXPECT_GT(worst, 0.005);
+}
+
+TEST(GaitSchedule, TrotMovesDiagonalPairsTogether) {
+  const GaitPlan plan = Plan("trot");
+  const Gait& g = plan.gait;
+  int alternating = 0, samples = 0;
+  for (double t = RunStart(g); t < 20.0; t += 1e-3) {
+    ASSERT_EQ(PlannedStance(plan, kLF, t), PlannedStance(plan, kRH, t)) << t;
+    ASSERT_EQ(PlannedStance(plan, kRF, t), PlannedStance(plan, kLH, t)) << t;
+    alternating += PlannedStance(plan, kLF, t) != PlannedStance(plan, kRF, t) ? 1 : 0;
+    ++samples;
+    ASSERT_TRUE(PlannedStance(plan, kLF, t) || PlannedStance(plan, kRF, t)) << t;
+  }
+  // One pair alone in stance most of the time (duty - 0.5 overlap at each exchange).
+  EXPECT_GT(alternating, 0.7 * samples);
+}
+
+TEST(GaitPlanTest, HybridRollsOnTheLowerRim) {
+  for (double s : {0.75, 1.0, 1.25}) {
+    GaitOptions opt;
+    opt.speed_mps = 0.12 * s;
+    const GaitPlan plan = Plan("hybrid", opt);
+    int stance = 0, on_lower = 0;
+    double a_min = 1e9, a_max = -1e9;
+    for (const LegSample& k : plan.cycle) {
+      if (!k.stance) continue;
+      ++stance;
+      const SegmentPose p = ComputeSegmentPose(Robot(), plan.gait.stance_segment, k.angles);
+      a_min = std::min(a_min, k.contact_alpha_rad);
+      a_max = std::max(a_max, k.contact_alpha_rad);
+      on_lower += (k.contact_alpha_rad >= p.alpha_min + 2 * kDeg &&
+                   k.contact_alpha_rad <= p.alpha_max - 2 * kDeg) ? 1 : 0;
+    }
+    std::printf("[ info ] hybrid x%.2f: contact alpha %.1f..%.1f deg on %s\n", s, a_min / kDeg,
+                a_max / kDeg, kSegmentNames[static_cast<int>(plan.gait.stance_segment)]);
+    EXPECT_EQ(on_lower, stance) << "speed x" << s;
+  }
+}
+
+TEST(GaitPlanTest, WheelRollsAtSpeedAroundTheWholeRim) {
+  const GaitPlan plan = Plan("wheel");
+  const Gait& g = plan.gait;
+  const double rho = Robot().linkage.R + Robot().linkage.r;
+  const double t0 = RunStart(g), t1 = t0 + 1.0;
+  const double beta_rate =
+      (PlannedLegAngles(plan, kLF, t1).beta_rad - PlannedLegAngles(plan, kLF, t0).beta_rad) / 1.0;
+  EXPECT_NEAR(-beta_rate * rho, g.speed_mps, 1e-9);  // beta decreases to roll forward
+  // In 20 s the contact direction (-beta) sweeps more than a full turn.
+  EXPECT_GT(-PlannedLegAngles(plan, kLF, 20.0).beta_rad, 2.0 * M_PI);
+  for (int i = 0; i < kNumLegs; ++i) {
+    EXPECT_NEAR(PlannedLegAngles(plan, i, 5.0).theta_rad, g.wheel_theta_rad, 1e-12);
+  }
+  EXPECT_NEAR(plan.body_height_m, rho, 2e-3);
+}
+
+TEST(GaitCommands, StartsFromStandingAndStopsCleanly) {
+  GaitOptions opt;
+  std::string y = kValidWalk;
+  y += "start:\n  delay_s: 0.2\n  ramp_s: 1.0\n  stop_time_s: 5.0\n";
+  const GaitPlan plan = MakeGaitPlan(Robot(), LoadGaitFromString(y, "stop.yaml"));
+  for (int i = 0; i < kNumLegs; ++i) {
+    const LegAngles a0 = PlannedLegAngles(plan, i, 0.1), a1 = PlannedLegAngles(plan, i, 6.3);
+    EXPECT_DOUBLE_EQ(a0.theta_rad, plan.neutral[i].theta_rad);
+    EXPECT_DOUBLE_EQ(a1.beta_rad, plan.neutral[i].beta_rad);
+  }
+  EXPECT_GT(PlannedDistance(plan, 6.3), 0.1 * 4.0);
+  EXPECT_NEAR(PlannedDistance(plan, 8.0), PlannedDistance(plan, 6.3), 1e-12);
+}
+
+}  // namespace
+}  // namespace legwheel::gaits
