@@ -1,0 +1,46 @@
+#!/bin/bash
+# Wire check with an independent RTPS decoder (tshark's dissector): runs a dds_peer sim and a
+# dds_peer echo over loopback on a private domain, captures lo, and checks that the topic and
+# type names announced in discovery are the ROS 2 ones. Exit 77 (skip) without tshark or
+# capture rights. Usage: wire_check.sh <dds_peer> <cyclonedds_loopback.xml>
+set -u
+peer=$1
+xml=$2
+command -v tshark >/dev/null || { echo "tshark not installed: skipped"; exit 77; }
+domain=$(( 10 + ($$ * 13) % 220 ))
+ns="wire_check"
+dir=$(mktemp -d)
+trap 'kill $cap_pid $echo_pid 2>/dev/null; rm -rf "$dir"' EXIT
+export CYCLONEDDS_URI="file://$xml"
+# RTPS ports of this domain: 7400 + 250 * domain + [0, 250).
+lo=$(( 7400 + 250 * domain )); hi=$(( lo + 249 ))
+tshark -i lo -q -w "$dir/cap.pcapng" -f "udp portrange $lo-$hi" 2>"$dir/tshark.err" &
+cap_pid=$!
+for _ in $(seq 50); do grep -q "Capturing on" "$dir/tshark.err" && break; sleep 0.1; done
+grep -q "Capturing on" "$dir/tshark.err" || { cat "$dir/tshark.err"; echo "cannot capture on lo: skipped"; exit 77; }
+"$peer" --role echo --domain $domain --namespace $ns >"$dir/echo.log" 2>&1 &
+echo_pid=$!
+"$peer" --role sim --domain $domain --namespace $ns --seconds 1 >"$dir/sim.log" 2>&1
+cat "$dir/sim.log"
+sleep 0.5
+kill $echo_pid; wait $echo_pid 2>/dev/null
+kill $cap_pid; wait $cap_pid 2>/dev/null
+tshark -r "$dir/cap.pcapng" -Y rtps -T fields -e rtps.param.topicName -e rtps.param.typeName \
+  2>/dev/null | tr ',\t' '\n\n' | grep -v '^$' | sort -u > "$dir/names.txt"
+echo "names on the wire:"; cat "$dir/names.txt"
+status=0
+for want in \
+  "rt/$ns/sensor_sample" "legwheel_msgs::msg::dds_::SensorSample_" \
+  "rt/$ns/ground_truth" "legwheel_msgs::msg::dds_::GroundTruth_" \
+  "rt/$ns/contact_estimate" "legwheel_msgs::msg::dds_::ContactEstimate_" \
+  "rt/$ns/imu" "sensor_msgs::msg::dds_::Imu_" \
+  "rt/$ns/joint_states" "sensor_msgs::msg::dds_::JointState_" \
+  "rt/clock" "rosgraph_msgs::msg::dds_::Clock_"; do
+  if ! grep -qxF "$want" "$dir/names.txt"; then echo "MISSING on the wire: $want"; status=1; fi
+done
+[ $status = 0 ] && echo "wire check passed: ROS 2 topic and type names"
+# Payloads of the standard types, decoded by an independent CDR decoder from the ROS definitions.
+tshark -r "$dir/cap.pcapng" -Y "rtps.sm.id == 0x15" -T fields -e rtps.param.topicName \
+  -e rtps.param.serialize.encap_kind -e rtps.issueData 2>/dev/null > "$dir/data.txt"
+python3 "$(dirname "$0")/decode_ros_cdr.py" "$dir/data.txt" || status=1
+exit $status
