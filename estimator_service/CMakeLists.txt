@@ -1,7 +1,11 @@
 # legwheel_estimator: simplified dynamics, momentum observer, contact state, contact point.
 # Plain C++ (no DDS, no Bullet); used by the service, estimator_replay, tests and benchmarks.
 add_library(legwheel_estimator
-  src/estimator_config.cpp)
+  src/estimator_config.cpp
+  src/dynamics.cpp
+  src/observer.cpp
+  src/localisation.cpp
+  src/estimator.cpp)
 target_include_directories(legwheel_estimator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                               PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(legwheel_estimator PUBLIC legwheel_model legwheel_common Eigen3::Eigen)
@@ -9,7 +13,9 @@ set_target_properties(legwheel_estimator PROPERTIES POSITION_INDEPENDENT_CODE ON
 
 # ---- DDS service (owned by the DDS engineer): add the estimator_service executable here. ----
 if(LEGWHEEL_WITH_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/service_main.cpp)
-  # add_executable(estimator_service service_main.cpp)
-  # target_link_libraries(estimator_service PRIVATE legwheel_estimator ...)
+  add_executable(estimator_service service_main.cpp)
+  target_link_libraries(estimator_service PRIVATE legwheel_estimator legwheel_transport
+                        CLI11::CLI11)
+  install(TARGETS estimator_service RUNTIME DESTINATION bin)
 endif()
 # ---- end of the DDS service spot ----

@@ -1,0 +1,142 @@
+// Contact point localisation (paper eqs. 13-18) over the five rim segments.
+//
+// For each stance leg i and candidate rim point P(segment, alpha) of the 5 deg grid
+// (MakeRimGrid): the leg's estimated generalized force tau_eta = (tau_theta, tau_beta) is mapped
+// to the motors, tau_Phi = J_Phi^T tau_eta (eq. 13, J_Phi = d(theta, beta)/d(phi_R, phi_L)),
+// then F_p = J_p^-T tau_Phi with J_p = dP/dPhi (eq. 14), a force (F_x, F_z) in the hip frame
+// (axes of {B}). Its contribution to the base rows of the generalized force is eq. (17) with
+// the attitude kept:
+//   W_i = [ (R F)_x, (R F)_z, y F_z, cos(roll)(z F_x - x F_z) + sin(roll) y F_x ]
+// with (x, y, z) the point in {B} and R = R_W'B; at zero roll and pitch this is exactly
+// [F_x, F_z, y F_z, z F_x - x F_z] of the paper. The residual is
+//   gamma = W_body - sum_i W_i,   cost = gamma^T diag(1, 1, w, w) gamma         (eq. 18)
+// and is computed on rows pre-scaled by sqrt(diag(1, 1, w, w)).
+//
+// Searches (both exact on the same grid, same tie-break: the lexicographically first index
+// tuple among equal costs):
+//  - kBruteForce: all N^|C| combinations (the paper's method).
+//  - kFast: depth-first branch and bound over a binary tree of each leg's candidate list
+//    (nodes hold the bounding box of their candidates' scaled W_i); a product of nodes is
+//    pruned when the distance from W_body to the Minkowski sum of the boxes (a lower bound of
+//    every leaf cost below it) exceeds the best cost found. Exact, typically a few hundred
+//    node visits instead of 9.2 million evaluations with four legs.
+// Candidates whose J_p has sigma_min / sigma_max below min_jacobian_cond are skipped (their
+// force is undefined, not large). Refinement: coordinate sweeps, each a golden-section search
+// of one leg's alpha inside the neighbouring grid cells (alpha* -+ one step), clipped to the
+// segment's range, others fixed; a step is kept only if it lowers the cost.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "legwheel/estimator/dynamics.hpp"
+#include "legwheel/estimator/estimator.hpp"
+#include "legwheel/rim.hpp"
+
+namespace legwheel {
+
+/// Candidate contributions of one leg, scaled rows. Fixed capacity.
+struct CandidateSet {
+  int size = 0;
+  std::array<Vec4, kMaxRimCandidates> w;         ///< scaled W_i of each valid candidate
+  std::array<int16_t, kMaxRimCandidates> grid_index;  ///< index into the leg's RimGrid
+};
+
+/// Scratch of the exact searches (no allocation per call).
+struct SearchScratch {
+  struct Node {
+    int lo = 0, hi = 0;          // candidate index range [lo, hi)
+    int left = -1, right = -1;   // children (-1: leaf)
+    Vec4 bmin, bmax;
+  };
+  static constexpr int kMaxNodes = 2 * kMaxRimCandidates;
+  std::array<std::array<Node, kMaxNodes>, kNumLegs> tree;
+  std::array<int, kNumLegs> num_nodes{};
+  struct Entry {
+    std::array<int16_t, kNumLegs> node;
+    double lb;
+  };
+  static constexpr int kMaxStack = 256;
+  std::array<Entry, kMaxStack> stack;
+  long visits = 0;  ///< nodes popped in the last fast search (diagnostics)
+};
+
+/// The canonical cost of a sum s against target t (scaled rows), used by both searches.
+inline double SearchCost(const Vec4& t, const Vec4& s) {
+  const double r0 = t[0] - s[0], r1 = t[1] - s[1], r2 = t[2] - s[2], r3 = t[3] - s[3];
+  return r0 * r0 + r1 * r1 + r2 * r2 + r3 * r3;
+}
+
+/// Exhaustive search: sets[0..n-1] (n in 1..4, each size >= 1), target t. Writes the chosen
+/// candidate index of each set to best[] and returns the minimum cost.
+double BruteForceSearch(const CandidateSet* const* sets, int n, const Vec4& t,
+                        std::array<int, kNumLegs>* best);
+/// Exact branch and bound: same contract and same result as BruteForceSearch.
+/// upper_bound: a known cost of some combination (or +inf); only speeds the search up.
+double FastSearch(const CandidateSet* const* sets, int n, const Vec4& t, SearchScratch* scratch,
+                  std::array<int, kNumLegs>* best, double upper_bound);
+
+/// Input of one stance leg.
+struct StanceLegInput {
+  int leg = 0;
+  double theta_rad = 0.0, beta_rad = 0.0;
+  double tau_theta = 0.0, tau_beta = 0.0;  ///< estimated external generalized forces, N m
+};
+
+/// Result per stance leg.
+struct LegContactPoint {
+  RimSegment segment = RimSegment::kNone;
+  double alpha_rad = 0.0;
+  Eigen::Vector2d p_HoC_H{0, 0};  ///< contact point, hip frame (x, z), m
+  Eigen::Vector3d p_BoC_B{0, 0, 0};  ///< contact point from the body COM, {B}, m
+  Eigen::Vector2d f_contact_H{0, 0};  ///< contact force on the leg (F_x, F_z), hip axes, N
+  bool valid = false;
+};
+
+struct LocalisationResult {
+  std::array<LegContactPoint, kNumLegs> legs;  ///< indexed by leg, valid only for stance legs
+  double grid_cost = 0.0;   ///< weighted residual (eq. 18) at the grid minimiser
+  double cost = 0.0;        ///< after refinement
+  bool ok = false;          ///< every stance leg had at least one valid candidate
+};
+
+/// Localiser: owns the per-leg grids and the search scratch. Construct once.
+class Localiser {
+ public:
+  Localiser(const RobotDescription& robot, const DynamicsModel& model,
+            const LocalisationConfig& config);
+  /// Localises the stance legs (num in 0..4) against w_body (4: base rows of tau_hat) at the
+  /// attitude (roll, pitch). Returns false (result->ok = false) when a leg has no valid
+  /// candidate. No allocation.
+  bool Solve(const StanceLegInput* legs, int num, const Vec4& w_body, double roll_rad,
+             double pitch_rad, SearchMode mode, LocalisationResult* result);
+  /// Unscaled W_i of a force f_H at hip-frame point p_H of `leg` (eq. 17 with attitude).
+  Vec4 LegWrench(int leg, const Eigen::Vector2d& p_H, const Eigen::Vector2d& f_H) const;
+  const LocalisationConfig& config() const { return config_; }
+  /// Candidate sets of the last Solve (index = position in the stance list), for tests/bench.
+  const CandidateSet& candidates(int k) const { return sets_[k]; }
+  const RimGrid& grid(int k) const { return grids_[k]; }
+  long last_visits() const { return scratch_.visits; }
+
+ private:
+  /// Force and scaled wrench of one candidate; false if J_p is near singular.
+  bool Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled, Eigen::Vector2d* f_H,
+                 RimPoint* rp) const;
+  double RefineLeg(int k, int n, const Vec4& t, std::array<Vec4, kNumLegs>* w, double cost);
+
+  LinkageGeometry linkage_;
+  DynamicsModel model_;
+  LocalisationConfig config_;
+  double step_rad_ = 0.0, upper_max_rad_ = 0.0, sqrt_w_ = 1.0;
+  double cond_ratio_ = 0.0;  // threshold on |det J| / |J|_F^2
+  double cr_ = 1, sr_ = 0, cp_ = 1, sp_ = 0;  // attitude of the current Solve
+  std::array<StanceLegInput, kNumLegs> in_;
+  std::array<RimGeometry, kNumLegs> geom_;
+  std::array<RimGrid, kNumLegs> grids_;
+  std::array<CandidateSet, kNumLegs> sets_;
+  std::array<double, kNumLegs> alpha_;      // current alpha per stance slot
+  std::array<RimSegment, kNumLegs> seg_;
+  SearchScratch scratch_;
+};
+
+}  // namespace legwheel

@@ -1,0 +1,263 @@
+// The estimator pipeline per 1 kHz sample (estimator_math.md):
+//   1. input check (finite, in range) -> kEstimateBadInput, state kept
+//   2. attitude: roll/pitch from q_WB (ZYX, yaw dropped), complementary-filtered with the gyro;
+//      roll/pitch rates from the gyro (Euler-rate kinematics)
+//   3. encoder angles -> (theta, beta) -> steady-state Kalman filter -> angles and rates
+//   4. simplified model: M(q), dT_r/dq (qd_x = qd_z = 0), g(q), S^T tau
+//   5. accelerometer formulation of the GMO (estimator_math.md sec. 3): the base's linear
+//      velocity is never needed. p~ = M [0, 0, qd_r], h~ = dT_r/dq - g + S^T tau - M[:, t] a,
+//      a = R_W'B f_B - g e_z (IMU at the body COM), then the discrete GMO (eq. 11)
+//   6. per-leg wrench -> detector (paper eq. 12 or the HMM)
+//   7. stance legs -> localisation (eqs. 13-18), fast exact grid search + refinement
+#include <chrono>
+#include <cmath>
+
+#include "legwheel/estimator/detector.hpp"
+#include "legwheel/estimator/dynamics.hpp"
+#include "legwheel/estimator/estimator.hpp"
+#include "legwheel/estimator/localisation.hpp"
+#include "legwheel/estimator/observer.hpp"
+#include "legwheel/linkage.hpp"
+
+namespace legwheel {
+
+struct Estimator::Impl {
+  Impl(const RobotDescription& r, const EstimatorConfig& c)
+      : robot(r),
+        config(c),
+        model(MakeDynamicsModel(r)),
+        observer(2.0 * M_PI * c.observer.cutoff_hz, c.sample_period_s),
+        localiser(r, model, c.localisation) {
+    // theta and beta are half-sums of two encoders: their noise is sigma / sqrt(2).
+    gains = MakeVelocityFilterGains(c.velocity.encoder_noise_rad / std::sqrt(2.0),
+                                    c.velocity.accel_noise_radps2, c.sample_period_s);
+    for (auto& d : detectors) d = LegContactDetector(c.detector, c.sample_period_s);
+    const double lambda = 2.0 * M_PI * c.observer.cutoff_hz;
+    warmup_samples = static_cast<long>(
+        std::ceil(c.observer.warmup_time_constants / lambda / c.sample_period_s));
+    theta_margin = 5.0 * M_PI / 180.0;
+    Reset();
+  }
+
+  void Reset() {
+    observer.Reset();
+    for (auto& f : leg_filters) f = AngleRateFilter{};
+    for (auto& d : detectors) d.Reset();
+    attitude_init = false;
+    samples = 0;
+    have_prev_stamp = false;
+    reset_pending = true;
+    last = ContactEstimate{};
+    for (auto& l : last.legs) l = LegEstimate{};
+  }
+
+  bool InputOk(const SensorSample& s) const {
+    const InputLimits& lim = config.limits;
+    if (!std::isfinite(s.stamp_s)) return false;
+    for (double v : s.motor_angle_rad)
+      if (!std::isfinite(v) || std::abs(v) > 100.0) return false;
+    for (double v : s.motor_torque_nm)
+      if (!std::isfinite(v) || std::abs(v) > lim.max_abs_torque_nm) return false;
+    for (double v : s.gyro_B)
+      if (!std::isfinite(v) || std::abs(v) > lim.max_abs_gyro_radps) return false;
+    for (double v : s.accel_B)
+      if (!std::isfinite(v) || std::abs(v) > lim.max_abs_accel_mps2) return false;
+    double n2 = 0.0;
+    for (double v : s.q_WB) {
+      if (!std::isfinite(v)) return false;
+      n2 += v * v;
+    }
+    if (n2 < 0.25 || n2 > 2.25) return false;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const double th = 0.5 * (s.motor_angle_rad[2 * leg] - s.motor_angle_rad[2 * leg + 1]) +
+                        model.theta0;
+      if (th < model.theta_min - theta_margin || th > model.theta_max + theta_margin) return false;
+    }
+    return true;
+  }
+
+  uint32_t Step(const SensorSample& s, ContactEstimate* out) {
+    const auto t0 = std::chrono::steady_clock::now();
+    uint32_t status = kEstimateOk;
+    if (!InputOk(s)) {
+      *out = last;
+      out->seq = s.seq;
+      out->stamp_s = s.stamp_s;
+      out->robot_id = s.robot_id;
+      status = last.status | kEstimateBadInput;
+      out->status = status;
+      out->compute_time_us =
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+      return status;
+    }
+    const double dt = config.sample_period_s;
+    if (have_prev_stamp) {
+      const double gap = s.stamp_s - prev_stamp;
+      if (gap > config.limits.max_stamp_gap_s || gap < -1e-9) Reset();
+    }
+    if (reset_pending) {
+      status |= kEstimateReset;
+      reset_pending = false;
+    }
+    prev_stamp = s.stamp_s;
+    have_prev_stamp = true;
+
+    // 2. Attitude.
+    const double qw = s.q_WB[0], qx = s.q_WB[1], qy = s.q_WB[2], qz = s.q_WB[3];
+    const double qn = std::sqrt(qw * qw + qx * qx + qy * qy + qz * qz);
+    const double w = qw / qn, x = qx / qn, y = qy / qn, z = qz / qn;
+    const double roll_meas = std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
+    const double sp = std::max(-1.0, std::min(1.0, 2.0 * (w * y - z * x)));
+    const double pitch_meas = std::asin(sp);
+    const Eigen::Vector3d w_B(s.gyro_B[0], s.gyro_B[1], s.gyro_B[2]);
+    if (!attitude_init) {
+      roll = roll_meas;
+      pitch = pitch_meas;
+      attitude_init = true;
+    } else {
+      const Eigen::Vector2d rates = EulerRatesFromGyro(roll, pitch, w_B);
+      const double k = dt / (config.attitude.time_constant_s + dt);
+      const double r_pred = roll + dt * rates.x(), p_pred = pitch + dt * rates.y();
+      roll = r_pred + k * std::remainder(roll_meas - r_pred, 2.0 * M_PI);
+      pitch = p_pred + k * (pitch_meas - p_pred);
+    }
+    const Eigen::Vector2d euler_rates = EulerRatesFromGyro(roll, pitch, w_B);
+
+    // 3. Encoders -> (theta, beta), filtered.
+    VecQ q = VecQ::Zero(), qd = VecQ::Zero();
+    q[kIdxRoll] = roll;
+    q[kIdxPitch] = pitch;
+    qd[kIdxRoll] = euler_rates.x();
+    qd[kIdxPitch] = euler_rates.y();
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const LegAngles a = ToLegAngles({s.motor_angle_rad[2 * leg], s.motor_angle_rad[2 * leg + 1]},
+                                      model.theta0);
+      AngleRateFilter& ft = leg_filters[2 * leg];
+      AngleRateFilter& fb = leg_filters[2 * leg + 1];
+      ft.Update(gains, a.theta_rad);
+      fb.Update(gains, a.beta_rad);
+      q[ThetaIndex(leg)] = std::min(std::max(ft.angle, model.theta_min), model.theta_max);
+      q[BetaIndex(leg)] = fb.angle;
+      qd[ThetaIndex(leg)] = ft.rate;
+      qd[BetaIndex(leg)] = fb.rate;
+    }
+
+    // 4. Model terms.
+    ComputeMassMatrix(model, q, &M);
+    KineticEnergyGradient(model, q, qd, &dT);
+    GravityVector(model, q, &g);
+    MotorGeneralizedForces(s.motor_torque_nm, &tau);
+
+    // 5. Accelerometer formulation.
+    const Eigen::Matrix3d R = BaseRotation(roll, pitch);
+    const Eigen::Vector3d f_W = R * Eigen::Vector3d(s.accel_B[0], s.accel_B[1], s.accel_B[2]);
+    const double ax = f_W.x(), az = f_W.z() - model.gravity;
+    p.noalias() = M * qd;
+    h = dT - g + tau - M.col(kIdxX) * ax - M.col(kIdxZ) * az;
+    const VecQ& tau_hat = observer.Update(p, h);
+    ++samples;
+    if (samples <= warmup_samples) status |= kEstimateWarmUp;
+
+    // 6. Detection.
+    int num_stance = 0;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      LegEstimate& le = out->legs[leg];
+      const double th = q[ThetaIndex(leg)];
+      le.tau_beta_nm = tau_hat[BetaIndex(leg)];
+      le.f_theta_nm = tau_hat[ThetaIndex(leg)];
+      bool valid = false;
+      const double F = DetectorForce(le.f_theta_nm, model.dR_m.Eval(th),
+                                     config.detector.min_drm_dtheta_m, &valid);
+      le.f_rm_valid = valid;
+      le.f_rm_n = valid ? F : 0.0;
+      double prob = 0.0;
+      const bool st = detectors[leg].Update(DetectorScore(config.detector, le.tau_beta_nm, F),
+                                            config.detector.mode, &prob);
+      le.state = st ? ContactState::kStance : ContactState::kSwing;
+      le.stance_probability = prob;
+      le.segment = RimSegment::kNone;
+      le.alpha_rad = 0.0;
+      le.p_contact_H = {0.0, 0.0};
+      le.p_contact_B = {0.0, 0.0, 0.0};
+      le.f_contact_H = {0.0, 0.0};
+      if (st) {
+        StanceLegInput& in = stance[num_stance++];
+        in.leg = leg;
+        in.theta_rad = th;
+        in.beta_rad = q[BetaIndex(leg)];
+        in.tau_theta = le.f_theta_nm;
+        in.tau_beta = le.tau_beta_nm;
+      }
+    }
+    for (int i = 0; i < 4; ++i) out->w_body[i] = tau_hat[i];
+
+    // 7. Localisation.
+    out->residual = 0.0;
+    if (!config.localisation.enabled || num_stance == 0) {
+      status |= kEstimateNotLocalised;
+    } else {
+      const Vec4 w_body = tau_hat.head<4>();
+      if (localiser.Solve(stance.data(), num_stance, w_body, roll, pitch,
+                          config.localisation.search, &loc)) {
+        for (int k = 0; k < num_stance; ++k) {
+          const int leg = stance[k].leg;
+          const LegContactPoint& cp = loc.legs[leg];
+          LegEstimate& le = out->legs[leg];
+          le.segment = cp.segment;
+          le.alpha_rad = cp.alpha_rad;
+          le.p_contact_H = {cp.p_HoC_H.x(), cp.p_HoC_H.y()};
+          le.p_contact_B = {cp.p_BoC_B.x(), cp.p_BoC_B.y(), cp.p_BoC_B.z()};
+          le.f_contact_H = {cp.f_contact_H.x(), cp.f_contact_H.y()};
+        }
+        out->residual = loc.cost;
+      } else {
+        status |= kEstimateNotLocalised;
+      }
+    }
+    out->seq = s.seq;
+    out->stamp_s = s.stamp_s;
+    out->robot_id = s.robot_id;
+    out->status = status;
+    out->compute_time_us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    last = *out;
+    return status;
+  }
+
+  RobotDescription robot;
+  EstimatorConfig config;
+  DynamicsModel model;
+  MomentumObserver observer;
+  Localiser localiser;
+  VelocityFilterGains gains;
+  std::array<AngleRateFilter, 2 * kNumLegs> leg_filters;
+  std::array<LegContactDetector, kNumLegs> detectors;
+  std::array<StanceLegInput, kNumLegs> stance;
+  LocalisationResult loc;
+  MatQ M;
+  VecQ dT, g, tau, p, h;
+  double roll = 0.0, pitch = 0.0;
+  bool attitude_init = false;
+  long samples = 0, warmup_samples = 0;
+  double prev_stamp = 0.0;
+  bool have_prev_stamp = false;
+  bool reset_pending = true;
+  double theta_margin = 0.0;
+  ContactEstimate last;
+};
+
+Estimator::Estimator(const RobotDescription& robot, const EstimatorConfig& config) {
+  ValidateEstimatorConfig(config);
+  impl_ = std::make_unique<Impl>(robot, config);
+}
+Estimator::~Estimator() = default;
+Estimator::Estimator(Estimator&&) noexcept = default;
+Estimator& Estimator::operator=(Estimator&&) noexcept = default;
+
+uint32_t Estimator::Step(const SensorSample& sample, ContactEstimate* out) {
+  return impl_->Step(sample, out);
+}
+void Estimator::Reset() { impl_->Reset(); }
+const EstimatorConfig& Estimator::config() const { return impl_->config; }
+
+}  // namespace legwheel

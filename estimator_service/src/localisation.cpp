@@ -1,0 +1,305 @@
+// Contact point localisation: candidate wrenches, exact grid searches, refinement.
+#include "legwheel/estimator/localisation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace legwheel {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+bool TupleLess(const std::array<int, kNumLegs>& a, const std::array<int, kNumLegs>& b, int n) {
+  for (int i = 0; i < n; ++i) {
+    if (a[i] != b[i]) return a[i] < b[i];
+  }
+  return false;
+}
+
+int BuildTree(const CandidateSet& set, int lo, int hi, SearchScratch::Node* nodes, int* count) {
+  const int id = (*count)++;
+  SearchScratch::Node& nd = nodes[id];
+  nd.lo = lo;
+  nd.hi = hi;
+  if (hi - lo == 1) {
+    nd.left = nd.right = -1;
+    nd.bmin = nd.bmax = set.w[lo];
+    return id;
+  }
+  const int mid = lo + (hi - lo) / 2;
+  const int l = BuildTree(set, lo, mid, nodes, count);
+  const int r = BuildTree(set, mid, hi, nodes, count);
+  SearchScratch::Node& n2 = nodes[id];  // (array storage: reference stays valid)
+  n2.left = l;
+  n2.right = r;
+  n2.bmin = nodes[l].bmin.cwiseMin(nodes[r].bmin);
+  n2.bmax = nodes[l].bmax.cwiseMax(nodes[r].bmax);
+  return id;
+}
+
+}  // namespace
+
+double BruteForceSearch(const CandidateSet* const* sets, int n, const Vec4& t,
+                        std::array<int, kNumLegs>* best) {
+  double best_cost = kInf;
+  best->fill(-1);
+  const Vec4 zero = Vec4::Zero();
+  const CandidateSet& s0 = *sets[0];
+  for (int a = 0; a < s0.size; ++a) {
+    const Vec4 p1 = zero + s0.w[a];
+    if (n == 1) {
+      const double c = SearchCost(t, p1);
+      if (c < best_cost) { best_cost = c; *best = {a, -1, -1, -1}; }
+      continue;
+    }
+    const CandidateSet& s1 = *sets[1];
+    for (int b = 0; b < s1.size; ++b) {
+      const Vec4 p2 = p1 + s1.w[b];
+      if (n == 2) {
+        const double c = SearchCost(t, p2);
+        if (c < best_cost) { best_cost = c; *best = {a, b, -1, -1}; }
+        continue;
+      }
+      const CandidateSet& s2 = *sets[2];
+      for (int c2 = 0; c2 < s2.size; ++c2) {
+        const Vec4 p3 = p2 + s2.w[c2];
+        if (n == 3) {
+          const double c = SearchCost(t, p3);
+          if (c < best_cost) { best_cost = c; *best = {a, b, c2, -1}; }
+          continue;
+        }
+        const CandidateSet& s3 = *sets[3];
+        for (int d = 0; d < s3.size; ++d) {
+          const Vec4 p4 = p3 + s3.w[d];
+          const double c = SearchCost(t, p4);
+          if (c < best_cost) { best_cost = c; *best = {a, b, c2, d}; }
+        }
+      }
+    }
+  }
+  return best_cost;
+}
+
+double FastSearch(const CandidateSet* const* sets, int n, const Vec4& t, SearchScratch* sc,
+                  std::array<int, kNumLegs>* best, double upper_bound) {
+  for (int i = 0; i < n; ++i) {
+    sc->num_nodes[i] = 0;
+    BuildTree(*sets[i], 0, sets[i]->size, sc->tree[i].data(), &sc->num_nodes[i]);
+  }
+  double U = upper_bound;
+  bool have_best = false;
+  best->fill(-1);
+  auto lower_bound = [&](const std::array<int16_t, kNumLegs>& nodes) {
+    Vec4 lo = Vec4::Zero(), hi = Vec4::Zero();
+    for (int i = 0; i < n; ++i) {
+      lo += sc->tree[i][nodes[i]].bmin;
+      hi += sc->tree[i][nodes[i]].bmax;
+    }
+    double lb = 0.0;
+    for (int d = 0; d < 4; ++d) {
+      const double g = std::max(0.0, std::max(lo[d] - t[d], t[d] - hi[d]));
+      lb += g * g;
+    }
+    return lb;
+  };
+  auto prune = [&](double lb) { return lb > U * (1.0 + 1e-9) + 1e-12; };
+  int top = 0;
+  SearchScratch::Entry root{};
+  root.node.fill(0);
+  root.lb = lower_bound(root.node);
+  sc->stack[top++] = root;
+  sc->visits = 0;
+  while (top > 0) {
+    const SearchScratch::Entry e = sc->stack[--top];
+    ++sc->visits;
+    if (prune(e.lb)) continue;
+    // Split the set whose node box is widest.
+    int split = -1;
+    double widest = -1.0;
+    for (int i = 0; i < n; ++i) {
+      const SearchScratch::Node& nd = sc->tree[i][e.node[i]];
+      if (nd.left < 0) continue;
+      const double wdt = (nd.bmax - nd.bmin).maxCoeff();
+      if (wdt > widest) { widest = wdt; split = i; }
+    }
+    if (split < 0) {
+      std::array<int, kNumLegs> idx{-1, -1, -1, -1};
+      Vec4 s = Vec4::Zero();
+      for (int i = 0; i < n; ++i) {
+        idx[i] = sc->tree[i][e.node[i]].lo;
+        s = s + sets[i]->w[idx[i]];
+      }
+      const double c = SearchCost(t, s);
+      if (c < U || (c == U && (!have_best || TupleLess(idx, *best, n)))) {
+        U = c;
+        *best = idx;
+        have_best = true;
+      }
+      continue;
+    }
+    const SearchScratch::Node& nd = sc->tree[split][e.node[split]];
+    SearchScratch::Entry a = e, b = e;
+    a.node[split] = static_cast<int16_t>(nd.left);
+    b.node[split] = static_cast<int16_t>(nd.right);
+    a.lb = lower_bound(a.node);
+    b.lb = lower_bound(b.node);
+    // Push the worse child first; on equal bounds visit the left (lower indices) first.
+    const SearchScratch::Entry& first = (b.lb < a.lb) ? a : b;
+    const SearchScratch::Entry& second = (b.lb < a.lb) ? b : a;
+    if (!prune(first.lb) && top < SearchScratch::kMaxStack) sc->stack[top++] = first;
+    if (!prune(second.lb) && top < SearchScratch::kMaxStack) sc->stack[top++] = second;
+  }
+  return have_best ? U : kInf;
+}
+
+Localiser::Localiser(const RobotDescription& robot, const DynamicsModel& model,
+                     const LocalisationConfig& config)
+    : linkage_(robot.linkage), model_(model), config_(config) {
+  step_rad_ = config.grid_step_deg * M_PI / 180.0;
+  upper_max_rad_ = config.upper_rim_max_deg * M_PI / 180.0;
+  sqrt_w_ = std::sqrt(config.torque_weight);
+  const double c = config.min_jacobian_cond;
+  cond_ratio_ = c / (1.0 + c * c);
+}
+
+Vec4 Localiser::LegWrench(int leg, const Eigen::Vector2d& p_H, const Eigen::Vector2d& f_H) const {
+  const Eigen::Vector3d& h = model_.p_BoH_B[leg];
+  const double x = h.x() + p_H.x(), y = h.y(), z = h.z() + p_H.y();
+  const double Fx = f_H.x(), Fz = f_H.y();
+  Vec4 w;
+  w[0] = cp_ * Fx + sp_ * cr_ * Fz;
+  w[1] = -sp_ * Fx + cp_ * cr_ * Fz;
+  w[2] = y * Fz;
+  w[3] = cr_ * (z * Fx - x * Fz) + sr_ * y * Fx;
+  return w;
+}
+
+bool Localiser::Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled,
+                          Eigen::Vector2d* f_H, RimPoint* rp) const {
+  *rp = EvaluateRimPoint(geom_[k], seg, alpha, in_[k].beta_rad);
+  const Mat2& J = rp->J_phi;
+  const double det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
+  const double fro2 = J.squaredNorm();
+  if (!(std::abs(det) > cond_ratio_ * fro2) || det == 0.0) return false;
+  // eq. 13: tau_Phi = J_Phi^T tau_eta, J_Phi = d(theta, beta)/d(phi_R, phi_L).
+  const double t0 = 0.5 * (in_[k].tau_theta + in_[k].tau_beta);
+  const double t1 = 0.5 * (in_[k].tau_beta - in_[k].tau_theta);
+  // eq. 14: F = J_p^-T tau_Phi.
+  f_H->x() = (J(1, 1) * t0 - J(1, 0) * t1) / det;
+  f_H->y() = (-J(0, 1) * t0 + J(0, 0) * t1) / det;
+  Vec4 w = LegWrench(in_[k].leg, rp->p_H, *f_H);
+  w[2] *= sqrt_w_;
+  w[3] *= sqrt_w_;
+  *w_scaled = w;
+  return true;
+}
+
+double Localiser::RefineLeg(int k, int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
+                            double cost) {
+  const SegmentFrame& f = geom_[k][seg_[k]];
+  const double a0 = std::max(f.alpha_min, alpha_[k] - step_rad_);
+  const double a1 = std::min(f.alpha_max, alpha_[k] + step_rad_);
+  if (!(a1 > a0)) return cost;
+  Vec4 others = Vec4::Zero();
+  for (int j = 0; j < n; ++j)
+    if (j != k) others += (*w)[j];
+  auto eval = [&](double a, Vec4* wk) {
+    Eigen::Vector2d fH;
+    RimPoint rp;
+    if (!Candidate(k, seg_[k], a, wk, &fH, &rp)) return kInf;
+    return SearchCost(t, others + *wk);
+  };
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double lo = a0, hi = a1;
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+  Vec4 w1, w2;
+  double f1 = eval(x1, &w1), f2 = eval(x2, &w2);
+  for (int it = 0; it < 14; ++it) {
+    if (f1 < f2) {
+      hi = x2; x2 = x1; f2 = f1; w2 = w1;
+      x1 = hi - g * (hi - lo);
+      f1 = eval(x1, &w1);
+    } else {
+      lo = x1; x1 = x2; f1 = f2; w1 = w2;
+      x2 = lo + g * (hi - lo);
+      f2 = eval(x2, &w2);
+    }
+  }
+  const double fb = f1 < f2 ? f1 : f2;
+  if (fb < cost) {
+    alpha_[k] = f1 < f2 ? x1 : x2;
+    (*w)[k] = f1 < f2 ? w1 : w2;
+    return fb;
+  }
+  return cost;
+}
+
+bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, double roll,
+                      double pitch, SearchMode mode, LocalisationResult* result) {
+  for (auto& l : result->legs) l.valid = false;
+  result->ok = false;
+  result->grid_cost = result->cost = 0.0;
+  if (num <= 0) {
+    result->ok = true;
+    return true;
+  }
+  cr_ = std::cos(roll); sr_ = std::sin(roll); cp_ = std::cos(pitch); sp_ = std::sin(pitch);
+  Vec4 t = w_body;
+  t[2] *= sqrt_w_;
+  t[3] *= sqrt_w_;
+  const CandidateSet* sets[kNumLegs];
+  for (int k = 0; k < num; ++k) {
+    in_[k] = legs[k];
+    const double th = std::min(std::max(legs[k].theta_rad, model_.theta_min), model_.theta_max);
+    geom_[k] = ComputeRimGeometry(linkage_, th);
+    MakeRimGrid(geom_[k], step_rad_, upper_max_rad_, &grids_[k]);
+    CandidateSet& s = sets_[k];
+    s.size = 0;
+    for (int c = 0; c < grids_[k].size; ++c) {
+      Eigen::Vector2d fH;
+      RimPoint rp;
+      if (Candidate(k, grids_[k].c[c].segment, grids_[k].c[c].alpha_rad, &s.w[s.size], &fH, &rp)) {
+        s.grid_index[s.size++] = static_cast<int16_t>(c);
+      }
+    }
+    if (s.size == 0) return false;
+    sets[k] = &s;
+  }
+  std::array<int, kNumLegs> best;
+  const double grid_cost = mode == SearchMode::kBruteForce
+                               ? BruteForceSearch(sets, num, t, &best)
+                               : FastSearch(sets, num, t, &scratch_, &best, kInf);
+  if (!std::isfinite(grid_cost)) return false;
+  std::array<Vec4, kNumLegs> w;
+  for (int k = 0; k < num; ++k) {
+    const RimCandidate& c = grids_[k].c[sets_[k].grid_index[best[k]]];
+    seg_[k] = c.segment;
+    alpha_[k] = c.alpha_rad;
+    w[k] = sets_[k].w[best[k]];
+  }
+  double cost = grid_cost;
+  if (config_.refine) {
+    for (int it = 0; it < config_.refine_iterations; ++it)
+      for (int k = 0; k < num; ++k) cost = RefineLeg(k, num, t, &w, cost);
+  }
+  for (int k = 0; k < num; ++k) {
+    LegContactPoint& out = result->legs[legs[k].leg];
+    Vec4 ws;
+    RimPoint rp;
+    Eigen::Vector2d fH;
+    Candidate(k, seg_[k], alpha_[k], &ws, &fH, &rp);
+    out.segment = seg_[k];
+    out.alpha_rad = alpha_[k];
+    out.p_HoC_H = rp.p_H;
+    out.p_BoC_B = model_.p_BoH_B[legs[k].leg] + Eigen::Vector3d(rp.p_H.x(), 0.0, rp.p_H.y());
+    out.f_contact_H = fH;
+    out.valid = true;
+  }
+  result->grid_cost = grid_cost;
+  result->cost = cost;
+  result->ok = true;
+  return true;
+}
+
+}  // namespace legwheel
