@@ -7,10 +7,13 @@ namespace legwheel::sim {
 PlanarPointConstraint::PlanarPointConstraint(btMultiBody* body, int link_a, int link_b,
                                              const btVector3& pivot_A, const btVector3& pivot_B,
                                              double max_impulse_ns)
-    : btMultiBodyConstraint(body, body, link_a, link_b, 2, false,
+    : btMultiBodyConstraint(body, nullptr, link_a, -1, 2, false,
                             MULTIBODY_CONSTRAINT_POINT_TO_POINT),
       pivot_A_(pivot_A),
-      pivot_B_(pivot_B) {
+      pivot_B_(pivot_B),
+      link_b_(link_b),
+      jac_a_(body->getNumDofs() + 6),
+      jac_b_(body->getNumDofs() + 6) {
   m_maxAppliedImpulse = max_impulse_ns;
   finalizeMultiDof();
 }
@@ -25,16 +28,14 @@ int PlanarPointConstraint::getIslandIdA() const {
   return c ? c->getIslandTag() : -1;
 }
 
-int PlanarPointConstraint::getIslandIdB() const {
-  const btMultiBodyLinkCollider* c = m_bodyB->getLink(m_linkB).m_collider;
-  return c ? c->getIslandTag() : -1;
-}
+int PlanarPointConstraint::getIslandIdB() const { return getIslandIdA(); }
 
 void PlanarPointConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
                                                  btMultiBodyJacobianData& data,
                                                  const btContactSolverInfo& info) {
   const btVector3 p_A_W = m_bodyA->localPosToWorld(m_linkA, pivot_A_);
-  const btVector3 p_B_W = m_bodyB->localPosToWorld(m_linkB, pivot_B_);
+  const btVector3 p_B_W = m_bodyA->localPosToWorld(link_b_, pivot_B_);
+  const int ndof = m_bodyA->getNumDofs() + 6;
   const btMatrix3x3 R_WBase(m_bodyA->getWorldToBaseRot().inverse());
   const btVector3 zero(0, 0, 0);
   for (int i = 0; i < 2; ++i) {
@@ -51,14 +52,19 @@ void PlanarPointConstraint::createConstraintRows(btMultiBodyConstraintArray& row
     row.m_solverBodyIdB = data.m_fixedBodyId;
     const btVector3 n_W = -R_WBase.getColumn(i == 0 ? 0 : 2);
     const double pos_error = (p_A_W - p_B_W).dot(n_W);
-    fillMultiBodyConstraint(row, data, nullptr, nullptr, zero, n_W, p_A_W, p_B_W, pos_error, info,
-                            -m_maxAppliedImpulse, m_maxAppliedImpulse);
+    m_bodyA->fillConstraintJacobianMultiDof(m_linkA, p_A_W, zero, n_W, jac_a_.data(),
+                                            data.scratch_r, data.scratch_v, data.scratch_m);
+    m_bodyA->fillConstraintJacobianMultiDof(link_b_, p_B_W, zero, n_W, jac_b_.data(),
+                                            data.scratch_r, data.scratch_v, data.scratch_m);
+    for (int k = 0; k < ndof; ++k) jac_a_[k] -= jac_b_[k];
+    fillMultiBodyConstraint(row, data, jac_a_.data(), nullptr, zero, n_W, p_A_W, p_B_W, pos_error,
+                            info, -m_maxAppliedImpulse, m_maxAppliedImpulse);
   }
 }
 
 double PlanarPointConstraint::ErrorM() const {
   return (m_bodyA->localPosToWorld(m_linkA, pivot_A_) -
-          m_bodyB->localPosToWorld(m_linkB, pivot_B_))
+          m_bodyA->localPosToWorld(link_b_, pivot_B_))
       .length();
 }
 

@@ -2,9 +2,14 @@
 // btMultiBody, enforcing coincidence of two pivots only in the plane of the linkage (spanned
 // by the x and z axes of the multibody's base). The tree's parallel revolute axes already keep
 // the leg planar, so the lateral row of btMultiBodyPoint2Point is redundant and costs ~1/3 more.
+// Both pins are on the same multibody, so each row is set up as a one-sided row with the
+// relative Jacobian J_A - J_B: one inverse-inertia solve per row instead of two, and half the
+// work per PGS iteration.
 #pragma once
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
+
+#include <vector>
 
 namespace legwheel::sim {
 
@@ -26,6 +31,8 @@ class PlanarPointConstraint final : public btMultiBodyConstraint {
 
  private:
   btVector3 pivot_A_, pivot_B_;
+  int link_b_ = 0;
+  std::vector<btScalar> jac_a_, jac_b_;  // scratch, sized once (no allocation per step)
 };
 
 }  // namespace legwheel::sim

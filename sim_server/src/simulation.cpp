@@ -25,6 +25,7 @@
 #include "legwheel/mass_properties.hpp"
 #include "legwheel/rim.hpp"
 #include "planar_point_constraint.hpp"
+#include "weld_constraint.hpp"
 
 namespace legwheel::sim {
 namespace {
@@ -90,7 +91,7 @@ class LegwheelWorld final : public btMultiBodyDynamicsWorld {
 
 struct LegParts {
   btMultiBody* mb = nullptr;
-  btMultiBodyFixedConstraint* mount = nullptr;
+  btMultiBodyConstraint* mount = nullptr;
   std::array<PlanarPointConstraint*, 4> closures{};
   std::array<btMultiBodyLinkCollider*, kNumLinks> colliders{};
   btMultiBodyLinkCollider* base_collider = nullptr;
@@ -119,7 +120,8 @@ struct Simulation::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
   std::vector<std::unique_ptr<btMultiBody>> multibodies;
-  std::unique_ptr<btRigidBody> body;
+  btMultiBody* body = nullptr;  // the robot body: a multibody with no links (owned below)
+  double body_mass_kg = 0.0;     // simulated mass of `body`
   std::array<LegParts, kNumLegs> legs;
 
   // Motors.
@@ -163,6 +165,10 @@ void Simulation::Impl::BuildWorld() {
   info.m_splitImpulse = false;
   info.m_timeStep = dt;
   info.m_solverMode = SOLVER_USE_WARMSTARTING | SOLVER_SIMD;
+  // Bullet warm-starts multibody rows (closures, welds, contacts) only with this flag; without
+  // it every row restarts from zero each step.
+  if (p.warmstart > 0.0) info.m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
+  info.m_articulatedWarmstartingFactor = p.warmstart;
   if (p.two_friction_directions) info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
 }
 
@@ -224,20 +230,27 @@ void Simulation::Impl::BuildBody(const gaits::InitialPose& pose) {
   btTransform X;
   X.setIdentity();
   X.setOrigin(btVector3(0, 0, pose.body_height_m));
-  btRigidBody::btRigidBodyConstructionInfo ci(mass, nullptr, shape.get(), inertia);
-  ci.m_startWorldTransform = X;
-  ci.m_linearDamping = 0.0;
-  ci.m_angularDamping = 0.0;
-  ci.m_friction = 1.0;
-  ci.m_restitution = 0.0;
-  body = std::make_unique<btRigidBody>(ci);
-  body->setActivationState(DISABLE_DEACTIVATION);
-  body->setSleepingThresholds(0.0, 0.0);
-  world->addRigidBody(body.get(), kGroupBody, kGroupTerrain);
-  if (config.physics.fixed_body) {
-    body->setFlags(body->getFlags() | BT_DISABLE_WORLD_GRAVITY);
-    body->setGravity(btVector3(0, 0, 0));
-  }
+  auto mb = std::make_unique<btMultiBody>(0, mass, inertia, false, false);
+  mb->finalizeMultiDof();
+  mb->setBaseWorldTransform(X);
+  mb->setLinearDamping(0.0);
+  mb->setAngularDamping(0.0);
+  mb->setCanSleep(false);
+  mb->setUseGyroTerm(true);
+  world->addMultiBody(mb.get());
+  auto col = std::make_unique<btMultiBodyLinkCollider>(mb.get(), -1);
+  col->setCollisionShape(shape.get());
+  col->setWorldTransform(X);
+  col->setFriction(1.0);
+  col->setRestitution(0.0);
+  col->setActivationState(DISABLE_DEACTIVATION);
+  col->setUserIndex(-1);
+  world->addCollisionObject(col.get(), kGroupBody, kGroupTerrain);
+  mb->setBaseCollider(col.get());
+  colliders.push_back(std::move(col));
+  body = mb.get();
+  body_mass_kg = mass;
+  multibodies.push_back(std::move(mb));
   shapes.push_back(std::move(shape));
   total_mass_kg = b.mass_kg + kNumLegs * robot.LegMass();
 }
@@ -297,7 +310,7 @@ void Simulation::Impl::BuildLeg(int leg, const LegAngles& angles) {
   mb->setCanSleep(false);
   mb->setUseGyroTerm(true);
   mb->setMaxCoordinateVelocity(1000.0);
-  const btTransform X_WB = body->getWorldTransform();
+  const btTransform X_WB = body->getBaseWorldTransform();
   const Eigen::Vector3d& h = robot.p_BoH_B[leg];
   const btTransform X_WH = X_WB * btTransform(btQuaternion::getIdentity(), btVector3(h.x(), h.y(), h.z()));
   mb->setBaseWorldTransform(X_WH);
@@ -377,10 +390,8 @@ void Simulation::Impl::BuildLeg(int leg, const LegAngles& angles) {
   closure(3, kLowerRimR, kLowerRimL, pts.side[0].G);
 
   // Hip mount welded to the body.
-  auto mount = std::make_unique<btMultiBodyFixedConstraint>(
-      mb.get(), -1, body.get(), btVector3(0, 0, 0), btVector3(h.x(), h.y(), h.z()),
-      btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
-  mount->setMaxAppliedImpulse(1e3);
+  auto mount = std::make_unique<WeldConstraint>(mb.get(), body, btVector3(0, 0, 0),
+                                                btVector3(h.x(), h.y(), h.z()), 1e3);
   world->addMultiBodyConstraint(mount.get());
   lp.mount = mount.get();
   constraints.push_back(std::move(mount));
@@ -451,10 +462,10 @@ void Simulation::Impl::FillSensors(SensorSample* s) {
       s->motor_torque_nm[2 * leg + k] = applied_nm[2 * leg + k] + Noise(n.torque_sigma);
     }
   }
-  const btTransform& X_WB = body->getCenterOfMassTransform();
+  const btTransform X_WB = body->getBaseWorldTransform();
   const btMatrix3x3& R_WB = X_WB.getBasis();
-  const btVector3 w_B = R_WB.transpose() * body->getAngularVelocity();
-  const btVector3 v_W = body->getLinearVelocity();
+  const btVector3 w_B = R_WB.transpose() * body->getBaseOmega();
+  const btVector3 v_W = body->getBaseVel();
   const btVector3 a_W = (v_W - v_prev_W) / config.physics.ControlDt();
   const btVector3 f_B = R_WB.transpose() * (a_W - world->getGravity());
   for (int i = 0; i < 3; ++i) {
@@ -471,10 +482,10 @@ void Simulation::Impl::FillSensors(SensorSample* s) {
 }
 
 void Simulation::Impl::FillTruth(GroundTruth* t) const {
-  const btTransform& X_WB = body->getCenterOfMassTransform();
+  const btTransform X_WB = body->getBaseWorldTransform();
   const btQuaternion q = X_WB.getRotation();
-  const btVector3 v = body->getLinearVelocity();
-  const btVector3 w_B = X_WB.getBasis().transpose() * body->getAngularVelocity();
+  const btVector3 v = body->getBaseVel();
+  const btVector3 w_B = X_WB.getBasis().transpose() * body->getBaseOmega();
   for (int i = 0; i < 3; ++i) {
     t->p_WB[i] = X_WB.getOrigin()[i];
     t->v_WB_W[i] = v[i];
@@ -565,7 +576,6 @@ Simulation::~Simulation() {
   for (auto& c : s.constraints) s.world->removeMultiBodyConstraint(c.get());
   for (auto& c : s.colliders) s.world->removeCollisionObject(c.get());
   for (auto& mb : s.multibodies) s.world->removeMultiBody(mb.get());
-  s.world->removeRigidBody(s.body.get());
   for (auto& o : s.objects) s.world->removeCollisionObject(o.get());
 }
 
@@ -582,9 +592,10 @@ void Simulation::Step(const MotorCommand& command, SensorSample* sensors, Ground
     s.target_rad[2 * leg] = m.phi_R_rad;
     s.target_rad[2 * leg + 1] = m.phi_L_rad;
   }
-  s.v_prev_W = s.body->getLinearVelocity();
+  s.v_prev_W = s.body->getBaseVel();
   for (int k = 0; k < s.config.physics.substeps; ++k) {
     s.ApplyMotorTorques();
+    if (s.config.physics.fixed_body) s.body->addBaseForce(-s.body_mass_kg * s.world->getGravity());
     s.world->stepSimulation(s.dt, 0, s.dt);
     s.time_s += s.dt;
   }

@@ -1,0 +1,68 @@
+#include "weld_constraint.hpp"
+
+#include <BulletDynamics/ConstraintSolver/btGeneric6DofSpring2Constraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+namespace legwheel::sim {
+
+WeldConstraint::WeldConstraint(btMultiBody* a, btMultiBody* b, const btVector3& pivot_A,
+                               const btVector3& pivot_B, double max_impulse_ns)
+    : btMultiBodyConstraint(a, b, -1, -1, 6, false, MULTIBODY_CONSTRAINT_FIXED),
+      pivot_A_(pivot_A),
+      pivot_B_(pivot_B) {
+  m_maxAppliedImpulse = max_impulse_ns;
+  finalizeMultiDof();
+}
+
+void WeldConstraint::finalizeMultiDof() {
+  allocateJacobiansMultiDof();
+  m_numDofsFinalized = m_jacSizeBoth;
+}
+
+int WeldConstraint::getIslandIdA() const {
+  const btMultiBodyLinkCollider* c = m_bodyA->getBaseCollider();
+  return c ? c->getIslandTag() : -1;
+}
+
+int WeldConstraint::getIslandIdB() const {
+  const btMultiBodyLinkCollider* c = m_bodyB->getBaseCollider();
+  return c ? c->getIslandTag() : -1;
+}
+
+void WeldConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
+                                          btMultiBodyJacobianData& data,
+                                          const btContactSolverInfo& info) {
+  const btVector3 p_A_W = m_bodyA->localPosToWorld(-1, pivot_A_);
+  const btVector3 p_B_W = m_bodyB->localPosToWorld(-1, pivot_B_);
+  const btMatrix3x3 R_WA(m_bodyA->getWorldToBaseRot().inverse());
+  const btMatrix3x3 R_WB(m_bodyB->getWorldToBaseRot().inverse());
+  btVector3 angle_diff;
+  btGeneric6DofSpring2Constraint::matrixToEulerXYZ(R_WA.transpose() * R_WB, angle_diff);
+  const btVector3 zero(0, 0, 0);
+  for (int i = 0; i < 6; ++i) {
+    btMultiBodySolverConstraint& row = rows.expandNonInitializing();
+    row.m_orgConstraint = this;
+    row.m_orgDofIndex = i;
+    row.m_relpos1CrossNormal.setZero();
+    row.m_contactNormal1.setZero();
+    row.m_relpos2CrossNormal.setZero();
+    row.m_contactNormal2.setZero();
+    row.m_angularComponentA.setZero();
+    row.m_angularComponentB.setZero();
+    row.m_solverBodyIdA = data.m_fixedBodyId;
+    row.m_solverBodyIdB = data.m_fixedBodyId;
+    if (i < 3) {
+      btVector3 n(0, 0, 0);
+      n[i] = 1.0;
+      fillMultiBodyConstraint(row, data, nullptr, nullptr, zero, n, p_A_W, p_B_W,
+                              (p_A_W - p_B_W).dot(n), info, -m_maxAppliedImpulse,
+                              m_maxAppliedImpulse);
+    } else {
+      fillMultiBodyConstraint(row, data, nullptr, nullptr, R_WA.getColumn(i - 3), zero, p_A_W,
+                              p_B_W, angle_diff[i - 3], info, -m_maxAppliedImpulse,
+                              m_maxAppliedImpulse, true);
+    }
+  }
+}
+
+}  // namespace legwheel::sim
