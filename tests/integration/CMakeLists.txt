@@ -31,7 +31,7 @@ foreach(src ${INTEGRATION_TESTS})
       ESTIMATOR_SERVICE_PATH="$<TARGET_FILE:estimator_service>")
     add_dependencies(${name} estimator_service)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "dds;integration"
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dds
                        TIMEOUT 120)
 endforeach()
 
@@ -39,5 +39,5 @@ endforeach()
 # topic and type names on the wire are the ROS 2 ones. Skipped when tshark is missing.
 add_test(NAME dds_wire_names_tshark
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wire_check.sh $<TARGET_FILE:dds_peer> ${LEGWHEEL_LOOPBACK_XML})
-set_tests_properties(dds_wire_names_tshark PROPERTIES LABELS "dds;integration" SKIP_RETURN_CODE 77
+set_tests_properties(dds_wire_names_tshark PROPERTIES LABELS dds SKIP_RETURN_CODE 77
   TIMEOUT 60)

@@ -77,12 +77,15 @@ struct SimBridge::Impl {
       const dds_return_t n = dds_take(reader, buf, info, kTakeBatch, kTakeBatch);
       if (n <= 0) return;
       const int64_t arrival_ns = NowNs();
+      // Convert outside the lock: the simulation thread only ever waits for the queue push.
+      int valid = 0;
+      for (int i = 0; i < n; ++i) {
+        if (info[i].valid_data) detail::FromDds(take_samples[i], &batch[valid++]);
+      }
       {
         std::lock_guard<std::mutex> lock(mutex);
-        for (int i = 0; i < n; ++i) {
-          if (!info[i].valid_data) continue;
-          ContactEstimate& e = arrival_scratch;
-          detail::FromDds(take_samples[i], &e);
+        for (int i = 0; i < valid; ++i) {
+          const ContactEstimate& e = batch[i];
           if (e.robot_id != participant.options().robot_id) {
             ++counters.estimates_foreign;
             continue;
@@ -143,11 +146,11 @@ struct SimBridge::Impl {
   std::array<PublishRecord, kPublishRing> publish_ring{};
   std::array<ContactEstimate, kArrivalRing> arrival_ring{};
   size_t arrival_head = 0, arrival_count = 0;
-  ContactEstimate arrival_scratch;
   LatencyHistogram latency, compute;
   SimBridgeCounters counters;
   uint64_t last_seq_published = 0, last_seq_received = 0;
   std::array<detail::DdsContactEstimate, kTakeBatch> take_samples;  // listener thread only
+  std::array<ContactEstimate, kTakeBatch> batch;                    // listener thread only
 
   dds_listener_t* listener = nullptr;
   std::unique_ptr<detail::RawReader> estimates;
