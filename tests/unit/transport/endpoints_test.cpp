@@ -27,16 +27,18 @@ class EndpointsTest : public ::testing::Test {
  protected:
   void SetUp() override {
     test::UseLoopbackDds();
-    options_.domain_id = test::UniqueDomainId(1);
-    options_.ns = "/unit_ep/";
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    options_.domain_id = test::UniqueDomainId(1 + static_cast<uint32_t>(info->line()) % 97);
+    options_.ns = std::string("/unit_ep_") + info->name() + "/";
   }
   TransportOptions options_;
 };
 
 TEST_F(EndpointsTest, TopicNamesFollowRos2Mapping) {
   Participant p(options_);
-  EXPECT_EQ(p.options().ns, "unit_ep");
-  EXPECT_EQ(p.TopicName(topic::kSensorSample), "rt/unit_ep/sensor_sample");
+  EXPECT_EQ(p.options().ns, "unit_ep_TopicNamesFollowRos2Mapping");
+  EXPECT_EQ(p.TopicName(topic::kSensorSample),
+            "rt/unit_ep_TopicNamesFollowRos2Mapping/sensor_sample");
   EXPECT_EQ(MakeTopicName("", "imu"), "rt/imu");
   EXPECT_EQ(MakeTopicName("a/b", "joint_states"), "rt/a/b/joint_states");
 }
@@ -101,7 +103,7 @@ TEST_F(EndpointsTest, GroundTruthAndEstimatesArriveBitIdentical) {
 
 TEST_F(EndpointsTest, DifferentNamespacesDoNotSeeEachOther) {
   TransportOptions other = options_;
-  other.ns = "unit_ep_other";
+  other.ns = options_.ns + "other";
   Participant a(options_);
   Participant b(other);
   Writer<SensorSample> writer(a, a.TopicName(topic::kSensorSample), qos::kSensorSample);

@@ -60,7 +60,7 @@ class LinkTest : public ::testing::Test {
     test::UseLoopbackDds();
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     options_.domain_id = test::UniqueDomainId(100 + static_cast<uint32_t>(info->line()) % 97);
-    options_.ns = "unit_link";
+    options_.ns = std::string("unit_link_") + info->name();  // no cross-talk between tests
     options_.robot_id = 2;
   }
   TransportOptions options_;
@@ -102,7 +102,7 @@ TEST_F(LinkTest, WaitWithoutEstimatorTimesOutAndSaysWhy) {
   EXPECT_FALSE(bridge.WaitForEstimate(0, 0.2, &e));
   EXPECT_EQ(bridge.counters().wait_timeouts, 1u);
   const std::string why = bridge.DescribeLink();
-  EXPECT_NE(why.find("rt/unit_link/sensor_sample has 0 reader(s)"), std::string::npos) << why;
+  EXPECT_NE(why.find("rt/unit_link_WaitWithoutEstimatorTimesOutAndSaysWhy/sensor_sample has 0 reader(s)"), std::string::npos) << why;
 }
 
 TEST_F(LinkTest, OtherRobotIdsAreIgnoredAndCounted) {
