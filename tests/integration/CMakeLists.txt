@@ -30,6 +30,10 @@ foreach(src ${INTEGRATION_TESTS})
     target_compile_definitions(${name} PRIVATE
       ESTIMATOR_SERVICE_PATH="$<TARGET_FILE:estimator_service>")
     add_dependencies(${name} estimator_service)
+    if(TARGET sim_server)  # record the 5 s trot with the real simulator
+      target_compile_definitions(${name} PRIVATE SIM_SERVER_PATH="$<TARGET_FILE:sim_server>")
+      add_dependencies(${name} sim_server)
+    endif()
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dds
                        TIMEOUT 120)

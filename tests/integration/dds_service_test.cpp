@@ -90,14 +90,29 @@ void ExpectNear(const ContactEstimate& a, const ContactEstimate& b, double tol) 
   EXPECT_NEAR(a.residual, b.residual, tol);
 }
 
+// A 5 s trot recorded by the real simulator (when it is built), else "" (synthetic trot).
+std::string RecordTrotWithSimServer() {
+#ifdef SIM_SERVER_PATH
+  const std::string dir = ::testing::TempDir() + "dds_trot_" + std::to_string(getpid());
+  test::ChildProcess sim({SIM_SERVER_PATH, "--scenario", "trot", "--duration", "5", "--record", dir},
+                         dir + ".log");
+  if (sim.Wait(300.0) == 0) return dir;
+  ADD_FAILURE() << "sim_server could not record a trot:\n" << sim.Log();
+#endif
+  return "";
+}
+
 // Trot for 5 s in lockstep: every sample answered, and the answers equal an offline replay of
-// the same samples through the estimator library (to 1e-9).
+// the same samples through the estimator library (to 1e-9). The samples are a recording of
+// sim_server's trot when sim_server is built (or LEGWHEEL_TEST_RECORDING), else synthetic.
 TEST_F(ServiceTest, LockstepTrotEverySampleAnsweredAndEqualsOfflineReplay) {
+  std::string source;
+  const std::vector<SensorSample> samples =
+      test::TrotSamplesOrRecording(5000, &source, RecordTrotWithSimServer());
+  ASSERT_EQ(samples.size(), 5000u) << source;
   auto service = StartService(options_.ns, 0);
   transport::SimBridge bridge(options_);
   ASSERT_TRUE(bridge.WaitForEstimator(30.0)) << bridge.DescribeLink() << "\n" << service->Log();
-  std::string source;
-  const std::vector<SensorSample> samples = test::TrotSamplesOrRecording(5000, &source);
   std::vector<ContactEstimate> over_dds;
   over_dds.reserve(samples.size());
   Lockstep(&bridge, samples, &over_dds);

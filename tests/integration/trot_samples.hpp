@@ -42,13 +42,16 @@ inline std::vector<SensorSample> MakeTrotSamples(int count, uint32_t robot_id = 
   return out;
 }
 
-/// The recording named by LEGWHEEL_TEST_RECORDING (first `count` samples), else MakeTrotSamples.
-inline std::vector<SensorSample> TrotSamplesOrRecording(int count, std::string* source) {
-  const char* dir = std::getenv("LEGWHEEL_TEST_RECORDING");
-  if (dir != nullptr && *dir != '\0') {
-    std::vector<SensorSample> rec = ReadCsv<SensorSample>(std::string(dir) + "/" + kSensorsCsv);
+/// The recording in folder `dir` if not empty, else the one named by LEGWHEEL_TEST_RECORDING
+/// (first `count` samples), else MakeTrotSamples.
+inline std::vector<SensorSample> TrotSamplesOrRecording(int count, std::string* source,
+                                                        std::string dir_arg = "") {
+  const char* env = std::getenv("LEGWHEEL_TEST_RECORDING");
+  const std::string dir = !dir_arg.empty() ? dir_arg : (env != nullptr ? env : "");
+  if (!dir.empty()) {
+    std::vector<SensorSample> rec = ReadCsv<SensorSample>(dir + "/" + kSensorsCsv);
     if (static_cast<int>(rec.size()) > count) rec.resize(count);
-    *source = std::string(dir) + "/" + kSensorsCsv;
+    *source = dir + "/" + kSensorsCsv;
     return rec;
   }
   *source = "synthetic trot";
