@@ -15,6 +15,7 @@ add_library(legwheel_transport
   src/participant.cpp
   src/sample_validation.cpp
   src/sim_bridge.cpp
+  src/sim_loop.cpp
   src/transport_options.cpp)
 target_include_directories(legwheel_transport
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

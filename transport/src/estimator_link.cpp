@@ -79,9 +79,15 @@ SampleEvent EstimatorLink::NextSample(double timeout_s, SensorSample* out) {
     if (!check.ok) {
       ++m.counters.samples_rejected;
       if (m.reject_log.Allow(now, &suppressed)) {
-        m.log->warn("rejected sample seq {}: {}[{}] = {} ({}); answered with bad-input status; "
-                    "{} more rejected since the last report",
-                    out->seq, check.field, check.index, check.value, check.reason, suppressed);
+        if (check.index >= 0) {
+          m.log->warn("rejected sample seq {}: {}[{}] = {} ({}); answered with bad-input status; "
+                      "{} more rejected since the last report",
+                      out->seq, check.field, check.index, check.value, check.reason, suppressed);
+        } else {
+          m.log->warn("rejected sample seq {}: {} = {} ({}); answered with bad-input status; "
+                      "{} more rejected since the last report",
+                      out->seq, check.field, check.value, check.reason, suppressed);
+        }
       }
       m.PublishRejected(*out);
       m.have_seq = true;

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "dds_test_env.hpp"
+#include "echo_estimator.hpp"
 #include "legwheel/transport/endpoints.hpp"
 #include "legwheel/transport/estimator_link.hpp"
 #include "legwheel/transport/participant.hpp"
@@ -17,42 +18,6 @@
 
 namespace legwheel::transport {
 namespace {
-
-// A stand-in estimator: answers every sample with a deterministic estimate; resets on gaps.
-class EchoEstimator {
- public:
-  explicit EchoEstimator(const TransportOptions& options) : link_(options, SampleLimits{}) {
-    thread_ = std::thread([this] { Run(); });
-  }
-  ~EchoEstimator() {
-    stop_ = true;
-    thread_.join();
-  }
-  EstimatorLinkCounters counters() const { return link_.counters(); }
-  int gaps_seen() const { return gaps_seen_; }
-
-  static ContactEstimate Answer(const SensorSample& s) {
-    ContactEstimate e = test::MakeEstimate(s.seq);
-    e.stamp_s = s.stamp_s;
-    e.w_body[0] = s.motor_torque_nm[0] * 2.0;
-    return e;
-  }
-
- private:
-  void Run() {
-    SensorSample s;
-    while (!stop_) {
-      const SampleEvent ev = link_.NextSample(0.05, &s);
-      if (ev == SampleEvent::kTimeout) continue;
-      if (ev == SampleEvent::kGap) ++gaps_seen_;
-      link_.Publish(Answer(s));
-    }
-  }
-  EstimatorLink link_;
-  std::atomic<bool> stop_{false};
-  std::atomic<int> gaps_seen_{0};
-  std::thread thread_;
-};
 
 class LinkTest : public ::testing::Test {
  protected:
@@ -68,7 +33,7 @@ class LinkTest : public ::testing::Test {
 
 TEST_F(LinkTest, LockstepEverySampleAnsweredWithLatency) {
   SimBridge bridge(options_);
-  EchoEstimator estimator(options_);
+  test::EchoEstimator estimator(options_);
   ASSERT_TRUE(bridge.WaitForEstimator(5.0)) << bridge.DescribeLink();
   const int kSamples = 300;
   for (int k = 0; k < kSamples; ++k) {
@@ -76,7 +41,7 @@ TEST_F(LinkTest, LockstepEverySampleAnsweredWithLatency) {
     ASSERT_TRUE(bridge.Publish(s, test::MakeTruth(k)));
     ContactEstimate e;
     ASSERT_TRUE(bridge.WaitForEstimate(k, 2.0, &e)) << "seq " << k << ": " << bridge.DescribeLink();
-    ContactEstimate expected = EchoEstimator::Answer(s);
+    ContactEstimate expected = test::EchoEstimator::Answer(s);
     expected.robot_id = options_.robot_id;
     test::ExpectEqual(expected, e);
   }
@@ -107,7 +72,7 @@ TEST_F(LinkTest, WaitWithoutEstimatorTimesOutAndSaysWhy) {
 
 TEST_F(LinkTest, OtherRobotIdsAreIgnoredAndCounted) {
   SimBridge bridge(options_);
-  EchoEstimator estimator(options_);
+  test::EchoEstimator estimator(options_);
   ASSERT_TRUE(bridge.WaitForEstimator(5.0));
   // A second robot's sensor publisher on the same topic.
   Participant intruder(options_);
@@ -130,7 +95,7 @@ TEST_F(LinkTest, OtherRobotIdsAreIgnoredAndCounted) {
 
 TEST_F(LinkTest, SeqGapIsReportedAndCounted) {
   SimBridge bridge(options_);
-  EchoEstimator estimator(options_);
+  test::EchoEstimator estimator(options_);
   ASSERT_TRUE(bridge.WaitForEstimator(5.0));
   const uint64_t seqs[] = {0, 1, 2, 3, 13, 14, 15, 5};  // forward gap of 9, then a restart
   for (uint64_t k : seqs) {
@@ -145,7 +110,7 @@ TEST_F(LinkTest, SeqGapIsReportedAndCounted) {
 
 TEST_F(LinkTest, BadSamplesAreRejectedAnsweredAndTheLinkKeepsRunning) {
   SimBridge bridge(options_);
-  EchoEstimator estimator(options_);
+  test::EchoEstimator estimator(options_);
   ASSERT_TRUE(bridge.WaitForEstimator(5.0));
   for (uint64_t k = 0; k < 30; ++k) {
     SensorSample s = test::MakeSample(k);
@@ -167,7 +132,7 @@ TEST_F(LinkTest, BadSamplesAreRejectedAnsweredAndTheLinkKeepsRunning) {
 
 TEST_F(LinkTest, PollEstimatesDrainsWithoutWaiting) {
   SimBridge bridge(options_);
-  EchoEstimator estimator(options_);
+  test::EchoEstimator estimator(options_);
   ASSERT_TRUE(bridge.WaitForEstimator(5.0));
   for (uint64_t k = 0; k < 50; ++k) {  // 1 kHz, as in realtime mode
     ASSERT_TRUE(bridge.Publish(test::MakeSample(k), test::MakeTruth(k)));

@@ -1,0 +1,133 @@
+// SimLoop clock modes over real Cyclone DDS (loopback) with an in-process stand-in estimator.
+#include "legwheel/transport/sim_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <string>
+
+#include "dds_test_env.hpp"
+#include "echo_estimator.hpp"
+
+namespace legwheel::transport {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+class SimLoopTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    test::UseLoopbackDds();
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    transport_.domain_id = test::UniqueDomainId(300 + static_cast<uint32_t>(info->line()) % 97);
+    transport_.ns = std::string("unit_loop_") + info->name();
+  }
+  TransportOptions transport_;
+};
+
+TEST(ClockMode, ParsesTheThreeNamesAndRejectsOthers) {
+  EXPECT_EQ(ParseClockMode("lockstep"), ClockMode::kLockstep);
+  EXPECT_EQ(ParseClockMode("realtime"), ClockMode::kRealtime);
+  EXPECT_EQ(ParseClockMode("fast"), ClockMode::kFast);
+  EXPECT_STREQ(ClockModeName(ClockMode::kRealtime), "realtime");
+  try {
+    ParseClockMode("Lockstep");
+    FAIL();
+  } catch (const TransportError& e) {
+    EXPECT_NE(std::string(e.what()).find("'Lockstep'"), std::string::npos);
+  }
+}
+
+TEST_F(SimLoopTest, LockstepReturnsTheEstimateOfEachSample) {
+  test::EchoEstimator estimator(transport_);
+  SimLoop loop(transport_, SimLoopOptions{ClockMode::kLockstep});
+  loop.Start();
+  ContactEstimate e[4];
+  for (uint64_t k = 0; k < 200; ++k) {
+    ASSERT_EQ(loop.Tick(test::MakeSample(k), test::MakeTruth(k), e, 4), 1);
+    EXPECT_EQ(e[0].seq, k);
+  }
+  const std::string json = "{" + loop.SummaryJsonMembers() + "}";
+  EXPECT_NE(json.find("\"clock_mode\": \"lockstep\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"e2e_latency_us\": {\"count\": 200"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"estimator_compute_us\": {\"count\": 200"), std::string::npos) << json;
+}
+
+TEST_F(SimLoopTest, LockstepWithoutEstimatorFailsClearly) {
+  SimLoopOptions options{ClockMode::kLockstep};
+  options.connect_timeout_s = 0.3;
+  SimLoop loop(transport_, options);
+  try {
+    loop.Start();
+    FAIL() << "expected TransportError";
+  } catch (const TransportError& e) {
+    EXPECT_NE(std::string(e.what()).find("no estimator_service connected within 0.3 s"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(SimLoopTest, LockstepTimeoutNamesTheSample) {
+  auto estimator = std::make_unique<test::EchoEstimator>(transport_);
+  SimLoopOptions options{ClockMode::kLockstep};
+  options.estimate_timeout_s = 0.3;
+  SimLoop loop(transport_, options);
+  loop.Start();
+  ContactEstimate e;
+  ASSERT_EQ(loop.Tick(test::MakeSample(0), test::MakeTruth(0), &e, 1), 1);
+  estimator.reset();  // the estimator dies
+  try {
+    loop.Tick(test::MakeSample(1), test::MakeTruth(1), &e, 1);
+    FAIL() << "expected TransportError";
+  } catch (const TransportError& err) {
+    EXPECT_NE(std::string(err.what()).find("no estimate for sample seq 1 within 0.3 s"),
+              std::string::npos)
+        << err.what();
+  }
+}
+
+TEST_F(SimLoopTest, RealtimeKeepsTheWallClockAndNeverWaits) {
+  test::EchoEstimator estimator(transport_);
+  SimLoop loop(transport_, SimLoopOptions{ClockMode::kRealtime});
+  loop.bridge().WaitForEstimator(5.0);  // only so that every sample is answered
+  loop.Start();
+  ContactEstimate e[64];
+  int received = 0;
+  const auto t0 = Clock::now();
+  for (uint64_t k = 0; k < 500; ++k) received += loop.Tick(test::MakeSample(k), test::MakeTruth(k), e, 64);
+  const double elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  received += loop.Finish(0.5, e, 64);
+  EXPECT_NEAR(elapsed_s, 0.5, 0.05);
+  EXPECT_EQ(received, 500);
+  const SimLoopStats s = loop.stats();
+  EXPECT_EQ(s.ticks, 500u);
+  EXPECT_EQ(s.bridge_blocked_ticks, 0u);
+  EXPECT_LE(s.deadline_misses, 25u);  // shared 2-core machine: preemption happens
+}
+
+TEST_F(SimLoopTest, RealtimeWithoutEstimatorStillRunsOnTime) {
+  SimLoop loop(transport_, SimLoopOptions{ClockMode::kRealtime});
+  loop.Start();
+  ContactEstimate e[8];
+  const auto t0 = Clock::now();
+  for (uint64_t k = 0; k < 300; ++k) EXPECT_EQ(loop.Tick(test::MakeSample(k), test::MakeTruth(k), e, 8), 0);
+  EXPECT_NEAR(std::chrono::duration<double>(Clock::now() - t0).count(), 0.3, 0.05);
+}
+
+TEST_F(SimLoopTest, FastDoesNotSleep) {
+  test::EchoEstimator estimator(transport_);
+  SimLoop loop(transport_, SimLoopOptions{ClockMode::kFast});
+  loop.bridge().WaitForEstimator(5.0);
+  loop.Start();
+  ContactEstimate e[64];
+  int received = 0;
+  const auto t0 = Clock::now();
+  for (uint64_t k = 0; k < 500; ++k) received += loop.Tick(test::MakeSample(k), test::MakeTruth(k), e, 64);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 0.45);
+  received += loop.Finish(0.5, e, 64);
+  // The estimator's reader keeps 100 samples: a burst faster than it can answer may lose some.
+  EXPECT_GT(received, 0);
+}
+
+}  // namespace
+}  // namespace legwheel::transport

@@ -1,0 +1,88 @@
+// The simulator's clock modes on top of SimBridge, so sim_server's main() only calls
+// Start() once, Tick() after every simulation step and Finish() at the end:
+//  - lockstep: Start() waits for the estimator; Tick() publishes sample k and waits for its
+//    estimate (timeout -> TransportError with a clear message). Deterministic, nothing lost.
+//  - realtime: Tick() publishes, takes whatever estimates have arrived, then sleeps until the
+//    next 1 ms boundary of the wall clock. Never waits for the estimator; late ticks are counted.
+//  - fast: like realtime without the sleep.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "legwheel/transport/latency_stats.hpp"
+#include "legwheel/transport/sim_bridge.hpp"
+#include "legwheel/transport/transport_options.hpp"
+#include "legwheel/types.hpp"
+
+namespace legwheel::transport {
+
+enum class ClockMode { kLockstep, kRealtime, kFast };
+
+/// "lockstep" | "realtime" | "fast"; throws TransportError naming the bad value otherwise.
+ClockMode ParseClockMode(const std::string& name);
+/// The name ParseClockMode accepts.
+const char* ClockModeName(ClockMode mode);
+
+struct SimLoopOptions {
+  ClockMode mode = ClockMode::kLockstep;
+  double period_s = 0.001;            ///< realtime tick period (1 kHz), s
+  double estimate_timeout_s = 1.0;    ///< lockstep: longest wait for one estimate, s
+  double connect_timeout_s = 30.0;    ///< lockstep: longest wait for the estimator at Start(), s
+};
+
+/// Timing of the loop itself (realtime mode: was the 1 kHz deadline kept, and was the bridge
+/// ever the reason it was not).
+struct SimLoopStats {
+  uint64_t ticks = 0;
+  uint64_t deadline_misses = 0;      ///< realtime: ticks that ended after their deadline
+  uint64_t bridge_blocked_ticks = 0; ///< ticks whose bridge work blocked (voluntary context
+                                     ///< switch) for more than a period: would be the estimator's
+                                     ///< fault; expected 0
+  LatencySummary bridge_work_us;     ///< per-tick publish + poll time, us
+};
+
+class SimLoop {
+ public:
+  /// Creates the SimBridge. Throws TransportError.
+  SimLoop(const TransportOptions& transport, const SimLoopOptions& options);
+  ~SimLoop();
+  SimLoop(const SimLoop&) = delete;
+  SimLoop& operator=(const SimLoop&) = delete;
+
+  /// lockstep: waits up to connect_timeout_s for an estimator; throws TransportError ("no
+  /// estimator_service answered within 30 s: <link>") if none. Other modes: starts the clock.
+  void Start();
+
+  /// Call after each simulation step with its sample and truth. Publishes them; lockstep: waits
+  /// for the estimate of sample.seq and returns it in out[0] (returns 1), throwing
+  /// TransportError ("no estimate for sample seq 1234 within 1 s: <link>") on timeout;
+  /// realtime/fast: moves the estimates that have arrived into out[0..capacity) and returns how
+  /// many; realtime then sleeps until the next period boundary. No allocation.
+  int Tick(const SensorSample& sample, const GroundTruth& truth, ContactEstimate* out,
+           int capacity);
+
+  /// realtime/fast: waits up to `grace_s` for estimates still in flight and returns them (same
+  /// contract as Tick). lockstep: returns 0.
+  int Finish(double grace_s, ContactEstimate* out, int capacity);
+
+  SimLoopStats stats() const;
+  /// JSON members for summary.json, without braces:
+  /// "clock_mode": "...", "e2e_latency_us": {...}, "estimator_compute_us": {...},
+  /// "dds": {samples_published, estimates_received, ..., deadline_misses, ...}
+  std::string SummaryJsonMembers() const;
+
+  SimBridge& bridge() { return bridge_; }
+  const SimLoopOptions& options() const { return options_; }
+
+ private:
+  SimLoopOptions options_;
+  SimBridge bridge_;
+  std::chrono::steady_clock::time_point next_deadline_{};
+  LatencyHistogram work_us_;
+  SimLoopStats stats_;
+};
+
+}  // namespace legwheel::transport
