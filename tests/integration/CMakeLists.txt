@@ -10,14 +10,19 @@ set(LEGWHEEL_LOOPBACK_XML ${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds_loopback.xml)
 add_executable(dds_peer dds_peer.cpp)
 target_link_libraries(dds_peer PRIVATE legwheel_transport_internal CLI11::CLI11)
 
-# Tests that need the estimator_service process and the estimator library.
-set(SERVICE_TESTS dds_service_test.cpp)
+# Tests that need the estimator_service process and the estimator library; those that also need
+# the sim_server executable.
+set(SERVICE_TESTS dds_service_test.cpp sim_server_dds_test.cpp)
+set(SIM_TESTS sim_server_dds_test.cpp)
 
 file(GLOB INTEGRATION_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${INTEGRATION_TESTS})
   get_filename_component(name ${src} NAME_WE)
   get_filename_component(base ${src} NAME)
   if(base IN_LIST SERVICE_TESTS AND NOT TARGET estimator_service)
+    continue()
+  endif()
+  if(base IN_LIST SIM_TESTS AND NOT TARGET sim_server)
     continue()
   endif()
   add_executable(${name} ${src})
