@@ -28,8 +28,9 @@ localisation:
   upper_rim_max_deg: 135.0
   torque_weight: 10.0
   min_jacobian_cond: 0.001
+  friction_cone_mu: 1.5         # unilateral contact + friction cone on candidates; 0 = off (paper)
   refine: true
-  refine_iterations: 4
+  refine_iterations: 8
 limits:
   max_abs_torque_nm: 100.0
   max_abs_gyro_radps: 50.0

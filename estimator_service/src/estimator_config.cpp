@@ -9,8 +9,6 @@
 namespace legwheel {
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
-
 EstimatorConfig FromReader(const ConfigReader& r) {
   r.RejectUnknownKeys({"sample_period_s",
                        "observer.cutoff_hz",
@@ -35,6 +33,7 @@ EstimatorConfig FromReader(const ConfigReader& r) {
                        "localisation.upper_rim_max_deg",
                        "localisation.torque_weight",
                        "localisation.min_jacobian_cond",
+                       "localisation.friction_cone_mu",
                        "localisation.refine",
                        "localisation.refine_iterations",
                        "limits.max_abs_torque_nm",
@@ -73,6 +72,7 @@ EstimatorConfig FromReader(const ConfigReader& r) {
   l.upper_rim_max_deg = r.Number("localisation.upper_rim_max_deg", 0.0, 180.0, l.upper_rim_max_deg);
   l.torque_weight = r.Number("localisation.torque_weight", 1e-6, 1e6, l.torque_weight);
   l.min_jacobian_cond = r.Number("localisation.min_jacobian_cond", 0.0, 0.5, l.min_jacobian_cond);
+  l.friction_cone_mu = r.Number("localisation.friction_cone_mu", 0.0, 100.0, l.friction_cone_mu);
   l.refine = r.Bool("localisation.refine", l.refine);
   l.refine_iterations =
       static_cast<int>(r.Integer("localisation.refine_iterations", 0, 50, l.refine_iterations));
@@ -81,7 +81,6 @@ EstimatorConfig FromReader(const ConfigReader& r) {
   m.max_abs_gyro_radps = r.Number("limits.max_abs_gyro_radps", 1e-3, 1e4, m.max_abs_gyro_radps);
   m.max_abs_accel_mps2 = r.Number("limits.max_abs_accel_mps2", 1e-3, 1e5, m.max_abs_accel_mps2);
   m.max_stamp_gap_s = r.Number("limits.max_stamp_gap_s", 1e-4, 10.0, m.max_stamp_gap_s);
-  (void)kDegToRad;
   ValidateEstimatorConfig(c);
   return c;
 }
@@ -116,6 +115,7 @@ void ValidateEstimatorConfig(const EstimatorConfig& c) {
   Require(finite_pos(l.torque_weight), "localisation.torque_weight must be > 0");
   Require(l.min_jacobian_cond >= 0.0 && l.min_jacobian_cond < 1.0,
           "localisation.min_jacobian_cond must be in [0, 1)");
+  Require(l.friction_cone_mu >= 0.0, "localisation.friction_cone_mu must be >= 0");
   Require(l.refine_iterations >= 0, "localisation.refine_iterations must be >= 0");
 }
 

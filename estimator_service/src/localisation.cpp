@@ -1,6 +1,7 @@
 // Contact point localisation: candidate wrenches, exact grid searches, refinement.
 #include "legwheel/estimator/localisation.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -161,6 +162,9 @@ Localiser::Localiser(const RobotDescription& robot, const DynamicsModel& model,
   sqrt_w_ = std::sqrt(config.torque_weight);
   const double c = config.min_jacobian_cond;
   cond_ratio_ = c / (1.0 + c * c);
+  cone_cos_ = config.friction_cone_mu > 0.0
+                  ? 1.0 / std::sqrt(1.0 + config.friction_cone_mu * config.friction_cone_mu)
+                  : 0.0;
 }
 
 Vec4 Localiser::LegWrench(int leg, const Eigen::Vector2d& p_H, const Eigen::Vector2d& f_H) const {
@@ -188,6 +192,11 @@ bool Localiser::Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled,
   // eq. 14: F = J_p^-T tau_Phi.
   f_H->x() = (J(1, 1) * t0 - J(1, 0) * t1) / det;
   f_H->y() = (-J(0, 1) * t0 + J(0, 0) * t1) / det;
+  if (cone_cos_ > 0.0) {
+    // The ground pushes: -F . n >= cos(atan mu) |F| (n: outward surface normal).
+    const double push = -(f_H->x() * rp->n_H.x() + f_H->y() * rp->n_H.y());
+    if (!(push >= cone_cos_ * f_H->norm())) return false;
+  }
   Vec4 w = LegWrench(in_[k].leg, rp->p_H, *f_H);
   w[2] *= sqrt_w_;
   w[3] *= sqrt_w_;
@@ -195,42 +204,66 @@ bool Localiser::Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled,
   return true;
 }
 
-double Localiser::RefineLeg(int k, int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
-                            double cost) {
-  const SegmentFrame& f = geom_[k][seg_[k]];
-  const double a0 = std::max(f.alpha_min, alpha_[k] - step_rad_);
-  const double a1 = std::min(f.alpha_max, alpha_[k] + step_rad_);
-  if (!(a1 > a0)) return cost;
-  Vec4 others = Vec4::Zero();
-  for (int j = 0; j < n; ++j)
-    if (j != k) others += (*w)[j];
-  auto eval = [&](double a, Vec4* wk) {
-    Eigen::Vector2d fH;
-    RimPoint rp;
-    if (!Candidate(k, seg_[k], a, wk, &fH, &rp)) return kInf;
-    return SearchCost(t, others + *wk);
-  };
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double lo = a0, hi = a1;
-  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-  Vec4 w1, w2;
-  double f1 = eval(x1, &w1), f2 = eval(x2, &w2);
-  for (int it = 0; it < 14; ++it) {
-    if (f1 < f2) {
-      hi = x2; x2 = x1; f2 = f1; w2 = w1;
-      x1 = hi - g * (hi - lo);
-      f1 = eval(x1, &w1);
-    } else {
-      lo = x1; x1 = x2; f1 = f2; w1 = w2;
-      x2 = lo + g * (hi - lo);
-      f2 = eval(x2, &w2);
-    }
+double Localiser::Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w, double cost) {
+  // Levenberg-Marquardt over the n alphas jointly: residual r = t - sum_k w_k(alpha_k) (4),
+  // dr/dalpha_k = -dw_k/dalpha_k (forward differences), each alpha boxed to its grid cell
+  // neighbourhood [alpha* - step, alpha* + step] within its segment.
+  double lo[kNumLegs], hi[kNumLegs];
+  for (int k = 0; k < n; ++k) {
+    const SegmentFrame& f = geom_[k][seg_[k]];
+    lo[k] = std::max(f.alpha_min, alpha_[k] - step_rad_);
+    hi[k] = std::min(f.alpha_max, alpha_[k] + step_rad_);
   }
-  const double fb = f1 < f2 ? f1 : f2;
-  if (fb < cost) {
-    alpha_[k] = f1 < f2 ? x1 : x2;
-    (*w)[k] = f1 < f2 ? w1 : w2;
-    return fb;
+  double mu = 1e-3;
+  const double h = 1e-6;
+  for (int it = 0; it < config_.refine_iterations; ++it) {
+    Vec4 sum = Vec4::Zero();
+    for (int k = 0; k < n; ++k) sum += (*w)[k];
+    const Vec4 r = t - sum;
+    Eigen::Matrix<double, 4, kNumLegs> J = Eigen::Matrix<double, 4, kNumLegs>::Zero();
+    for (int k = 0; k < n; ++k) {
+      const double hk = alpha_[k] + h <= hi[k] ? h : -h;
+      Vec4 wk;
+      Eigen::Vector2d fH;
+      RimPoint rp;
+      if (!Candidate(k, seg_[k], alpha_[k] + hk, &wk, &fH, &rp)) return cost;
+      J.col(k) = (wk - (*w)[k]) / hk;  // d(sum)/d(alpha_k) = -dr/d(alpha_k)
+    }
+    // Normal equations of the model r - J d: (J^T J + mu diag) d = J^T r.
+    Eigen::Matrix<double, kNumLegs, kNumLegs> A = J.transpose() * J;
+    const Eigen::Matrix<double, kNumLegs, 1> g = J.transpose() * r;
+    bool improved = false;
+    for (int tries = 0; tries < 6 && !improved; ++tries) {
+      Eigen::Matrix<double, kNumLegs, kNumLegs> Am = A;
+      for (int k = 0; k < n; ++k) Am(k, k) += mu * (A(k, k) + 1e-9);
+      for (int k = n; k < kNumLegs; ++k) Am(k, k) = 1.0;
+      const Eigen::Matrix<double, kNumLegs, 1> d = Am.ldlt().solve(g);
+      std::array<double, kNumLegs> a_new = alpha_;
+      std::array<Vec4, kNumLegs> w_new = *w;
+      bool ok = true;
+      Vec4 s2 = Vec4::Zero();
+      for (int k = 0; k < n && ok; ++k) {
+        a_new[k] = std::min(hi[k], std::max(lo[k], alpha_[k] + d[k]));
+        Eigen::Vector2d fH;
+        RimPoint rp;
+        ok = Candidate(k, seg_[k], a_new[k], &w_new[k], &fH, &rp);
+        s2 += w_new[k];
+      }
+      const double c2 = ok ? SearchCost(t, s2) : kInf;
+      if (c2 < cost) {
+        double step = 0.0;
+        for (int k = 0; k < n; ++k) step = std::max(step, std::abs(a_new[k] - alpha_[k]));
+        alpha_ = a_new;
+        *w = w_new;
+        cost = c2;
+        mu = std::max(1e-9, mu * 0.1);
+        improved = true;
+        if (step < 1e-9) return cost;
+      } else {
+        mu *= 10.0;
+      }
+    }
+    if (!improved) break;
   }
   return cost;
 }
@@ -280,8 +313,7 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
   }
   double cost = grid_cost;
   if (config_.refine) {
-    for (int it = 0; it < config_.refine_iterations; ++it)
-      for (int k = 0; k < num; ++k) cost = RefineLeg(k, num, t, &w, cost);
+    cost = Refine(num, t, &w, cost);
   }
   for (int k = 0; k < num; ++k) {
     LegContactPoint& out = result->legs[legs[k].leg];

@@ -73,8 +73,12 @@ struct LocalisationConfig {
   double upper_rim_max_deg = 135.0;   ///< |alpha| limit on the upper rims (paper: 55 points)
   double torque_weight = 10.0;        ///< w of W = diag(1, 1, w, w), > 0 (paper: w > 1)
   double min_jacobian_cond = 1e-3;    ///< skip candidates with sigma_min/sigma_max(J_p) below
+  /// Unilateral contact: skip candidates whose implied force F_p is not pushing into the leg
+  /// within a friction cone of this coefficient about the surface normal (the ground can only
+  /// push). 0 disables the test (the paper's unconstrained candidate set).
+  double friction_cone_mu = 1.5;
   bool refine = true;                 ///< continuous refinement of alpha after the grid search
-  int refine_iterations = 4;          ///< coordinate sweeps over the stance legs
+  int refine_iterations = 8;          ///< Levenberg-Marquardt iterations (max)
 };
 
 /// Input sanity limits: beyond them the sample is rejected (kEstimateBadInput).

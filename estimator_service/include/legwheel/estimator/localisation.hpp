@@ -21,9 +21,12 @@
 //    every leaf cost below it) exceeds the best cost found. Exact, typically a few hundred
 //    node visits instead of 9.2 million evaluations with four legs.
 // Candidates whose J_p has sigma_min / sigma_max below min_jacobian_cond are skipped (their
-// force is undefined, not large). Refinement: coordinate sweeps, each a golden-section search
-// of one leg's alpha inside the neighbouring grid cells (alpha* -+ one step), clipped to the
-// segment's range, others fixed; a step is kept only if it lowers the cost.
+// force is undefined, not large), and, with friction_cone_mu > 0, candidates whose force is not
+// inside the friction cone about the inward surface normal (the ground can only push; this
+// prunes about three quarters of the rim and removes unphysical minimisers). Refinement: Levenberg-Marquardt on all stance alphas jointly
+// (forward-difference Jacobian of the 4-row residual), each alpha boxed to the neighbouring
+// grid cells [alpha* - step, alpha* + step] and to its segment; a step is kept only if it
+// lowers the cost.
 #pragma once
 
 #include <array>
@@ -122,13 +125,14 @@ class Localiser {
   /// Force and scaled wrench of one candidate; false if J_p is near singular.
   bool Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled, Eigen::Vector2d* f_H,
                  RimPoint* rp) const;
-  double RefineLeg(int k, int n, const Vec4& t, std::array<Vec4, kNumLegs>* w, double cost);
+  double Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w, double cost);
 
   LinkageGeometry linkage_;
   DynamicsModel model_;
   LocalisationConfig config_;
   double step_rad_ = 0.0, upper_max_rad_ = 0.0, sqrt_w_ = 1.0;
   double cond_ratio_ = 0.0;  // threshold on |det J| / |J|_F^2
+  double cone_cos_ = 0.0;    // cos of the friction cone half-angle (0: no cone test)
   double cr_ = 1, sr_ = 0, cp_ = 1, sp_ = 0;  // attitude of the current Solve
   std::array<StanceLegInput, kNumLegs> in_;
   std::array<RimGeometry, kNumLegs> geom_;

@@ -1,0 +1,8 @@
+# estimator_bench: the full per-sample step and the localisation alone, 1-4 stance legs,
+# fast search and brute force. Needs Google Benchmark (find_package in bench/CMakeLists.txt).
+if(TARGET benchmark::benchmark)
+  add_executable(estimator_bench estimator_bench.cpp)
+  target_link_libraries(estimator_bench PRIVATE legwheel_estimator benchmark::benchmark)
+  target_include_directories(estimator_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/unit/estimator)
+  target_compile_definitions(estimator_bench PRIVATE LEGWHEEL_TEST_CONFIG_DIR="${LEGWHEEL_CONFIG_DIR}")
+endif()
