@@ -119,6 +119,12 @@ TEST_F(SimServerDdsTest, RealtimeSurvivesEstimatorRestartWithoutBlocking) {
   const std::string summary = ReadFile(dir_ + "/summary.json");
   std::printf("summary.json: %s\n", summary.c_str());
   EXPECT_NE(summary.find("\"bridge_blocked_ticks\": 0"), std::string::npos) << summary;
+  // The restarted estimator answers again (from a fresh observer) until the end of the run.
+  const std::vector<ContactEstimate> estimates =
+      ReadCsv<ContactEstimate>(dir_ + "/" + kEstimatesCsv);
+  size_t late = 0;
+  for (const ContactEstimate& e : estimates) late += e.seq >= 3500;
+  EXPECT_GT(late, 250u) << "the restarted estimator did not resume";
 }
 
 }  // namespace
