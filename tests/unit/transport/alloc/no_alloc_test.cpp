@@ -44,8 +44,8 @@ struct Armed {
 
 TEST(NoAlloc, TheGuardCounts) {
   Armed armed;
-  int* p = new int(1);
-  delete p;
+  void* p = ::operator new(sizeof(int));  // a direct call: not elided like a new-expression
+  ::operator delete(p);
   EXPECT_EQ(armed.count(), 1);
 }
 
