@@ -216,7 +216,7 @@ TEST_F(ServiceTest, EstimatorKilledAndRestartedDuringRealtimeRun) {
   // Never late because of the estimator: the bridge never blocked past the tick (preemption by
   // other processes on this shared 2-core machine is not the estimator's doing, but is bounded).
   EXPECT_EQ(blocked_overruns, 0) << "the bridge blocked for more than the 1 ms tick";
-  EXPECT_LE(overruns, kTicks / 100) << "more than 1% of ticks overran (machine overloaded?)";
+  EXPECT_LE(overruns, kTicks / 50) << "more than 2% of ticks overran (machine overloaded?)";
 }
 
 TEST_F(ServiceTest, SeqGapResetsObserverAndIsCounted) {

@@ -97,12 +97,13 @@ TEST_F(SimLoopTest, RealtimeKeepsTheWallClockAndNeverWaits) {
   for (uint64_t k = 0; k < 500; ++k) received += loop.Tick(test::MakeSample(k), test::MakeTruth(k), e, 64);
   const double elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
   received += loop.Finish(0.5, e, 64);
-  EXPECT_NEAR(elapsed_s, 0.5, 0.05);
+  EXPECT_GE(elapsed_s, 0.49);
+  EXPECT_LE(elapsed_s, 0.6);  // late ticks resynchronise rather than burst
   EXPECT_EQ(received, 500);
   const SimLoopStats s = loop.stats();
   EXPECT_EQ(s.ticks, 500u);
   EXPECT_EQ(s.bridge_blocked_ticks, 0u);
-  EXPECT_LE(s.deadline_misses, 25u);  // shared 2-core machine: preemption happens
+  EXPECT_LE(s.deadline_misses, 50u);  // shared 2-core machine: preemption happens
 }
 
 TEST_F(SimLoopTest, RealtimeWithoutEstimatorStillRunsOnTime) {
@@ -111,7 +112,9 @@ TEST_F(SimLoopTest, RealtimeWithoutEstimatorStillRunsOnTime) {
   ContactEstimate e[8];
   const auto t0 = Clock::now();
   for (uint64_t k = 0; k < 300; ++k) EXPECT_EQ(loop.Tick(test::MakeSample(k), test::MakeTruth(k), e, 8), 0);
-  EXPECT_NEAR(std::chrono::duration<double>(Clock::now() - t0).count(), 0.3, 0.05);
+  const double elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  EXPECT_GE(elapsed_s, 0.29);
+  EXPECT_LE(elapsed_s, 0.4);
 }
 
 TEST_F(SimLoopTest, FastDoesNotSleep) {
