@@ -33,6 +33,7 @@ class Writer {
   bool Write(const T& sample, uint32_t robot_id = 0);
   /// Number of readers currently matched (publication matched status).
   int MatchedReaders() const;
+  /// Full DDS topic name.
   const std::string& topic_name() const { return topic_name_; }
 
  private:
@@ -64,6 +65,7 @@ class Reader {
   bool Wait(double timeout_s);
   /// Number of writers currently matched (subscription matched status).
   int MatchedWriters() const;
+  /// Full DDS topic name.
   const std::string& topic_name() const { return topic_name_; }
 
  private:

@@ -59,9 +59,11 @@ class EstimatorLink {
   /// reset of the estimator).
   void ForgetSequence();
 
+  /// Snapshot of the counters.
   EstimatorLinkCounters counters() const;
   /// Number of simulators currently publishing samples to us.
   int MatchedSampleWriters() const;
+  /// The options in use (namespace normalised).
   const TransportOptions& options() const;
 
  private:

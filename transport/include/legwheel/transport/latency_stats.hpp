@@ -23,6 +23,7 @@ class LatencyHistogram {
  public:
   static constexpr double kBinUs = 0.5;
   static constexpr int kNumBins = 100000;
+  /// Allocates the bins once (400 kB), all counts zero.
   LatencyHistogram();
   /// Adds one duration, us (negative values count as 0). Never allocates.
   void Add(double value_us);

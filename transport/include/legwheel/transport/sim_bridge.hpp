@@ -71,11 +71,13 @@ class SimBridge {
   LatencySummary LatencyStats() const;
   /// The estimator's own compute time (ContactEstimate::compute_time_us) over the same estimates.
   LatencySummary ComputeTimeStats() const;
+  /// Snapshot of the counters (thread-safe).
   SimBridgeCounters counters() const;
 
   /// One line for error messages: topics, matched readers/writers, last seq published and
   /// received, e.g. "rt/corgi/sensor_sample: 0 readers; rt/corgi/contact_estimate: 0 writers; ...".
   std::string DescribeLink() const;
+  /// The options in use (namespace normalised).
   const TransportOptions& options() const;
 
  private:

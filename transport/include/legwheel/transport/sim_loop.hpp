@@ -68,13 +68,16 @@ class SimLoop {
   /// contract as Tick). lockstep: returns 0.
   int Finish(double grace_s, ContactEstimate* out, int capacity);
 
+  /// Loop timing so far (ticks, deadline misses, bridge work percentiles).
   SimLoopStats stats() const;
   /// JSON members for summary.json, without braces:
   /// "clock_mode": "...", "e2e_latency_us": {...}, "estimator_compute_us": {...},
   /// "dds": {samples_published, estimates_received, ..., deadline_misses, ...}
   std::string SummaryJsonMembers() const;
 
+  /// The bridge underneath (latency statistics, counters, DescribeLink()).
   SimBridge& bridge() { return bridge_; }
+  /// The loop options in use.
   const SimLoopOptions& options() const { return options_; }
 
  private:
