@@ -6,7 +6,6 @@
 //   estimator_service --robot config/robot.yaml --config config/estimator.yaml
 //       --domain 0 --namespace corgi --robot-id 0
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <csignal>
 #include <exception>
@@ -88,27 +87,31 @@ int main(int argc, char** argv) {
         const auto t0 = Clock::now();
         estimator.Step(sample, &estimate);
         if (!(estimate.compute_time_us > 0.0)) {
-          estimate.compute_time_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+          estimate.compute_time_us =
+              std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
         }
-        if (event == legwheel::transport::SampleEvent::kGap) estimate.status |= legwheel::kEstimateReset;
+        if (event == legwheel::transport::SampleEvent::kGap)
+          estimate.status |= legwheel::kEstimateReset;
         link.Publish(estimate);
       }
       if (stats_period_s > 0.0 && Clock::now() >= next_stats) {
         const auto c = link.counters();
-        log->info("samples received {}, accepted {}, rejected {}, other robot {}, seq gaps {}; "
-                  "estimates published {}",
-                  c.samples_received, c.samples_accepted, c.samples_rejected, c.samples_foreign,
-                  c.seq_gaps, c.estimates_published);
+        log->info(
+            "samples received {}, accepted {}, rejected {}, other robot {}, seq gaps {}; "
+            "estimates published {}",
+            c.samples_received, c.samples_accepted, c.samples_rejected, c.samples_foreign,
+            c.seq_gaps, c.estimates_published);
         next_stats += std::chrono::duration_cast<Clock::duration>(
             std::chrono::duration<double>(stats_period_s));
       }
     }
     const auto c = link.counters();
-    log->info("shutting down: samples received {}, accepted {}, rejected {}, other robot id {}, "
-              "seq gaps {} (samples missing {}), observer resets {}, estimates published {}, "
-              "publish failures {}",
-              c.samples_received, c.samples_accepted, c.samples_rejected, c.samples_foreign,
-              c.seq_gaps, c.samples_missing, resets, c.estimates_published, c.publish_failures);
+    log->info(
+        "shutting down: samples received {}, accepted {}, rejected {}, other robot id {}, "
+        "seq gaps {} (samples missing {}), observer resets {}, estimates published {}, "
+        "publish failures {}",
+        c.samples_received, c.samples_accepted, c.samples_rejected, c.samples_foreign, c.seq_gaps,
+        c.samples_missing, resets, c.estimates_published, c.publish_failures);
     return 0;
   } catch (const legwheel::ConfigError& e) {
     log->critical("configuration error: {}", e.what());

@@ -20,23 +20,33 @@ bool TupleLess(const std::array<int, kNumLegs>& a, const std::array<int, kNumLeg
 
 int BuildTree(const CandidateSet& set, int lo, int hi, SearchScratch::Node* nodes, int* count) {
   const int id = (*count)++;
-  SearchScratch::Node& nd = nodes[id];
-  nd.lo = lo;
-  nd.hi = hi;
+  nodes[id].lo = lo;
+  nodes[id].hi = hi;
   if (hi - lo == 1) {
-    nd.left = nd.right = -1;
-    nd.bmin = nd.bmax = set.w[lo];
+    nodes[id].left = nodes[id].right = -1;
+    nodes[id].bmin = nodes[id].bmax = set.w[lo];
+    nodes[id].width = 0.0;
     return id;
   }
   const int mid = lo + (hi - lo) / 2;
   const int l = BuildTree(set, lo, mid, nodes, count);
   const int r = BuildTree(set, mid, hi, nodes, count);
-  SearchScratch::Node& n2 = nodes[id];  // (array storage: reference stays valid)
-  n2.left = l;
-  n2.right = r;
-  n2.bmin = nodes[l].bmin.cwiseMin(nodes[r].bmin);
-  n2.bmax = nodes[l].bmax.cwiseMax(nodes[r].bmax);
+  SearchScratch::Node& nd = nodes[id];
+  nd.left = l;
+  nd.right = r;
+  nd.bmin = nodes[l].bmin.cwiseMin(nodes[r].bmin);
+  nd.bmax = nodes[l].bmax.cwiseMax(nodes[r].bmax);
+  nd.width = (nd.bmax - nd.bmin).maxCoeff();
   return id;
+}
+
+inline double BoxGap(const Vec4& lo, const Vec4& hi, const Vec4& t) {
+  double lb = 0.0;
+  for (int d = 0; d < 4; ++d) {
+    const double g = std::max(0.0, std::max(lo[d] - t[d], t[d] - hi[d]));
+    lb += g * g;
+  }
+  return lb;
 }
 
 }  // namespace
@@ -82,76 +92,140 @@ double BruteForceSearch(const CandidateSet* const* sets, int n, const Vec4& t,
   return best_cost;
 }
 
-double FastSearch(const CandidateSet* const* sets, int n, const Vec4& t, SearchScratch* sc,
+double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, SearchScratch* sc,
                   std::array<int, kNumLegs>* best, double upper_bound) {
+  double U = upper_bound;
+  auto prune = [&](double lb) { return lb > U * (1.0 + 1e-9) + 1e-12; };
+  // Pre-pass (only with a finite incumbent): drop candidates that cannot reach U.
+  const CandidateSet* sets[kNumLegs];
   for (int i = 0; i < n; ++i) {
+    CandidateSet& f = sc->filtered[i];
+    f.size = sets_in[i]->size;
+    for (int c = 0; c < f.size; ++c) {
+      f.w[c] = sets_in[i]->w[c];
+      sc->original[i][c] = static_cast<int16_t>(c);
+    }
+    sets[i] = &f;
+  }
+  if (std::isfinite(U) && n > 1) {
+    for (int pass = 0; pass < 4; ++pass) {
+      Vec4 lo[kNumLegs], hi[kNumLegs];
+      for (int i = 0; i < n; ++i) {
+        const CandidateSet& f = sc->filtered[i];
+        lo[i] = hi[i] = f.w[0];
+        for (int c = 1; c < f.size; ++c) {
+          lo[i] = lo[i].cwiseMin(f.w[c]);
+          hi[i] = hi[i].cwiseMax(f.w[c]);
+        }
+      }
+      bool changed = false;
+      for (int i = 0; i < n; ++i) {
+        Vec4 olo = Vec4::Zero(), ohi = Vec4::Zero();
+        for (int j = 0; j < n; ++j)
+          if (j != i) {
+            olo += lo[j];
+            ohi += hi[j];
+          }
+        CandidateSet& f = sc->filtered[i];
+        int m = 0;
+        for (int c = 0; c < f.size; ++c) {
+          if (prune(BoxGap(olo, ohi, t - f.w[c]))) continue;
+          f.w[m] = f.w[c];
+          sc->original[i][m] = sc->original[i][c];
+          ++m;
+        }
+        changed = changed || m != f.size;
+        f.size = m;
+        if (m == 0) {  // nothing reaches U: only possible if U was not feasible
+          best->fill(-1);
+          return kInf;
+        }
+      }
+      if (!changed) break;
+    }
+  }
+  sc->kept = 0;
+  for (int i = 0; i < n; ++i) {
+    sc->kept += sets[i]->size;
     sc->num_nodes[i] = 0;
     BuildTree(*sets[i], 0, sets[i]->size, sc->tree[i].data(), &sc->num_nodes[i]);
   }
-  double U = upper_bound;
   bool have_best = false;
+  std::array<int, kNumLegs> best_local{-1, -1, -1, -1};
   best->fill(-1);
-  auto lower_bound = [&](const std::array<int16_t, kNumLegs>& nodes) {
-    Vec4 lo = Vec4::Zero(), hi = Vec4::Zero();
-    for (int i = 0; i < n; ++i) {
-      lo += sc->tree[i][nodes[i]].bmin;
-      hi += sc->tree[i][nodes[i]].bmax;
+  auto consider = [&](const std::array<int, kNumLegs>& idx) {
+    Vec4 s = Vec4::Zero();
+    for (int i = 0; i < n; ++i) s = s + sets[i]->w[idx[i]];
+    const double c = SearchCost(t, s);
+    if (c < U || (c == U && (!have_best || TupleLess(idx, best_local, n)))) {
+      U = c;
+      best_local = idx;
+      have_best = true;
     }
-    double lb = 0.0;
-    for (int d = 0; d < 4; ++d) {
-      const double g = std::max(0.0, std::max(lo[d] - t[d], t[d] - hi[d]));
-      lb += g * g;
-    }
-    return lb;
   };
-  auto prune = [&](double lb) { return lb > U * (1.0 + 1e-9) + 1e-12; };
   int top = 0;
-  SearchScratch::Entry root{};
+  SearchScratch::Entry& root = sc->stack[top++];
   root.node.fill(0);
-  root.lb = lower_bound(root.node);
-  sc->stack[top++] = root;
+  root.sum_lo.setZero();
+  root.sum_hi.setZero();
+  for (int i = 0; i < n; ++i) {
+    root.sum_lo += sc->tree[i][0].bmin;
+    root.sum_hi += sc->tree[i][0].bmax;
+  }
+  root.lb = BoxGap(root.sum_lo, root.sum_hi, t);
   sc->visits = 0;
   while (top > 0) {
     const SearchScratch::Entry e = sc->stack[--top];
     ++sc->visits;
     if (prune(e.lb)) continue;
-    // Split the set whose node box is widest.
-    int split = -1;
+    int split = -1, open = 0;
     double widest = -1.0;
     for (int i = 0; i < n; ++i) {
       const SearchScratch::Node& nd = sc->tree[i][e.node[i]];
       if (nd.left < 0) continue;
-      const double wdt = (nd.bmax - nd.bmin).maxCoeff();
-      if (wdt > widest) { widest = wdt; split = i; }
+      ++open;
+      if (nd.width > widest) {
+        widest = nd.width;
+        split = i;
+      }
     }
+    std::array<int, kNumLegs> idx{-1, -1, -1, -1};
+    for (int i = 0; i < n; ++i) idx[i] = sc->tree[i][e.node[i]].lo;
     if (split < 0) {
-      std::array<int, kNumLegs> idx{-1, -1, -1, -1};
-      Vec4 s = Vec4::Zero();
-      for (int i = 0; i < n; ++i) {
-        idx[i] = sc->tree[i][e.node[i]].lo;
-        s = s + sets[i]->w[idx[i]];
-      }
-      const double c = SearchCost(t, s);
-      if (c < U || (c == U && (!have_best || TupleLess(idx, *best, n)))) {
-        U = c;
-        *best = idx;
-        have_best = true;
-      }
+      consider(idx);
       continue;
     }
     const SearchScratch::Node& nd = sc->tree[split][e.node[split]];
-    SearchScratch::Entry a = e, b = e;
-    a.node[split] = static_cast<int16_t>(nd.left);
-    b.node[split] = static_cast<int16_t>(nd.right);
-    a.lb = lower_bound(a.node);
-    b.lb = lower_bound(b.node);
-    // Push the worse child first; on equal bounds visit the left (lower indices) first.
-    const SearchScratch::Entry& first = (b.lb < a.lb) ? a : b;
-    const SearchScratch::Entry& second = (b.lb < a.lb) ? b : a;
-    if (!prune(first.lb) && top < SearchScratch::kMaxStack) sc->stack[top++] = first;
-    if (!prune(second.lb) && top < SearchScratch::kMaxStack) sc->stack[top++] = second;
+    if (open == 1 && nd.hi - nd.lo <= 16) {
+      for (int c = nd.lo; c < nd.hi; ++c) {
+        idx[split] = c;
+        consider(idx);
+      }
+      continue;
+    }
+    const SearchScratch::Node& L = sc->tree[split][nd.left];
+    const SearchScratch::Node& R = sc->tree[split][nd.right];
+    const Vec4 base_lo = e.sum_lo - nd.bmin, base_hi = e.sum_hi - nd.bmax;
+    const Vec4 l_lo = base_lo + L.bmin, l_hi = base_hi + L.bmax;
+    const Vec4 r_lo = base_lo + R.bmin, r_hi = base_hi + R.bmax;
+    const double lb_l = BoxGap(l_lo, l_hi, t), lb_r = BoxGap(r_lo, r_hi, t);
+    // Push the worse child first; on equal bounds the left (lower indices) is visited first.
+    const bool left_first = lb_l <= lb_r;
+    for (int pass = 0; pass < 2; ++pass) {
+      const bool push_left = (pass == 0) ? !left_first : left_first;
+      const double lb = push_left ? lb_l : lb_r;
+      if (prune(lb) || top >= SearchScratch::kMaxStack) continue;
+      SearchScratch::Entry& c = sc->stack[top++];
+      c.node = e.node;
+      c.node[split] = static_cast<int16_t>(push_left ? nd.left : nd.right);
+      c.sum_lo = push_left ? l_lo : r_lo;
+      c.sum_hi = push_left ? l_hi : r_hi;
+      c.lb = lb;
+    }
   }
-  return have_best ? U : kInf;
+  if (!have_best) return kInf;
+  for (int i = 0; i < n; ++i) (*best)[i] = sc->original[i][best_local[i]];
+  return U;
 }
 
 Localiser::Localiser(const RobotDescription& robot, const DynamicsModel& model,
@@ -272,6 +346,8 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
                       double pitch, SearchMode mode, LocalisationResult* result) {
   for (auto& l : result->legs) l.valid = false;
   result->ok = false;
+  const int prev_num = prev_num_;
+  prev_num_ = 0;  // set again on success
   result->grid_cost = result->cost = 0.0;
   if (num <= 0) {
     result->ok = true;
@@ -300,9 +376,33 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
     sets[k] = &s;
   }
   std::array<int, kNumLegs> best;
+  double incumbent = kInf;
+  bool same_set = prev_num == num;
+  for (int k = 0; k < num && same_set; ++k) same_set = prev_leg_[k] == legs[k].leg;
+  if (mode == SearchMode::kFast && same_set) {
+    // Grid candidates nearest the previous solution: a feasible combination, so its cost
+    // bounds the optimum from above.
+    Vec4 sum = Vec4::Zero();
+    bool ok = true;
+    for (int k = 0; k < num && ok; ++k) {
+      int pick = -1;
+      double dist = kInf;
+      for (int c = 0; c < sets_[k].size; ++c) {
+        const RimCandidate& g = grids_[k].c[sets_[k].grid_index[c]];
+        const double d = std::abs(g.alpha_rad - prev_alpha_[k]);
+        if (g.segment == prev_seg_[k] && d < dist) {
+          dist = d;
+          pick = c;
+        }
+      }
+      ok = pick >= 0;
+      if (ok) sum += sets_[k].w[pick];
+    }
+    if (ok) incumbent = SearchCost(t, sum);
+  }
   const double grid_cost = mode == SearchMode::kBruteForce
                                ? BruteForceSearch(sets, num, t, &best)
-                               : FastSearch(sets, num, t, &scratch_, &best, kInf);
+                               : FastSearch(sets, num, t, &scratch_, &best, incumbent);
   if (!std::isfinite(grid_cost)) return false;
   std::array<Vec4, kNumLegs> w;
   for (int k = 0; k < num; ++k) {
@@ -327,6 +427,12 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
     out.p_BoC_B = model_.p_BoH_B[legs[k].leg] + Eigen::Vector3d(rp.p_H.x(), 0.0, rp.p_H.y());
     out.f_contact_H = fH;
     out.valid = true;
+  }
+  prev_num_ = num;
+  for (int k = 0; k < num; ++k) {
+    prev_leg_[k] = legs[k].leg;
+    prev_seg_[k] = seg_[k];
+    prev_alpha_[k] = alpha_[k];
   }
   result->grid_cost = grid_cost;
   result->cost = cost;

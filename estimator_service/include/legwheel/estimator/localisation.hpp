@@ -19,7 +19,14 @@
 //    (nodes hold the bounding box of their candidates' scaled W_i); a product of nodes is
 //    pruned when the distance from W_body to the Minkowski sum of the boxes (a lower bound of
 //    every leaf cost below it) exceeds the best cost found. Exact, typically a few hundred
-//    node visits instead of 9.2 million evaluations with four legs.
+//    node visits instead of 9.2 million evaluations with four legs. The incumbent is seeded
+//    with the grid points nearest the previous sample's solution when the stance set is
+//    unchanged (this only speeds the search up; the result is the same). With an incumbent
+//    cost U, a pre-pass drops every candidate c of leg i with
+//    dist^2(t - W_i(c), sum_{j != i} box_j) > U (no combination through it can reach U),
+//    repeated while boxes shrink; the tree search runs on the survivors (original indices
+//    kept, so ties resolve as in brute force). Nodes of <= 16 candidates whose partners are
+//    all single candidates are scanned directly.
 // Candidates whose J_p has sigma_min / sigma_max below min_jacobian_cond are skipped (their
 // force is undefined, not large), and, with friction_cone_mu > 0, candidates whose force is not
 // inside the friction cone about the inward surface normal (the ground can only push; this
@@ -48,20 +55,25 @@ struct CandidateSet {
 /// Scratch of the exact searches (no allocation per call).
 struct SearchScratch {
   struct Node {
+    Vec4 bmin, bmax;             // bounding box of the node's candidates (scaled W_i)
     int lo = 0, hi = 0;          // candidate index range [lo, hi)
     int left = -1, right = -1;   // children (-1: leaf)
-    Vec4 bmin, bmax;
+    double width = 0.0;          // largest box extent
   };
   static constexpr int kMaxNodes = 2 * kMaxRimCandidates;
   std::array<std::array<Node, kMaxNodes>, kNumLegs> tree;
   std::array<int, kNumLegs> num_nodes{};
   struct Entry {
+    Vec4 sum_lo, sum_hi;         // Minkowski sum of the boxes
     std::array<int16_t, kNumLegs> node;
     double lb;
   };
-  static constexpr int kMaxStack = 256;
+  static constexpr int kMaxStack = 256;  // depth-first: <= sum of tree depths + 1 entries
   std::array<Entry, kMaxStack> stack;
+  std::array<CandidateSet, kNumLegs> filtered;     // candidates surviving the pre-pass
+  std::array<std::array<int16_t, kMaxRimCandidates>, kNumLegs> original;  // their indices
   long visits = 0;  ///< nodes popped in the last fast search (diagnostics)
+  int kept = 0;     ///< candidates kept by the pre-pass, all legs (diagnostics)
 };
 
 /// The canonical cost of a sum s against target t (scaled rows), used by both searches.
@@ -141,6 +153,11 @@ class Localiser {
   std::array<double, kNumLegs> alpha_;      // current alpha per stance slot
   std::array<RimSegment, kNumLegs> seg_;
   SearchScratch scratch_;
+  // Warm start: the previous solution (legs, segments, refined alphas) gives the incumbent.
+  int prev_num_ = 0;
+  std::array<int, kNumLegs> prev_leg_{};
+  std::array<RimSegment, kNumLegs> prev_seg_{};
+  std::array<double, kNumLegs> prev_alpha_{};
 };
 
 }  // namespace legwheel
