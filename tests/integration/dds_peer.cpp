@@ -5,7 +5,6 @@
 //                trivial estimate (no estimator library needed), until SIGINT/SIGTERM.
 // Used by wire_check.sh (tshark) and for latency baselines.
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -76,12 +75,13 @@ int main(int argc, char** argv) {
       link.Publish(e);
     }
     const auto c = link.counters();
-    std::printf("{\"received\": %llu, \"published\": %llu, \"imu\": %llu, \"joint_states\": %llu, "
-                "\"clock\": %llu}\n",
-                static_cast<unsigned long long>(c.samples_received),
-                static_cast<unsigned long long>(c.estimates_published),
-                static_cast<unsigned long long>(counts[0]), static_cast<unsigned long long>(counts[1]),
-                static_cast<unsigned long long>(counts[2]));
+    std::printf(
+        "{\"received\": %llu, \"published\": %llu, \"imu\": %llu, \"joint_states\": %llu, "
+        "\"clock\": %llu}\n",
+        static_cast<unsigned long long>(c.samples_received),
+        static_cast<unsigned long long>(c.estimates_published),
+        static_cast<unsigned long long>(counts[0]), static_cast<unsigned long long>(counts[1]),
+        static_cast<unsigned long long>(counts[2]));
     return 0;
   }
 

@@ -1,7 +1,6 @@
 // Integration tests: SimBridge in this process <-> a real estimator_service process, over
 // Cyclone DDS on loopback (tests/integration/cyclonedds_loopback.xml), one domain per test.
 #include <gtest/gtest.h>
-
 #include <sys/resource.h>
 
 #include <chrono>
@@ -94,8 +93,8 @@ void ExpectNear(const ContactEstimate& a, const ContactEstimate& b, double tol) 
 std::string RecordTrotWithSimServer() {
 #ifdef SIM_SERVER_PATH
   const std::string dir = ::testing::TempDir() + "dds_trot_" + std::to_string(getpid());
-  test::ChildProcess sim({SIM_SERVER_PATH, "--scenario", "trot", "--duration", "5", "--record", dir},
-                         dir + ".log");
+  test::ChildProcess sim(
+      {SIM_SERVER_PATH, "--scenario", "trot", "--duration", "5", "--record", dir}, dir + ".log");
   if (sim.Wait(300.0) == 0) return dir;
   ADD_FAILURE() << "sim_server could not record a trot:\n" << sim.Log();
 #endif
@@ -130,9 +129,10 @@ TEST_F(ServiceTest, LockstepTrotEverySampleAnsweredAndEqualsOfflineReplay) {
   }
   const transport::LatencySummary lat = bridge.LatencyStats();
   const transport::LatencySummary cpu = bridge.ComputeTimeStats();
-  std::printf("[%s] %zu samples; stance leg-samples %d; e2e_latency_us %s; estimator_compute_us %s\n",
-              source.c_str(), samples.size(), stance, transport::LatencyJson(lat).c_str(),
-              transport::LatencyJson(cpu).c_str());
+  std::printf(
+      "[%s] %zu samples; stance leg-samples %d; e2e_latency_us %s; estimator_compute_us %s\n",
+      source.c_str(), samples.size(), stance, transport::LatencyJson(lat).c_str(),
+      transport::LatencyJson(cpu).c_str());
   EXPECT_EQ(lat.count, samples.size());
   service->Signal(SIGTERM);
   EXPECT_EQ(service->Wait(10.0), 0) << service->Log();
@@ -162,8 +162,8 @@ TEST_F(ServiceTest, EstimatorKilledAndRestartedDuringRealtimeRun) {
   std::vector<ContactEstimate> answers;
   answers.reserve(kTicks);
   transport::LatencyHistogram work_us;
-  int overruns = 0;           // ticks whose bridge work took more than the 1 ms period
-  int blocked_overruns = 0;   // ... and in which the thread blocked (voluntary context switch)
+  int overruns = 0;          // ticks whose bridge work took more than the 1 ms period
+  int blocked_overruns = 0;  // ... and in which the thread blocked (voluntary context switch)
   rusage ru0{}, ru1{};
   auto next = Clock::now();
   for (int k = 0; k < kTicks; ++k) {
@@ -204,11 +204,12 @@ TEST_F(ServiceTest, EstimatorKilledAndRestartedDuringRealtimeRun) {
     }
   }
   const transport::LatencySummary w = work_us.Summary();
-  std::printf("realtime: per-tick bridge work us p50 %.1f p99 %.1f max %.1f, overruns %d (blocked %d, "
-              "the rest preempted by other load); "
-              "answers before kill %d, after restart %d; e2e %s\n",
-              w.p50_us, w.p99_us, w.max_us, overruns, blocked_overruns, before, after,
-              transport::LatencyJson(bridge.LatencyStats()).c_str());
+  std::printf(
+      "realtime: per-tick bridge work us p50 %.1f p99 %.1f max %.1f, overruns %d (blocked %d, "
+      "the rest preempted by other load); "
+      "answers before kill %d, after restart %d; e2e %s\n",
+      w.p50_us, w.p99_us, w.max_us, overruns, blocked_overruns, before, after,
+      transport::LatencyJson(bridge.LatencyStats()).c_str());
   EXPECT_GT(before, kKill * 9 / 10);
   EXPECT_GT(after, (kTicks - kRestart) / 2) << service->Log();
   ASSERT_NE(first_after, nullptr);
@@ -248,10 +249,18 @@ TEST_F(ServiceTest, BadSamplesRejectedCountedLoggedRateLimitedAndServiceKeepsRun
   int bad = 0;
   for (size_t k = 5; k < samples.size(); k += 10, ++bad) {
     switch (bad % 4) {
-      case 0: samples[k].motor_torque_nm[3] = std::numeric_limits<double>::quiet_NaN(); break;
-      case 1: samples[k].gyro_B[1] = std::numeric_limits<double>::infinity(); break;
-      case 2: samples[k].accel_B[2] = 1e5; break;
-      default: samples[k].motor_angle_rad[0] = -1e9; break;
+      case 0:
+        samples[k].motor_torque_nm[3] = std::numeric_limits<double>::quiet_NaN();
+        break;
+      case 1:
+        samples[k].gyro_B[1] = std::numeric_limits<double>::infinity();
+        break;
+      case 2:
+        samples[k].accel_B[2] = 1e5;
+        break;
+      default:
+        samples[k].motor_angle_rad[0] = -1e9;
+        break;
     }
   }
   std::vector<ContactEstimate> answers;

@@ -95,7 +95,8 @@ TEST_F(SimServerDdsTest, LockstepTrotAnswersEverySampleAndEqualsOfflineReplay) {
       EXPECT_NEAR(d.legs[i].f_theta_nm, e.legs[i].f_theta_nm, 1e-9) << k;
       EXPECT_NEAR(d.legs[i].stance_probability, e.legs[i].stance_probability, 1e-9) << k;
       EXPECT_NEAR(d.legs[i].alpha_rad, e.legs[i].alpha_rad, 1e-9) << k;
-      for (int c = 0; c < 3; ++c) EXPECT_NEAR(d.legs[i].p_contact_B[c], e.legs[i].p_contact_B[c], 1e-9);
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(d.legs[i].p_contact_B[c], e.legs[i].p_contact_B[c], 1e-9);
     }
     for (int c = 0; c < 4; ++c) EXPECT_NEAR(d.w_body[c], e.w_body[c], 1e-9) << k;
   }

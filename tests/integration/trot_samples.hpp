@@ -35,7 +35,8 @@ inline std::vector<SensorSample> MakeTrotSamples(int count, uint32_t robot_id = 
       s.motor_torque_nm[2 * leg + 1] = -load + 0.4 * std::cos(phase);
     }
     s.gyro_B = {0.02 * std::sin(0.013 * k), 0.05 * std::sin(4.0 * M_PI * s.stamp_s), 0.0};
-    s.accel_B = {0.1 * std::cos(4.0 * M_PI * s.stamp_s), 0.0, 9.81 + 0.5 * std::sin(4.0 * M_PI * s.stamp_s)};
+    s.accel_B = {0.1 * std::cos(4.0 * M_PI * s.stamp_s), 0.0,
+                 9.81 + 0.5 * std::sin(4.0 * M_PI * s.stamp_s)};
     const double pitch = 0.01 * std::sin(4.0 * M_PI * s.stamp_s);
     s.q_WB = {std::cos(0.5 * pitch), 0.0, std::sin(0.5 * pitch), 0.0};
   }

@@ -42,8 +42,8 @@ double FromRosTime(const DdsTime& t);
 
 /// Optional diagonal covariances for sensor_msgs/Imu (ROS: all zero = unknown).
 struct ImuCovariance {
-  double orientation_var = 0.0;       ///< rad^2
-  double angular_velocity_var = 0.0;  ///< (rad/s)^2
+  double orientation_var = 0.0;          ///< rad^2
+  double angular_velocity_var = 0.0;     ///< (rad/s)^2
   double linear_acceleration_var = 0.0;  ///< (m/s^2)^2
 };
 

@@ -14,7 +14,8 @@ dds_entity_t Check(dds_entity_t rc, const char* what, const std::string& name) {
 
 dds_qos_t* MakeQos(const QosProfile& profile) {
   dds_qos_t* qos = dds_create_qos();
-  dds_qset_reliability(qos, profile.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
+  dds_qset_reliability(qos,
+                       profile.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
                        DDS_MSECS(100));
   dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, profile.depth < 1 ? 1 : profile.depth);
   dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
@@ -71,8 +72,8 @@ RawReader::RawReader(dds_entity_t participant, const dds_topic_descriptor_t* des
     dds_delete(topic);
     Check(reader, "cannot create reader on topic", name);
   }
-  readcond = Check(dds_create_readcondition(reader, DDS_ANY_STATE), "cannot create read condition",
-                   name);
+  readcond =
+      Check(dds_create_readcondition(reader, DDS_ANY_STATE), "cannot create read condition", name);
   waitset = Check(dds_create_waitset(participant), "cannot create waitset for", name);
   Check(dds_waitset_attach(waitset, readcond, 0), "cannot attach waitset for", name);
 }

@@ -68,10 +68,11 @@ SampleEvent EstimatorLink::NextSample(double timeout_s, SensorSample* out) {
     if (out->robot_id != m.participant.options().robot_id) {
       ++m.counters.samples_foreign;
       if (m.foreign_log.Allow(now, &suppressed)) {
-        m.log->warn("ignoring sample seq {} of robot id {} on {} (this service is robot id {}); "
-                    "{} more ignored since the last report",
-                    out->seq, out->robot_id, m.samples.topic_name(),
-                    m.participant.options().robot_id, suppressed);
+        m.log->warn(
+            "ignoring sample seq {} of robot id {} on {} (this service is robot id {}); "
+            "{} more ignored since the last report",
+            out->seq, out->robot_id, m.samples.topic_name(), m.participant.options().robot_id,
+            suppressed);
       }
       continue;
     }
@@ -80,13 +81,15 @@ SampleEvent EstimatorLink::NextSample(double timeout_s, SensorSample* out) {
       ++m.counters.samples_rejected;
       if (m.reject_log.Allow(now, &suppressed)) {
         if (check.index >= 0) {
-          m.log->warn("rejected sample seq {}: {}[{}] = {} ({}); answered with bad-input status; "
-                      "{} more rejected since the last report",
-                      out->seq, check.field, check.index, check.value, check.reason, suppressed);
+          m.log->warn(
+              "rejected sample seq {}: {}[{}] = {} ({}); answered with bad-input status; "
+              "{} more rejected since the last report",
+              out->seq, check.field, check.index, check.value, check.reason, suppressed);
         } else {
-          m.log->warn("rejected sample seq {}: {} = {} ({}); answered with bad-input status; "
-                      "{} more rejected since the last report",
-                      out->seq, check.field, check.value, check.reason, suppressed);
+          m.log->warn(
+              "rejected sample seq {}: {} = {} ({}); answered with bad-input status; "
+              "{} more rejected since the last report",
+              out->seq, check.field, check.value, check.reason, suppressed);
         }
       }
       m.PublishRejected(*out);
@@ -100,9 +103,10 @@ SampleEvent EstimatorLink::NextSample(double timeout_s, SensorSample* out) {
       ++m.counters.seq_gaps;
       if (out->seq > m.expected_seq) m.counters.samples_missing += out->seq - m.expected_seq;
       if (m.gap_log.Allow(now, &suppressed)) {
-        m.log->warn("sequence gap: expected seq {}, got {}; resetting the observer "
-                    "({} more gaps since the last report)",
-                    m.expected_seq, out->seq, suppressed);
+        m.log->warn(
+            "sequence gap: expected seq {}, got {}; resetting the observer "
+            "({} more gaps since the last report)",
+            m.expected_seq, out->seq, suppressed);
       }
     }
     m.have_seq = true;

@@ -12,7 +12,8 @@ Participant::Participant(const TransportOptions& options) : options_(options) {
     throw TransportError("DDS domain id " + std::to_string(options_.domain_id) +
                          " out of range [0, 232]");
   }
-  handle_ = dds_create_participant(static_cast<dds_domainid_t>(options_.domain_id), nullptr, nullptr);
+  handle_ =
+      dds_create_participant(static_cast<dds_domainid_t>(options_.domain_id), nullptr, nullptr);
   detail::Check(handle_, "cannot create DDS participant on domain",
                 std::to_string(options_.domain_id) + "' (check CYCLONEDDS_URI");
 }

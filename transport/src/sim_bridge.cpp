@@ -37,8 +37,9 @@ struct SimBridge::Impl {
     const std::string frame = o.ns.empty() ? "base_link" : o.ns + "/base_link";
     std::strncpy(imu_frame.data(), frame.c_str(), imu_frame.size() - 1);
     if (o.publish_ros_std) {
-      imu = std::make_unique<detail::RawWriter>(participant.handle(), &sensor_msgs_msg_dds__Imu__desc,
-                                                participant.TopicName(topic::kImu), qos::kRosSensor);
+      imu =
+          std::make_unique<detail::RawWriter>(participant.handle(), &sensor_msgs_msg_dds__Imu__desc,
+                                              participant.TopicName(topic::kImu), qos::kRosSensor);
       joints = std::make_unique<detail::RawWriter>(
           participant.handle(), &sensor_msgs_msg_dds__JointState__desc,
           participant.TopicName(topic::kJointStates), qos::kRosSensor);
@@ -257,8 +258,8 @@ std::string SimBridge::DescribeLink() const {
     received = m.counters.estimates_received;
   }
   return "domain " + std::to_string(m.participant.options().domain_id) + ", robot id " +
-         std::to_string(m.participant.options().robot_id) + ": " + m.samples.topic_name() + " has " +
-         std::to_string(m.samples.MatchedReaders()) + " reader(s); " +
+         std::to_string(m.participant.options().robot_id) + ": " + m.samples.topic_name() +
+         " has " + std::to_string(m.samples.MatchedReaders()) + " reader(s); " +
          m.participant.TopicName(topic::kContactEstimate) + " has " +
          std::to_string(m.estimates->MatchedWriters()) + " writer(s); last seq published " +
          std::to_string(pub) + ", " + std::to_string(received) + " estimate(s) received" +

@@ -37,9 +37,12 @@ ClockMode ParseClockMode(const std::string& name) {
 
 const char* ClockModeName(ClockMode mode) {
   switch (mode) {
-    case ClockMode::kLockstep: return "lockstep";
-    case ClockMode::kRealtime: return "realtime";
-    case ClockMode::kFast: return "fast";
+    case ClockMode::kLockstep:
+      return "lockstep";
+    case ClockMode::kRealtime:
+      return "realtime";
+    case ClockMode::kFast:
+      return "fast";
   }
   return "?";
 }
@@ -132,8 +135,8 @@ std::string SimLoop::SummaryJsonMembers() const {
          ", \"estimates_bad_input\": " + u(c.estimates_bad_input) +
          ", \"estimates_foreign\": " + u(c.estimates_foreign) +
          ", \"estimates_unmatched\": " + u(c.estimates_unmatched) +
-         ", \"estimates_dropped\": " + u(c.estimates_dropped) +
-         ", \"ticks\": " + u(s.ticks) + ", \"deadline_misses\": " + u(s.deadline_misses) +
+         ", \"estimates_dropped\": " + u(c.estimates_dropped) + ", \"ticks\": " + u(s.ticks) +
+         ", \"deadline_misses\": " + u(s.deadline_misses) +
          ", \"bridge_blocked_ticks\": " + u(s.bridge_blocked_ticks) +
          ", \"bridge_work_us\": " + LatencyJson(s.bridge_work_us) + "}";
 }

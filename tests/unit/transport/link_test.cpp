@@ -67,7 +67,10 @@ TEST_F(LinkTest, WaitWithoutEstimatorTimesOutAndSaysWhy) {
   EXPECT_FALSE(bridge.WaitForEstimate(0, 0.2, &e));
   EXPECT_EQ(bridge.counters().wait_timeouts, 1u);
   const std::string why = bridge.DescribeLink();
-  EXPECT_NE(why.find("rt/unit_link_WaitWithoutEstimatorTimesOutAndSaysWhy/sensor_sample has 0 reader(s)"), std::string::npos) << why;
+  EXPECT_NE(
+      why.find("rt/unit_link_WaitWithoutEstimatorTimesOutAndSaysWhy/sensor_sample has 0 reader(s)"),
+      std::string::npos)
+      << why;
 }
 
 TEST_F(LinkTest, OtherRobotIdsAreIgnoredAndCounted) {

@@ -94,7 +94,8 @@ TEST_F(SimLoopTest, RealtimeKeepsTheWallClockAndNeverWaits) {
   ContactEstimate e[64];
   int received = 0;
   const auto t0 = Clock::now();
-  for (uint64_t k = 0; k < 500; ++k) received += loop.Tick(test::MakeSample(k), test::MakeTruth(k), e, 64);
+  for (uint64_t k = 0; k < 500; ++k)
+    received += loop.Tick(test::MakeSample(k), test::MakeTruth(k), e, 64);
   const double elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
   received += loop.Finish(0.5, e, 64);
   EXPECT_GE(elapsed_s, 0.49);
@@ -111,7 +112,8 @@ TEST_F(SimLoopTest, RealtimeWithoutEstimatorStillRunsOnTime) {
   loop.Start();
   ContactEstimate e[8];
   const auto t0 = Clock::now();
-  for (uint64_t k = 0; k < 300; ++k) EXPECT_EQ(loop.Tick(test::MakeSample(k), test::MakeTruth(k), e, 8), 0);
+  for (uint64_t k = 0; k < 300; ++k)
+    EXPECT_EQ(loop.Tick(test::MakeSample(k), test::MakeTruth(k), e, 8), 0);
   const double elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
   EXPECT_GE(elapsed_s, 0.29);
   EXPECT_LE(elapsed_s, 0.4);
@@ -125,7 +127,8 @@ TEST_F(SimLoopTest, FastDoesNotSleep) {
   ContactEstimate e[64];
   int received = 0;
   const auto t0 = Clock::now();
-  for (uint64_t k = 0; k < 500; ++k) received += loop.Tick(test::MakeSample(k), test::MakeTruth(k), e, 64);
+  for (uint64_t k = 0; k < 500; ++k)
+    received += loop.Tick(test::MakeSample(k), test::MakeTruth(k), e, 64);
   EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 0.45);
   received += loop.Finish(0.5, e, 64);
   // The estimator's reader keeps 100 samples: a burst faster than it can answer may lose some.

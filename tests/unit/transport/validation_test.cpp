@@ -64,7 +64,8 @@ TEST(RateLimiter, LetsOneThroughPerPeriodAndCountsTheRest) {
   uint64_t suppressed = 99;
   EXPECT_TRUE(limiter.Allow(t0, &suppressed));
   EXPECT_EQ(suppressed, 0u);
-  for (int i = 1; i <= 10; ++i) EXPECT_FALSE(limiter.Allow(t0 + std::chrono::milliseconds(i), &suppressed));
+  for (int i = 1; i <= 10; ++i)
+    EXPECT_FALSE(limiter.Allow(t0 + std::chrono::milliseconds(i), &suppressed));
   EXPECT_TRUE(limiter.Allow(t0 + std::chrono::milliseconds(1001), &suppressed));
   EXPECT_EQ(suppressed, 10u);
 }

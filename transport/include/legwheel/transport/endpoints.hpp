@@ -44,8 +44,8 @@ class Writer {
 
 /// Extra wire fields that the plain struct may not hold.
 struct SampleMeta {
-  uint32_t robot_id = 0;         ///< robot id on the wire (GroundTruth has none in the plain type)
-  int64_t source_time_ns = 0;    ///< writer's source timestamp (wall clock), ns
+  uint32_t robot_id = 0;       ///< robot id on the wire (GroundTruth has none in the plain type)
+  int64_t source_time_ns = 0;  ///< writer's source timestamp (wall clock), ns
 };
 
 /// Reads plain T from one topic. Keep one thread per Reader.

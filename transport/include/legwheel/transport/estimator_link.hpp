@@ -32,12 +32,12 @@ enum class SampleEvent {
 
 /// Counters of the estimator side (monotonic over the process lifetime).
 struct EstimatorLinkCounters {
-  uint64_t samples_received = 0;   ///< every sample taken from DDS (any robot id)
-  uint64_t samples_accepted = 0;   ///< handed to the caller
-  uint64_t samples_foreign = 0;    ///< other robot id, ignored
-  uint64_t samples_rejected = 0;   ///< NaN/inf/out of range, answered with kEstimateBadInput
-  uint64_t seq_gaps = 0;           ///< kGap events
-  uint64_t samples_missing = 0;    ///< sum of forward jumps (seq - expected) over the gaps
+  uint64_t samples_received = 0;  ///< every sample taken from DDS (any robot id)
+  uint64_t samples_accepted = 0;  ///< handed to the caller
+  uint64_t samples_foreign = 0;   ///< other robot id, ignored
+  uint64_t samples_rejected = 0;  ///< NaN/inf/out of range, answered with kEstimateBadInput
+  uint64_t seq_gaps = 0;          ///< kGap events
+  uint64_t samples_missing = 0;   ///< sum of forward jumps (seq - expected) over the gaps
   uint64_t estimates_published = 0;
   uint64_t publish_failures = 0;
 };

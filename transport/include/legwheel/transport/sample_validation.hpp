@@ -11,20 +11,20 @@ namespace legwheel::transport {
 
 /// Physical limits of a plausible sample (defaults match the estimator's InputLimits).
 struct SampleLimits {
-  double max_abs_angle_rad = 1.0e4;    ///< encoder angles (legs may turn continuously in wheel mode)
-  double max_abs_torque_nm = 100.0;    ///< torque feedback
-  double max_abs_gyro_radps = 50.0;    ///< gyro
-  double max_abs_accel_mps2 = 300.0;   ///< accelerometer
-  double max_quat_norm_error = 0.1;    ///< | |q_WB| - 1 | allowed
+  double max_abs_angle_rad = 1.0e4;   ///< encoder angles (legs may turn continuously in wheel mode)
+  double max_abs_torque_nm = 100.0;   ///< torque feedback
+  double max_abs_gyro_radps = 50.0;   ///< gyro
+  double max_abs_accel_mps2 = 300.0;  ///< accelerometer
+  double max_quat_norm_error = 0.1;   ///< | |q_WB| - 1 | allowed
 };
 
 /// Result of ValidateSample: ok, or the first offending field (a static string) and value.
 struct SampleCheck {
   bool ok = true;
-  const char* field = "";  ///< e.g. "motor_torque_nm", "stamp_s"
-  int index = -1;          ///< array index inside the field, -1 for scalars
-  double value = 0.0;      ///< offending value (the norm for q_WB)
-  const char* reason = ""; ///< "not finite" or "out of range"
+  const char* field = "";   ///< e.g. "motor_torque_nm", "stamp_s"
+  int index = -1;           ///< array index inside the field, -1 for scalars
+  double value = 0.0;       ///< offending value (the norm for q_WB)
+  const char* reason = "";  ///< "not finite" or "out of range"
 };
 
 /// Checks every field of `sample` against `limits`. Never allocates.

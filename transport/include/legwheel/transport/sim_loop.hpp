@@ -28,20 +28,20 @@ const char* ClockModeName(ClockMode mode);
 
 struct SimLoopOptions {
   ClockMode mode = ClockMode::kLockstep;
-  double period_s = 0.001;            ///< realtime tick period (1 kHz), s
-  double estimate_timeout_s = 1.0;    ///< lockstep: longest wait for one estimate, s
-  double connect_timeout_s = 30.0;    ///< lockstep: longest wait for the estimator at Start(), s
+  double period_s = 0.001;          ///< realtime tick period (1 kHz), s
+  double estimate_timeout_s = 1.0;  ///< lockstep: longest wait for one estimate, s
+  double connect_timeout_s = 30.0;  ///< lockstep: longest wait for the estimator at Start(), s
 };
 
 /// Timing of the loop itself (realtime mode: was the 1 kHz deadline kept, and was the bridge
 /// ever the reason it was not).
 struct SimLoopStats {
   uint64_t ticks = 0;
-  uint64_t deadline_misses = 0;      ///< realtime: ticks that ended after their deadline
-  uint64_t bridge_blocked_ticks = 0; ///< ticks whose bridge work blocked (voluntary context
-                                     ///< switch) for more than a period: would be the estimator's
-                                     ///< fault; expected 0
-  LatencySummary bridge_work_us;     ///< per-tick publish + poll time, us
+  uint64_t deadline_misses = 0;       ///< realtime: ticks that ended after their deadline
+  uint64_t bridge_blocked_ticks = 0;  ///< ticks whose bridge work blocked (voluntary context
+                                      ///< switch) for more than a period: would be the estimator's
+                                      ///< fault; expected 0
+  LatencySummary bridge_work_us;      ///< per-tick publish + poll time, us
 };
 
 class SimLoop {

@@ -22,11 +22,11 @@ class TransportError : public std::runtime_error {
 
 /// Where and as whom a process talks.
 struct TransportOptions {
-  uint32_t domain_id = 0;     ///< DDS domain (0..232); see DefaultDomainId()
-  std::string ns = "corgi";   ///< ROS 2 namespace without slashes at the ends ("" = none)
-  uint32_t robot_id = 0;      ///< written into every sample; samples of other ids are ignored
-  bool publish_clock = true;  ///< sim side: publish rosgraph_msgs/Clock on rt/clock (turn off for
-                              ///< the second robot when two simulators share a domain)
+  uint32_t domain_id = 0;       ///< DDS domain (0..232); see DefaultDomainId()
+  std::string ns = "corgi";     ///< ROS 2 namespace without slashes at the ends ("" = none)
+  uint32_t robot_id = 0;        ///< written into every sample; samples of other ids are ignored
+  bool publish_clock = true;    ///< sim side: publish rosgraph_msgs/Clock on rt/clock (turn off for
+                                ///< the second robot when two simulators share a domain)
   bool publish_ros_std = true;  ///< sim side: publish sensor_msgs/Imu and sensor_msgs/JointState
 };
 
@@ -44,12 +44,12 @@ std::string MakeTopicName(const std::string& ns, const std::string& leaf);
 
 /// The topic leaves of the project (ROS topic names relative to the namespace).
 namespace topic {
-constexpr const char* kSensorSample = "sensor_sample";      ///< legwheel_msgs/SensorSample
-constexpr const char* kGroundTruth = "ground_truth";        ///< legwheel_msgs/GroundTruth
+constexpr const char* kSensorSample = "sensor_sample";        ///< legwheel_msgs/SensorSample
+constexpr const char* kGroundTruth = "ground_truth";          ///< legwheel_msgs/GroundTruth
 constexpr const char* kContactEstimate = "contact_estimate";  ///< legwheel_msgs/ContactEstimate
-constexpr const char* kImu = "imu";                         ///< sensor_msgs/Imu
-constexpr const char* kJointStates = "joint_states";        ///< sensor_msgs/JointState
-constexpr const char* kClockTopic = "rt/clock";             ///< rosgraph_msgs/Clock (global)
+constexpr const char* kImu = "imu";                           ///< sensor_msgs/Imu
+constexpr const char* kJointStates = "joint_states";          ///< sensor_msgs/JointState
+constexpr const char* kClockTopic = "rt/clock";               ///< rosgraph_msgs/Clock (global)
 }  // namespace topic
 
 /// QoS of one topic end. Durability is always VOLATILE, data representation XCDR1 (as
