@@ -23,10 +23,11 @@ stairs:
   start_x_m: 0.6            # x of the first riser in the world
   top_depth_m: 1.5
 climb:
-  edge_margin_m: 0.06       # toe centre at least this far in front of a riser face
-  nosing_margin_m: 0.05     # and this far behind a tread's front edge
+  edge_margin_m: 0.13       # toe centre at least this far in front of a riser face
+  nosing_margin_m: 0.06     # and this far behind a tread's front edge
   end_x_m: 0                # 0: stop with the rear hips 0.15 m past the last nosing
   pitch_gain: 1.0
+  foothold_tilt: 0.5        # 0: footholds below the hips in the world, 1: along body -z
 start:
   delay_s: 0.2
   ramp_s: 1.0

@@ -5,15 +5,17 @@ name: hybrid
 kind: legged
 timing:
   period_s: 0.8
-  duty_factor: 0.8
+  duty_factor: 0.75
   phase_offset: [0.75, 0.25, 0.5, 0.0]
 motion:
   speed_mps: 0.12
-  stand_height_m: 0.185
-  swing_height_m: 0.05      # lift of the rim centre in swing
+  stand_height_m: 0.178
+  swing_height_m: 0.03      # lift of the rim centre in swing
+  body_sway_m: 0.03         # fore-aft sway: COM away from the support-triangle diagonal
 stance:
-  segment: lower_L
-  theta_deg: 80             # linkage opening at mid-stance
+  segment: lower_L          # front legs tilted back: the lower L rim (front side) rolls
+  segment_hind: lower_R     # hind legs tilted forward (mirror): contacts symmetric about the COM
+  theta_deg: 65             # linkage opening at mid-stance
 start:
   delay_s: 0.2
   ramp_s: 1.0

@@ -12,6 +12,7 @@ motion:
   speed_mps: 0.1
   stand_height_m: 0.25      # hip above the ground
   swing_height_m: 0.04      # toe clearance in swing
+  body_sway_m: 0.04         # fore-aft sway: COM away from the support-triangle diagonal
 stance:
   segment: toe              # toe tyre about G rolls on the ground
   foot_x_m: 0.0             # toe below the hip at mid-stance

@@ -205,12 +205,14 @@ class ClimbPlanner {
       Foothold h;
       h.t_td = t_lo + t_swing;
       const double t_mid = std::min(h.t_td + 0.5 * g_.duty_factor * T, t_end);
-      // Below the hip along the body's (pitched) vertical at mid-stance.
+      // Below the hip at mid-stance, moved forward along the pitched body's vertical by
+      // foothold_tilt (0: straight below in the world, 1: along the body's -z axis).
       const BodyPose b_mid = Body(t_mid);
       const Vec2 hip = HipW(leg, b_mid);
       double x = hip.x() + g_.foot_x_m;
       for (int it = 0; it < 3; ++it) {
-        x = hip.x() + g_.foot_x_m + std::tan(b_mid.pitch) * (hip.y() - s_.HeightAt(x) - r);
+        x = hip.x() + g_.foot_x_m +
+            g_.climb.foothold_tilt * std::tan(b_mid.pitch) * (hip.y() - s_.HeightAt(x) - r);
       }
       x = SafeFootX(x);
       h.p_W = Vec2(x, s_.HeightAt(x) + r);

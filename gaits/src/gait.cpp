@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "legwheel/config_reader.hpp"
@@ -61,7 +62,10 @@ double StairGeometry::HeightAt(double x_W_m) const {
 }
 
 std::string GaitFilePath(const std::string& scenario, const std::string& gait_dir) {
-  const std::string dir = gait_dir.empty() ? std::string(LEGWHEEL_GAIT_DIR) : gait_dir;
+  const char* env = std::getenv("LEGWHEEL_GAIT_DIR");
+  const std::string dir = !gait_dir.empty()    ? gait_dir
+                          : (env && *env) ? std::string(env)
+                                          : std::string(LEGWHEEL_GAIT_DIR);
   return dir + "/" + scenario + ".yaml";
 }
 
@@ -92,15 +96,22 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
     std::copy(ph.begin(), ph.end(), g.phase_offset.begin());
     g.stand_height_m = cfg.Number("motion.stand_height_m", 0.1, 0.36);
     g.swing_height_m = cfg.Number("motion.swing_height_m", 0.005, 0.25);
+    g.body_sway_m = cfg.Number("motion.body_sway_m", 0.0, 0.1, 0.0);
     const std::string seg = cfg.String("stance.segment", {"toe", "lower_L", "lower_R"});
     g.stance_segment = ParseSegment(seg);
+    g.stance_segment_hind =
+        ParseSegment(cfg.String("stance.segment_hind", {"toe", "lower_L", "lower_R"}, seg));
+    if ((g.stance_segment == RimSegment::kToe) != (g.stance_segment_hind == RimSegment::kToe)) {
+      Bad(g, "stance.segment_hind", "front and hind legs must both stand on the toe or both on a lower rim");
+    }
     if (g.stance_segment == RimSegment::kToe) {
       g.foot_x_m = cfg.Number("stance.foot_x_m", -0.1, 0.1, 0.0);
     } else {
       g.stance_theta_rad = cfg.Number("stance.theta_deg", 30.0, 160.0) * kDeg;
     }
     known.insert(known.end(), {"timing.period_s", "timing.duty_factor", "timing.phase_offset",
-                               "motion.stand_height_m", "motion.swing_height_m", "stance.segment",
+                               "motion.stand_height_m", "motion.swing_height_m", "motion.body_sway_m",
+                               "stance.segment", "stance.segment_hind",
                                "stance.foot_x_m", "stance.theta_deg"});
   }
   if (g.kind == GaitKind::kClimb) {
@@ -114,9 +125,11 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
     g.climb.nosing_margin_m = cfg.Number("climb.nosing_margin_m", 0.0, 0.2, 0.04);
     g.climb.end_x_m = cfg.Number("climb.end_x_m", 0.0, 20.0, 0.0);
     g.climb.pitch_gain = cfg.Number("climb.pitch_gain", 0.0, 1.5, 1.0);
+    g.climb.foothold_tilt = cfg.Number("climb.foothold_tilt", 0.0, 1.0, 0.0);
     known.insert(known.end(), {"stairs.num_steps", "stairs.rise_m", "stairs.depth_m",
                                "stairs.start_x_m", "stairs.top_depth_m", "climb.edge_margin_m",
-                               "climb.nosing_margin_m", "climb.end_x_m", "climb.pitch_gain"});
+                               "climb.nosing_margin_m", "climb.end_x_m", "climb.pitch_gain",
+                               "climb.foothold_tilt"});
   }
   cfg.RejectUnknownKeys(known);
   ValidateGait(g);
@@ -166,12 +179,22 @@ void ValidateGait(const Gait& g) {
   }
   CheckRange(g, "stand_height_m", g.stand_height_m, 0.1, 0.36);
   CheckRange(g, "swing_height_m", g.swing_height_m, 0.005, 0.25);
+  CheckRange(g, "motion.body_sway_m", g.body_sway_m, 0.0, 0.1);
+  auto half_apart = [](double a, double b) { return std::abs(std::abs(a - b) - 0.5) < 1e-9; };
+  if (g.body_sway_m > 0.0 && !(half_apart(g.phase_offset[kLF], g.phase_offset[kRF]) &&
+                               half_apart(g.phase_offset[kRH], g.phase_offset[kLH]))) {
+    Bad(g, "motion.body_sway_m", "sway needs LF/RF and RH/LH half a period apart (a four-beat walk)");
+  }
   if (g.kind == GaitKind::kClimb) {
     CheckRange(g, "stair_height_m", g.stairs.rise_m, 0.02, 0.2);
     CheckRange(g, "stair_depth_m", g.stairs.depth_m, 0.2, 1.0);
     CheckRange(g, "stair_start_x_m", g.stairs.start_x_m, 0.4, 5.0);
     if (g.speed_mps <= 0.0) Bad(g, "speed_mps", "the climb needs a positive speed");
   }
+}
+
+RimSegment StanceSegment(const Gait& gait, int leg) {
+  return (leg == kLF || leg == kRF) ? gait.stance_segment : gait.stance_segment_hind;
 }
 
 double LegPhase(const Gait& gait, int leg, double t_s) {

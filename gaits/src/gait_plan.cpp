@@ -33,9 +33,9 @@ double SwingLift(double s) {
 }
 
 // Mid-stance pose: toe under the hip (plus foot_x) or a lower rim touching with the leg tilted.
-LegAngles MidStancePose(const RobotDescription& robot, const Gait& g, double rho) {
+LegAngles MidStancePose(const RobotDescription& robot, const Gait& g, RimSegment seg, double rho) {
   const double z_c = -(g.stand_height_m - rho);
-  if (g.stance_segment == RimSegment::kToe) {
+  if (seg == RimSegment::kToe) {
     const IkResult ik = SolveToeIk(robot, Vec2(g.foot_x_m, z_c));
     if (!ik.ok()) {
       PlanFail(g, "stand_height_m", std::string("toe stance out of reach: ") + ToString(ik.status));
@@ -43,7 +43,7 @@ LegAngles MidStancePose(const RobotDescription& robot, const Gait& g, double rho
     return ik.angles;
   }
   const RimGeometry geom = ComputeRimGeometry(robot.linkage, g.stance_theta_rad);
-  const Vec2 c = geom[g.stance_segment].center;
+  const Vec2 c = geom[seg].center;
   const double cos_tilt = (g.stand_height_m - rho) / c.norm();
   if (cos_tilt >= 1.0 || cos_tilt <= 0.0) {
     std::ostringstream os;
@@ -55,7 +55,7 @@ LegAngles MidStancePose(const RobotDescription& robot, const Gait& g, double rho
   // Rear-facing lower L rim needs the leg tilted back (beta < 0), lower R forward.
   const double tilt = std::acos(cos_tilt);
   const double psi_c = AngleFromDown(c);
-  const double beta = (g.stance_segment == RimSegment::kLowerL ? -tilt : tilt) - psi_c;
+  const double beta = (seg == RimSegment::kLowerL ? -tilt : tilt) - psi_c;
   return {g.stance_theta_rad, beta};
 }
 
@@ -72,11 +72,11 @@ void CheckTheta(const RobotDescription& robot, const Gait& g, const LegAngles& a
 
 // Rolling stance: solves C(theta, beta) = (X_mid - rho (phi - phi_mid) - v tau, z_c) by Newton
 // from `seed`.
-LegAngles SolveStance(const RobotDescription& robot, const Gait& g, double rho, double z_c,
+LegAngles SolveStance(const RobotDescription& robot, const Gait& g, RimSegment seg, double rho, double z_c,
                       double x_mid, double phi_mid, double tau, LegAngles seed) {
   LegAngles a = seed;
   for (int it = 0; it < 40; ++it) {
-    const SegmentPose s = ComputeSegmentPose(robot, g.stance_segment, a);
+    const SegmentPose s = ComputeSegmentPose(robot, seg, a);
     const Vec2 F(s.p_HoC_H.x() + rho * (s.phi_rad - phi_mid) - x_mid + g.speed_mps * tau,
                  s.p_HoC_H.y() - z_c);
     if (F.norm() < 1e-11) return a;
@@ -95,16 +95,16 @@ LegAngles SolveStance(const RobotDescription& robot, const Gait& g, double rho, 
 }
 
 // Centre of the segment at `target` (swing), by the model's toe IK or Newton on the rim centre.
-LegAngles SolveCentre(const RobotDescription& robot, const Gait& g, const Vec2& target,
+LegAngles SolveCentre(const RobotDescription& robot, const Gait& g, RimSegment seg, const Vec2& target,
                       LegAngles seed) {
-  if (g.stance_segment == RimSegment::kToe) {
+  if (seg == RimSegment::kToe) {
     const IkResult ik = SolveToeIk(robot, target);
     if (!ik.ok()) PlanFail(g, "swing_height_m / speed_mps", std::string("swing: ") + ToString(ik.status));
     return ik.angles;
   }
   LegAngles a = seed;
   for (int it = 0; it < 40; ++it) {
-    const SegmentPose s = ComputeSegmentPose(robot, g.stance_segment, a);
+    const SegmentPose s = ComputeSegmentPose(robot, seg, a);
     const Vec2 F = s.p_HoC_H - target;
     if (F.norm() < 1e-11) return a;
     const Vec2 d = Solve2(s.dC_deta, F);
@@ -114,20 +114,32 @@ LegAngles SolveCentre(const RobotDescription& robot, const Gait& g, const Vec2& 
   PlanFail(g, "swing_height_m / speed_mps", "swing: the rim centre cannot reach its path");
 }
 
+void PlanLegCycle(const RobotDescription& robot, GaitPlan* plan, int leg, int n);
+
 void PlanLegged(const RobotDescription& robot, GaitPlan* plan) {
   const Gait& g = plan->gait;
+  plan->body_height_m = g.stand_height_m - robot.p_BoH_B[0].z();
+  const int n = std::clamp(static_cast<int>(std::lround(g.period_s / 1e-3)), 400, 8000);
+  for (int leg = 0; leg < kNumLegs; ++leg) PlanLegCycle(robot, plan, leg, n);
+}
+
+// One leg's cycle: rolling stance (with the body's fore-aft sway) and swing.
+void PlanLegCycle(const RobotDescription& robot, GaitPlan* plan, int leg, int n) {
+  const Gait& g = plan->gait;
+  const RimSegment seg = StanceSegment(g, leg);
   const double rho = plan->rho_m;
   const double z_c = -(g.stand_height_m - rho);
-  const LegAngles mid = MidStancePose(robot, g, rho);
-  plan->neutral.fill(mid);
-  plan->body_height_m = g.stand_height_m - robot.p_BoH_B[0].z();
-  const SegmentPose mid_pose = ComputeSegmentPose(robot, g.stance_segment, mid);
+  const LegAngles mid = MidStancePose(robot, g, seg, rho);
+  plan->neutral[leg] = mid;
+  const SegmentPose mid_pose = ComputeSegmentPose(robot, seg, mid);
   const double x_mid = mid_pose.p_HoC_H.x(), phi_mid = mid_pose.phi_rad;
-
-  const int n = std::clamp(static_cast<int>(std::lround(g.period_s / 1e-3)), 400, 8000);
-  plan->cycle.assign(n, LegSample{});
+  auto& cycle = plan->cycles[leg];
+  cycle.assign(n, LegSample{});
+  // Body sway at the global time of leg phase p (the stance point moves back as it moves on).
+  auto sway = [&](double p) { return BodySwayX(g, (p - g.phase_offset[leg]) * g.period_s); };
   const double t_stance = g.duty_factor * g.period_s;
-  auto tau_of = [&](int k) { return (static_cast<double>(k) / n) * g.period_s - 0.5 * t_stance; };
+  auto phase_of = [&](int k) { return static_cast<double>(k) / n; };
+  auto tau_of = [&](int k) { return phase_of(k) * g.period_s - 0.5 * t_stance; };
   int k_mid = 0;
   int num_stance = 0;
   for (int k = 0; k < n; ++k) {
@@ -136,46 +148,83 @@ void PlanLegged(const RobotDescription& robot, GaitPlan* plan) {
   // Stance: march from the middle outward so every Newton solve starts next to its root.
   k_mid = std::clamp(static_cast<int>(std::lround(0.5 * g.duty_factor * n)), 0, num_stance - 1);
   auto fill_stance = [&](int k, const LegAngles& a) {
-    LegSample& s = plan->cycle[k];
+    LegSample& s = cycle[k];
     s.angles = a;
     s.stance = true;
-    const SegmentPose p = ComputeSegmentPose(robot, g.stance_segment, a);
+    const SegmentPose p = ComputeSegmentPose(robot, seg, a);
     s.contact_alpha_rad = -p.phi_rad;
     s.p_HoC_H = p.p_HoC_H;
     CheckTheta(robot, g, a, "stance");
   };
-  LegAngles a = SolveStance(robot, g, rho, z_c, x_mid, phi_mid, tau_of(k_mid), mid);
+  LegAngles a = SolveStance(robot, g, seg, rho, z_c, x_mid - sway(phase_of(k_mid)), phi_mid, tau_of(k_mid), mid);
   fill_stance(k_mid, a);
   for (int k = k_mid + 1; k < num_stance; ++k) {
-    a = SolveStance(robot, g, rho, z_c, x_mid, phi_mid, tau_of(k), a);
+    a = SolveStance(robot, g, seg, rho, z_c, x_mid - sway(phase_of(k)), phi_mid, tau_of(k), a);
     fill_stance(k, a);
   }
   const LegAngles lift_off =
-      SolveStance(robot, g, rho, z_c, x_mid, phi_mid, 0.5 * t_stance, a);
-  a = plan->cycle[k_mid].angles;
+      SolveStance(robot, g, seg, rho, z_c, x_mid - sway(g.duty_factor), phi_mid, 0.5 * t_stance, a);
+  a = cycle[k_mid].angles;
   for (int k = k_mid - 1; k >= 0; --k) {
-    a = SolveStance(robot, g, rho, z_c, x_mid, phi_mid, tau_of(k), a);
+    a = SolveStance(robot, g, seg, rho, z_c, x_mid - sway(phase_of(k)), phi_mid, tau_of(k), a);
     fill_stance(k, a);
   }
   const LegAngles touch_down =
-      SolveStance(robot, g, rho, z_c, x_mid, phi_mid, -0.5 * t_stance, a);
+      SolveStance(robot, g, seg, rho, z_c, x_mid - sway(0.0), phi_mid, -0.5 * t_stance, a);
 
-  // Swing: cycloid of the segment centre from lift-off to touch-down, hip frame.
-  const Vec2 c_lo = ComputeSegmentPose(robot, g.stance_segment, lift_off).p_HoC_H;
-  const Vec2 c_td = ComputeSegmentPose(robot, g.stance_segment, touch_down).p_HoC_H;
   const double t_swing = g.period_s - t_stance;
-  a = lift_off;
-  for (int k = num_stance; k < n; ++k) {
+  auto swing_s = [&](int k) {
     const double t = static_cast<double>(k) / n * g.period_s - t_stance;
-    const double s = std::clamp(t / t_swing, 0.0, 1.0);
+    return std::clamp(t / t_swing, 0.0, 1.0);
+  };
+  if (seg == RimSegment::kToe) {
+    // Toe swing: cycloid of G from lift-off to touch-down, hip frame, by the model's toe IK.
+    const Vec2 c_lo = ComputeSegmentPose(robot, seg, lift_off).p_HoC_H;
+    const Vec2 c_td = ComputeSegmentPose(robot, seg, touch_down).p_HoC_H;
+    a = lift_off;
+    for (int k = num_stance; k < n; ++k) {
+      const double s = swing_s(k);
+      const double u = s - std::sin(2.0 * M_PI * s) / (2.0 * M_PI);
+      const Vec2 target(Lerp(c_lo.x(), c_td.x(), u), z_c + g.swing_height_m * SwingLift(s));
+      a = SolveCentre(robot, g, seg, target, a);
+      CheckTheta(robot, g, a, "swing");
+      LegSample& out = cycle[k];
+      out.angles = a;
+      out.stance = false;
+      out.p_HoC_H = target;
+    }
+    return;
+  }
+  // Rim swing: in joint space from lift-off to touch-down, the linkage folded by d_theta *
+  // lift(s). A tilted leg's upper rim swings low, so the fold is the smallest (1 deg steps)
+  // that keeps the lowest point of the whole leg swing_height * lift(s) above the ground.
+  auto pose_at = [&](double s, double d_theta) {
     const double u = s - std::sin(2.0 * M_PI * s) / (2.0 * M_PI);
-    const Vec2 target(Lerp(c_lo.x(), c_td.x(), u), z_c + g.swing_height_m * SwingLift(s));
-    a = SolveCentre(robot, g, target, a);
-    CheckTheta(robot, g, a, "swing");
-    LegSample& out = plan->cycle[k];
-    out.angles = a;
+    return LegAngles{Lerp(lift_off.theta_rad, touch_down.theta_rad, u) - d_theta * SwingLift(s),
+                     Lerp(lift_off.beta_rad, touch_down.beta_rad, u)};
+  };
+  double d_theta = 0.0;
+  for (;; d_theta += M_PI / 180.0) {
+    if (d_theta > 80.0 * M_PI / 180.0) {
+      PlanFail(g, "swing_height_m", "no fold of the linkage lifts the whole leg that high");
+    }
+    bool ok = true;
+    for (int k = num_stance; k < n && ok; ++k) {
+      const double s = swing_s(k);
+      const LegAngles p = pose_at(s, d_theta);
+      if (p.theta_rad < robot.theta_min + kThetaMargin) {
+        PlanFail(g, "swing_height_m", "the fold needed for the swing reaches the wheel-mode limit");
+      }
+      ok = LowestLegPointZ(robot, p) >= -g.stand_height_m + g.swing_height_m * SwingLift(s) - 1e-4;
+    }
+    if (ok) break;
+  }
+  for (int k = num_stance; k < n; ++k) {
+    LegSample& out = cycle[k];
+    out.angles = pose_at(swing_s(k), d_theta);
     out.stance = false;
-    out.p_HoC_H = target;
+    out.p_HoC_H = ComputeSegmentPose(robot, seg, out.angles).p_HoC_H;
+    CheckTheta(robot, g, out.angles, "swing");
   }
 }
 
@@ -195,6 +244,13 @@ LegAngles Interp(const LegSample& a, const LegSample& b, double u) {
 
 [[noreturn]] void PlanFail(const Gait& g, const std::string& field, const std::string& what) {
   throw ConfigError(g.source + ": gait '" + g.name + "': " + field + ": " + what);
+}
+
+double BodySwayX(const Gait& gait, double t_s) {
+  if (gait.body_sway_m <= 0.0) return 0.0;
+  // Global phase of the middle of LF's swing.
+  const double phi0 = 0.5 * (gait.duty_factor + 1.0) - gait.phase_offset[kLF];
+  return -gait.body_sway_m * std::cos(4.0 * M_PI * (t_s / gait.period_s - phi0));
 }
 
 SegmentPose ComputeSegmentPose(const RobotDescription& robot, RimSegment segment,
@@ -271,10 +327,11 @@ LegAngles PlannedLegAngles(const GaitPlan& plan, int leg, double t_s) {
   }
   const double w = GaitWeight(g, t_s);
   if (w <= 0.0) return n;
-  const size_t size = plan.cycle.size();
+  const auto& cycle = plan.cycles[leg];
+  const size_t size = cycle.size();
   const double x = LegPhase(g, leg, t_s) * static_cast<double>(size);
   const size_t i = std::min(static_cast<size_t>(x), size - 1);
-  const LegAngles c = Interp(plan.cycle[i], plan.cycle[(i + 1) % size], x - static_cast<double>(i));
+  const LegAngles c = Interp(cycle[i], cycle[(i + 1) % size], x - static_cast<double>(i));
   return {Lerp(n.theta_rad, c.theta_rad, w), Lerp(n.beta_rad, c.beta_rad, w)};
 }
 

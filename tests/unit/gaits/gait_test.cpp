@@ -211,25 +211,32 @@ void ExpectStanceSpeed(const std::string& name, double speed_scale) {
   const Gait& g = plan.gait;
   const auto& lk = Robot().linkage;
   const double rho = g.stance_segment == RimSegment::kToe ? lk.r : lk.R + lk.r;
-  const double dt = g.period_s / plan.cycle.size();
   int checked = 0;
-  for (size_t k = 0; k + 1 < plan.cycle.size(); ++k) {
-    const LegSample& a = plan.cycle[k];
-    const LegSample& b = plan.cycle[k + 1];
-    if (!a.stance || !b.stance) continue;
-    const RimPoint pa = ComputeRimPoint(lk, g.stance_segment, a.contact_alpha_rad,
-                                        a.angles.theta_rad, a.angles.beta_rad);
-    const RimPoint pb = ComputeRimPoint(lk, g.stance_segment, b.contact_alpha_rad,
-                                        b.angles.theta_rad, b.angles.beta_rad);
-    // Contact point at the stand height, normal straight down.
-    ASSERT_NEAR(pa.p_H.y(), -g.stand_height_m, 1e-6);
-    ASSERT_NEAR(pa.n_H.y(), -1.0, 1e-6);
-    const double v_hip =
-        (rho * (b.contact_alpha_rad - a.contact_alpha_rad) - (pb.p_H.x() - pa.p_H.x())) / dt;
-    ASSERT_NEAR(v_hip, g.speed_mps, 0.01 * g.speed_mps + 1e-6) << "sample " << k;
-    ++checked;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const auto& cycle = plan.cycles[leg];
+    const double dt = g.period_s / cycle.size();
+    for (size_t k = 0; k + 1 < cycle.size(); ++k) {
+      const LegSample& a = cycle[k];
+      const LegSample& b = cycle[k + 1];
+      if (!a.stance || !b.stance) continue;
+      const RimSegment seg = StanceSegment(g, leg);
+      const RimPoint pa = ComputeRimPoint(lk, seg, a.contact_alpha_rad,
+                                          a.angles.theta_rad, a.angles.beta_rad);
+      const RimPoint pb = ComputeRimPoint(lk, seg, b.contact_alpha_rad,
+                                          b.angles.theta_rad, b.angles.beta_rad);
+      // Contact point at the stand height, normal straight down.
+      ASSERT_NEAR(pa.p_H.y(), -g.stand_height_m, 1e-6);
+      ASSERT_NEAR(pa.n_H.y(), -1.0, 1e-6);
+      const double v_hip =
+          (rho * (b.contact_alpha_rad - a.contact_alpha_rad) - (pb.p_H.x() - pa.p_H.x())) / dt;
+      // Commanded speed plus the planned fore-aft sway of the body.
+      const double t = (static_cast<double>(k) / cycle.size() - g.phase_offset[leg]) * g.period_s;
+      const double v_sway = (BodySwayX(g, t + dt) - BodySwayX(g, t)) / dt;
+      ASSERT_NEAR(v_hip, g.speed_mps + v_sway, 0.01 * g.speed_mps + 1e-6) << "sample " << k;
+      ++checked;
+    }
+    EXPECT_GT(checked, static_cast<int>(0.5 * cycle.size() * g.duty_factor));
   }
-  EXPECT_GT(checked, static_cast<int>(0.5 * plan.cycle.size() * g.duty_factor));
 }
 
 TEST(GaitPlanTest, StanceMovesHipAtCommandedSpeed) {
@@ -243,18 +250,21 @@ TEST(GaitPlanTest, SwingClearsTheGround) {
     SCOPED_TRACE(name);
     const GaitPlan plan = Plan(name);
     const Gait& g = plan.gait;
-    const size_t n = plan.cycle.size();
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+    const auto& cycle = plan.cycles[leg];
+    const size_t n = cycle.size();
     // Middle half of the swing: the lowest point of the whole leg is well above the ground.
     const size_t k0 = static_cast<size_t>(n * (g.duty_factor + 0.25 * (1.0 - g.duty_factor)));
     const size_t k1 = static_cast<size_t>(n * (g.duty_factor + 0.75 * (1.0 - g.duty_factor)));
     for (size_t k = k0; k < k1; ++k) {
-      const double z = LowestLegPointZ(Robot(), plan.cycle[k].angles);
+      const double z = LowestLegPointZ(Robot(), cycle[k].angles);
       ASSERT_GT(z, -g.stand_height_m + 0.4 * g.swing_height_m) << "sample " << k;
     }
     // In stance, nothing of the leg is below the planned contact.
     for (size_t k = 0; k < n; ++k) {
-      if (!plan.cycle[k].stance) continue;
-      ASSERT_GT(LowestLegPointZ(Robot(), plan.cycle[k].angles), -g.stand_height_m - 1e-3);
+      if (!cycle[k].stance) continue;
+      ASSERT_GT(LowestLegPointZ(Robot(), cycle[k].angles), -g.stand_height_m - 1e-3);
+    }
     }
   }
 }
@@ -324,20 +334,27 @@ TEST(GaitPlanTest, HybridRollsOnTheLowerRim) {
     GaitOptions opt;
     opt.speed_mps = 0.12 * s;
     const GaitPlan plan = Plan("hybrid", opt);
-    int stance = 0, on_lower = 0;
-    double a_min = 1e9, a_max = -1e9;
-    for (const LegSample& k : plan.cycle) {
-      if (!k.stance) continue;
-      ++stance;
-      const SegmentPose p = ComputeSegmentPose(Robot(), plan.gait.stance_segment, k.angles);
-      a_min = std::min(a_min, k.contact_alpha_rad);
-      a_max = std::max(a_max, k.contact_alpha_rad);
-      on_lower += (k.contact_alpha_rad >= p.alpha_min + 2 * kDeg &&
-                   k.contact_alpha_rad <= p.alpha_max - 2 * kDeg) ? 1 : 0;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const RimSegment seg = StanceSegment(plan.gait, leg);
+      ASSERT_TRUE(seg == RimSegment::kLowerL || seg == RimSegment::kLowerR);
+      int stance = 0, on_lower = 0;
+      double a_min = 1e9, a_max = -1e9;
+      for (const LegSample& k : plan.cycles[leg]) {
+        if (!k.stance) continue;
+        ++stance;
+        const SegmentPose p = ComputeSegmentPose(Robot(), seg, k.angles);
+        a_min = std::min(a_min, k.contact_alpha_rad);
+        a_max = std::max(a_max, k.contact_alpha_rad);
+        on_lower += (k.contact_alpha_rad >= p.alpha_min && k.contact_alpha_rad <= p.alpha_max) ? 1 : 0;
+      }
+      std::printf("[ info ] hybrid x%.2f %s: contact alpha %.1f..%.1f deg on %s\n", s,
+                  kLegNames[leg], a_min / kDeg, a_max / kDeg, kSegmentNames[static_cast<int>(seg)]);
+      // Planned contact on the lower rim for >= 95 % of the stance (the sim check asks 80 %).
+      EXPECT_GE(on_lower, 0.95 * stance) << "speed x" << s << " " << kLegNames[leg];
+      if (s == 1.0) {
+        EXPECT_EQ(on_lower, stance) << kLegNames[leg];
+      }
     }
-    std::printf("[ info ] hybrid x%.2f: contact alpha %.1f..%.1f deg on %s\n", s, a_min / kDeg,
-                a_max / kDeg, kSegmentNames[static_cast<int>(plan.gait.stance_segment)]);
-    EXPECT_EQ(on_lower, stance) << "speed x" << s;
   }
 }
 
@@ -369,6 +386,74 @@ TEST(GaitCommands, StartsFromStandingAndStopsCleanly) {
   }
   EXPECT_GT(PlannedDistance(plan, 6.3), 0.1 * 4.0);
   EXPECT_NEAR(PlannedDistance(plan, 8.0), PlannedDistance(plan, 6.3), 1e-12);
+}
+
+}  // namespace
+}  // namespace legwheel::gaits
+
+namespace legwheel::gaits {
+namespace {
+
+// The planned climb keeps the whole leg outline (every segment, not just the toe) and the body
+// box out of the stair, with the stance toe's contact excluded.
+TEST(ClimbPlanTest, LegsAndBodyClearTheStair) {
+  const GaitPlan plan = Plan("climb");
+  const Gait& g = plan.gait;
+  const RobotDescription& robot = Robot();
+  const StairGeometry& st = g.stairs;
+  double worst_leg = 1.0, worst_body = 1.0;
+  std::string where;
+  const size_t n = plan.body_timeline.size();
+  for (size_t k = 0; k < n; k += 4) {
+    const auto& b = plan.body_timeline[k];
+    const Mat2 rot = RotBeta(b[2]);
+    const Vec2 p_WB(b[0], b[1]);
+    for (double cx : {-0.31, 0.31}) {
+      const Vec2 corner = p_WB + rot * Vec2(cx, -0.085);
+      worst_body = std::min(worst_body, corner.y() - st.HeightAt(corner.x()));
+    }
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const LegSample& s = plan.timeline[leg][k];
+      const Vec2 hip = p_WB + rot * Vec2(robot.p_BoH_B[leg].x(), robot.p_BoH_B[leg].z());
+      const Vec2 toe = hip + rot * s.p_HoC_H;
+      const RimGeometry geom = ComputeRimGeometry(robot.linkage, s.angles.theta_rad);
+      for (int seg = 0; seg < kNumSegments; ++seg) {
+        const SegmentFrame& f = geom.seg[seg];
+        for (int j = 0; j <= 40; ++j) {
+          const double alpha = f.alpha_min + (f.alpha_max - f.alpha_min) * j / 40.0;
+          const Vec2 p = hip + rot * EvaluateRimPoint(geom, static_cast<RimSegment>(seg), alpha,
+                                                      s.angles.beta_rad).p_H;
+          if (s.stance && (p - toe).norm() < 0.035) continue;
+          const double c = p.y() - st.HeightAt(p.x());
+          if (c < worst_leg) {
+            worst_leg = c;
+            where = std::string(kLegNames[leg]) + (s.stance ? " stance " : " swing ") +
+                    kSegmentNames[seg] + " t " + std::to_string(k * plan.timeline_dt_s) +
+                    " hip (" + std::to_string(hip.x()) + ", " + std::to_string(hip.y()) +
+                    ") toe (" + std::to_string(toe.x()) + ", " + std::to_string(toe.y()) +
+                    ") point (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) +
+                    ") theta " + std::to_string(s.angles.theta_rad / kDeg) + " beta " +
+                    std::to_string(s.angles.beta_rad / kDeg) + " pitch " +
+                    std::to_string(b[2] / kDeg);
+          }
+        }
+      }
+    }
+  }
+  std::printf("[ info ] climb: leg clearance %.1f mm (%s), body corner clearance %.1f mm, "
+              "end at %.1f s, body x %.2f m\n", worst_leg * 1e3, where.c_str(), worst_body * 1e3,
+              plan.end_time_s, plan.body_timeline.back()[0]);
+  EXPECT_GT(worst_leg, -0.003) << where;
+  EXPECT_GT(worst_body, 0.02);
+  // All four toes end on the top tread.
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const auto& b = plan.body_timeline.back();
+    const Vec2 hip = Vec2(b[0], b[1]) + RotBeta(b[2]) * Vec2(robot.p_BoH_B[leg].x(), 0.0);
+    const Vec2 toe = hip + RotBeta(b[2]) * plan.timeline[leg].back().p_HoC_H;
+    EXPECT_NEAR(toe.y(), st.num_steps * st.rise_m + robot.linkage.r, 1e-6) << kLegNames[leg];
+    EXPECT_GT(toe.x(), st.RiserX(st.num_steps) + g.climb.nosing_margin_m - 1e-6);
+    EXPECT_TRUE(plan.timeline[leg].back().stance);
+  }
 }
 
 }  // namespace

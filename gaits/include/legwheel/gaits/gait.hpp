@@ -39,6 +39,7 @@ struct ClimbParams {
   double nosing_margin_m = 0.04;   ///< and this far in front of a tread's front edge
   double end_x_m = 0.0;            ///< 0: stop when all hips are well over the top tread
   double pitch_gain = 1.0;         ///< fraction of the stair slope the body pitches
+  double foothold_tilt = 0.0;      ///< 0: footholds below the hips in {W}; 1: along body -z
 };
 
 /// One gait, as read from a gait file (plus options). All lengths m, angles rad, times s.
@@ -56,8 +57,10 @@ struct Gait {
   double speed_mps = 0.0;           ///< commanded forward body speed
   double stand_height_m = 0.25;     ///< hip height above the ground in stance
   double swing_height_m = 0.04;     ///< clearance of the stance point in swing
+  double body_sway_m = 0.0;         ///< four-beat walks: fore-aft body sway amplitude
   // Stance (legged and climb).
-  RimSegment stance_segment = RimSegment::kToe;  ///< toe, lower_L or lower_R
+  RimSegment stance_segment = RimSegment::kToe;       ///< front legs: toe, lower_L or lower_R
+  RimSegment stance_segment_hind = RimSegment::kToe;  ///< hind legs (default: as the front)
   double stance_theta_rad = 0.0;    ///< lower-rim stance: theta at mid-stance
   double foot_x_m = 0.0;            ///< toe stance: x of the toe below the hip at mid-stance
   // Wheel mode.
@@ -71,8 +74,9 @@ struct Gait {
   ClimbParams climb;
 };
 
-/// Path of the shipped gait file of `scenario` (gaits/data/<scenario>.yaml) or, when `gait_dir`
-/// is not empty, of <gait_dir>/<scenario>.yaml.
+/// Path of the gait file of `scenario`: <gait_dir>/<scenario>.yaml when `gait_dir` is not
+/// empty, else <$LEGWHEEL_GAIT_DIR>/<scenario>.yaml when that environment variable is set, else
+/// the shipped gaits/data/<scenario>.yaml.
 std::string GaitFilePath(const std::string& scenario, const std::string& gait_dir = "");
 
 /// Loads and validates a gait file, then applies the options that are not NaN and validates
@@ -87,6 +91,9 @@ Gait LoadGaitFromString(const std::string& yaml, const std::string& source,
 /// period, duty in (0, 1), phases in [0, 1), heights and speeds in range. Throws ConfigError
 /// naming the gait's source and the offending field.
 void ValidateGait(const Gait& gait);
+
+/// Stance segment of `leg` (front legs LF, RF: stance_segment; hind legs: stance_segment_hind).
+RimSegment StanceSegment(const Gait& gait, int leg);
 
 /// True when the schedule puts `leg` in stance at gait time t_s (legged and climb gaits).
 bool ScheduledStance(const Gait& gait, int leg, double t_s);

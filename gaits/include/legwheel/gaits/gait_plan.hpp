@@ -37,8 +37,9 @@ struct GaitPlan {
   double rho_m = 0.0;                            ///< contact radius of the stance segment
   std::array<LegAngles, kNumLegs> neutral{};     ///< standing pose (mid-stance), rad
   double body_height_m = 0.0;                    ///< body COM height above the ground at t = 0
-  /// Legged gaits: one cycle, samples at phase k / cycle.size(), shared by all legs.
-  std::vector<LegSample> cycle;
+  /// Legged gaits: one cycle per leg, sample k at the leg's phase k / size (legs differ only
+  /// through the body sway, which follows global time).
+  std::array<std::vector<LegSample>, kNumLegs> cycles;
   /// Climb: every leg's trajectory on a uniform time grid of step timeline_dt_s from t = 0.
   double timeline_dt_s = 0.0;
   std::array<std::vector<LegSample>, kNumLegs> timeline;
@@ -60,6 +61,12 @@ bool PlannedStance(const GaitPlan& plan, int leg, double t_s);
 /// The eight motor position targets at t_s ([phi_R, phi_L] per leg, rad). Does not allocate.
 void PlannedMotorAngles(const GaitPlan& plan, double t_s,
                         std::array<double, kNumMotors>* motor_angle_rad);
+
+/// Fore-aft body sway of a four-beat walk at time t_s, m (0 when gait.body_sway_m is 0): the
+/// body is furthest back (-body_sway_m) at the middle of each front leg's swing and furthest
+/// forward at the middle of each hind leg's swing, moving the COM away from the diagonal of
+/// the support triangle. Added to the body's forward motion in the stance trajectories.
+double BodySwayX(const Gait& gait, double t_s);
 
 /// Planned forward distance of the body from t = 0 to t_s, m (legged and wheel gaits).
 double PlannedDistance(const GaitPlan& plan, double t_s);
