@@ -16,7 +16,9 @@ motor:
   ki: 0.0                    # N m / (rad s)
   kd: 2.0                    # N m s / rad
   integral_limit_nm: 5.0     # |ki * integral| clamp
-  theta_stop_margin_deg: 1.0 # commands hold theta at least this far above theta_min (wheel mode)
+  mechanical_stop: false     # hard stop row at theta_min (off: unstable at theta0, see README)
+  theta_stop_margin_deg: 0.0 # commands are clamped to theta >= theta_min + margin (wheel
+                             # mode is held by the PID); a hard stop at theta_max is simulated
 sensors:
   seed: 1
   gyro_sigma: 0.01           # rad/s (paper Table III)

@@ -8,6 +8,7 @@ add_library(legwheel_sim
   src/arc_shape.cpp
   src/planar_point_constraint.cpp
   src/weld_constraint.cpp
+  src/theta_stop_constraint.cpp
   src/simulation.cpp
   src/run_summary.cpp)
 target_include_directories(legwheel_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -21,6 +21,7 @@ void RunSummary::Add(const TickOutput& tick, double closure_error_m) {
   const GroundTruth& t = tick.truth;
   if (n_ == 0) {
     x0_ = t.p_WB[0];
+    t_first_ = t.stamp_s;
     t0_ = t.stamp_s - config_.physics.ControlDt();
   }
   x_last_ = t.p_WB[0];
@@ -59,7 +60,8 @@ void RunSummary::Add(const TickOutput& tick, double closure_error_m) {
 }
 
 double RunSummary::MeanForwardSpeedMps() const {
-  return duration_s_ > 0.0 ? (x_last_ - x0_) / duration_s_ : 0.0;
+  const double dt = t_last_ - t_first_;
+  return dt > 0.0 ? (x_last_ - x0_) / dt : 0.0;
 }
 
 int RunSummary::StepsClimbed() const {

@@ -14,7 +14,7 @@ SimConfig Load(const ConfigReader& c) {
                        "physics.erp_closure", "physics.erp_contact", "physics.erp_friction",
                        "physics.two_friction_directions", "physics.closure_max_impulse_ns", "physics.warmstart",
                        "physics.hip_mount_mass", "motor.kp", "motor.ki", "motor.kd",
-                       "motor.integral_limit_nm", "motor.theta_stop_margin_deg", "sensors.seed",
+                       "motor.integral_limit_nm", "motor.theta_stop_margin_deg", "motor.mechanical_stop", "sensors.seed",
                        "sensors.gyro_sigma", "sensors.accel_sigma", "sensors.attitude_sigma",
                        "sensors.encoder_sigma", "sensors.torque_sigma", "terrain.type",
                        "terrain.friction", "terrain.restitution", "terrain.stairs.count",
@@ -43,6 +43,7 @@ SimConfig Load(const ConfigReader& c) {
   m.integral_limit_nm = c.Number("motor.integral_limit_nm", 0.0, 100.0, m.integral_limit_nm);
   m.theta_stop_margin_rad =
       kDeg * c.Number("motor.theta_stop_margin_deg", 0.0, 10.0, m.theta_stop_margin_rad / kDeg);
+  m.mechanical_stop = c.Bool("motor.mechanical_stop", m.mechanical_stop);
   NoiseConfig& n = s.noise;
   n.seed = static_cast<uint64_t>(c.Integer("sensors.seed", 0, 2147483647L, 1));
   n.gyro_sigma = c.Number("sensors.gyro_sigma", 0.0, 1.0, n.gyro_sigma);

@@ -25,6 +25,7 @@
 #include "legwheel/mass_properties.hpp"
 #include "legwheel/rim.hpp"
 #include "planar_point_constraint.hpp"
+#include "theta_stop_constraint.hpp"
 #include "weld_constraint.hpp"
 
 namespace legwheel::sim {
@@ -406,6 +407,20 @@ void Simulation::Impl::BuildLeg(int leg, const LegAngles& angles) {
     for (int i = 0; i < 10; ++i) lp.points[side][i] = {src[i].first, local(src[i].first, src[i].second)};
   }
   const MotorAngles m0 = ToMotorAngles(angles, g.theta0);
+  // Mechanical stops of the opening: theta_min (wheel mode, the cranks cannot pass each other)
+  // and theta_max (full extension). phi_R - phi_L = 2 (theta - theta0); at zero joint angles
+  // it is dphi0.
+  const double dphi0 = m0.phi_R_rad - m0.phi_L_rad;
+  if (config.motor.mechanical_stop) {
+    auto lo = std::make_unique<ThetaStopConstraint>(mb.get(), kCrankR, kCrankL, 1.0,
+                                                    dphi0 - 2.0 * (robot.theta_min - g.theta0), 10.0);
+    world->addMultiBodyConstraint(lo.get());
+    constraints.push_back(std::move(lo));
+  }
+  auto hi = std::make_unique<ThetaStopConstraint>(mb.get(), kCrankR, kCrankL, -1.0,
+                                                  2.0 * (robot.theta_max - g.theta0) - dphi0, 10.0);
+  world->addMultiBodyConstraint(hi.get());
+  constraints.push_back(std::move(hi));
   lp.phi0_R = m0.phi_R_rad;
   lp.phi0_L = m0.phi_L_rad;
   target_rad[2 * leg] = m0.phi_R_rad;

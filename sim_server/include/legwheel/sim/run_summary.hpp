@@ -46,7 +46,7 @@ class RunSummary {
   long n_ = 0;
   double duration_s_ = 0.0, wall_s_ = 0.0;
   double sum_fn_ = 0.0, max_closure_m_ = 0.0, sum_closure_m_ = 0.0;
-  double x0_ = 0.0, x_last_ = 0.0, t0_ = 0.0, t_last_ = 0.0;
+  double x0_ = 0.0, x_last_ = 0.0, t0_ = 0.0, t_first_ = 0.0, t_last_ = 0.0;
   bool fell_ = false;
   double max_roll_ = 0.0, max_pitch_ = 0.0;
   std::array<long, kNumLegs> stance_{};

@@ -30,8 +30,13 @@ struct MotorConfig {
   double ki = 0.0;    ///< N m / (rad s)
   double kd = 2.0;    ///< N m s / rad
   double integral_limit_nm = 5.0;
-  double theta_stop_margin_rad = 0.01745;  ///< commanded theta >= theta_min + margin
-  bool enabled = true;                     ///< false: motors apply no torque (tests)
+  double theta_stop_margin_rad = 0.0;  ///< commanded theta >= theta_min + margin
+  bool enabled = true;                 ///< false: motors apply no torque (tests)
+  /// Simulate a hard stop at theta_min as a constraint row. Off by default: resting on it at
+  /// theta0 (all rim centres at O) the linkage rows fight it and the solver injects energy;
+  /// wheel mode is then held by the position PID at theta >= theta_min + margin instead.
+  /// The stop at theta_max is always simulated.
+  bool mechanical_stop = false;
 };
 
 struct NoiseConfig {

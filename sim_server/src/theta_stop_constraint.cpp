@@ -1,0 +1,60 @@
+#include "theta_stop_constraint.hpp"
+
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+namespace legwheel::sim {
+namespace {
+constexpr double kEngageRad = 0.01;  // rows are made when the gap is below this
+}
+
+ThetaStopConstraint::ThetaStopConstraint(btMultiBody* body, int link_r, int link_l, double sign,
+                                         double gap_offset, double max_impulse_ns)
+    : btMultiBodyConstraint(body, nullptr, link_r, -1, 1, true, MULTIBODY_CONSTRAINT_LIMIT),
+      link_l_(link_l),
+      sign_(sign),
+      gap_offset_(gap_offset),
+      jac_(body->getNumDofs() + 6, 0.0) {
+  m_maxAppliedImpulse = max_impulse_ns;
+  finalizeMultiDof();
+  // Joint-space Jacobian of phi_R - phi_L: the velocity vector is [omega, v, qdot...].
+  jac_[6 + body->getLink(link_r).m_dofOffset] = sign;
+  jac_[6 + body->getLink(link_l).m_dofOffset] = -sign;
+}
+
+void ThetaStopConstraint::finalizeMultiDof() {
+  allocateJacobiansMultiDof();
+  m_numDofsFinalized = m_jacSizeBoth;
+}
+
+int ThetaStopConstraint::getIslandIdA() const {
+  const btMultiBodyLinkCollider* c = m_bodyA->getLink(m_linkA).m_collider;
+  return c ? c->getIslandTag() : -1;
+}
+
+double ThetaStopConstraint::Gap() const {
+  return sign_ * (m_bodyA->getJointPos(m_linkA) - m_bodyA->getJointPos(link_l_)) + gap_offset_;
+}
+
+void ThetaStopConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
+                                               btMultiBodyJacobianData& data,
+                                               const btContactSolverInfo& info) {
+  const double gap = Gap();
+  if (gap > kEngageRad) return;
+  btMultiBodySolverConstraint& row = rows.expandNonInitializing();
+  row.m_orgConstraint = this;
+  row.m_orgDofIndex = 0;
+  row.m_relpos1CrossNormal.setZero();
+  row.m_contactNormal1.setZero();
+  row.m_relpos2CrossNormal.setZero();
+  row.m_contactNormal2.setZero();
+  row.m_angularComponentA.setZero();
+  row.m_angularComponentB.setZero();
+  row.m_solverBodyIdA = data.m_fixedBodyId;
+  row.m_solverBodyIdB = data.m_fixedBodyId;
+  const btVector3 zero(0, 0, 0);
+  // Penetration convention of Bullet: negative when violated; impulse >= 0 opens the gap.
+  fillMultiBodyConstraint(row, data, jac_.data(), nullptr, zero, zero, zero, zero, gap, info, 0.0,
+                          m_maxAppliedImpulse);
+}
+
+}  // namespace legwheel::sim

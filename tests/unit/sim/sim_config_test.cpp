@@ -1,0 +1,31 @@
+#include <gtest/gtest.h>
+
+#include "legwheel/config_reader.hpp"
+#include "legwheel/sim/sim_config.hpp"
+#include "sim_test_util.hpp"
+
+namespace legwheel::sim {
+namespace {
+
+TEST(SimConfigLoad, ShippedFileLoadsInSiUnits) {
+  const SimConfig c = test::Config();
+  EXPECT_DOUBLE_EQ(c.physics.PhysicsDt(), 1.0 / (c.physics.control_rate_hz * c.physics.substeps));
+  EXPECT_LE(c.physics.PhysicsDt(), 1e-3);
+  EXPECT_NEAR(c.truth.fall_tilt_rad, 30.0 * test::kDeg, 1e-12);
+  EXPECT_DOUBLE_EQ(c.noise.gyro_sigma, 0.01);
+  EXPECT_DOUBLE_EQ(c.noise.torque_sigma, 0.01);
+}
+
+TEST(SimConfigLoad, BadValueNamesKeyAndRange) {
+  try {
+    LoadSimConfigFromString("physics:\n  solver_iterations: 0\n", "inline");
+    FAIL() << "no exception";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("physics.solver_iterations"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(LoadSimConfigFromString("terrain:\n  type: ice\n", "inline"), ConfigError);
+  EXPECT_THROW(LoadSimConfigFromString("sensors:\n  gyro_sigmaa: 0.1\n", "inline"), ConfigError);
+}
+
+}  // namespace
+}  // namespace legwheel::sim
