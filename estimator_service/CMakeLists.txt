@@ -19,3 +19,10 @@ if(LEGWHEEL_WITH_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/service_main.cpp)
   install(TARGETS estimator_service RUNTIME DESTINATION bin)
 endif()
 # ---- end of the DDS service spot ----
+
+# Offline replay of a recording folder, with the metrics of design/evaluation.md. The
+# legwheel_evaluation target is defined in evaluation/ (added by the top-level CMakeLists).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../evaluation/CMakeLists.txt)
+  add_executable(estimator_replay replay_main.cpp)
+  target_link_libraries(estimator_replay PRIVATE legwheel_estimator legwheel_evaluation CLI11::CLI11)
+endif()
