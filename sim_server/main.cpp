@@ -38,8 +38,16 @@ int main(int argc, char** argv) {
     if (seed >= 0) config.noise.seed = static_cast<uint64_t>(seed);
     if (!terrain.empty()) {
       config.terrain.type = terrain == "stairs" ? sim::TerrainType::kStairs : sim::TerrainType::kFlat;
+    } else if (scenario == "climb") {
+      config.terrain.type = sim::TerrainType::kStairs;  // the climb needs its stair
     }
-    auto source = gaits::CreateCommandSource(scenario, robot);
+    gaits::GaitOptions gait_options;
+    if (config.terrain.type == sim::TerrainType::kStairs) {  // plan on the simulated stair
+      gait_options.stair_height_m = config.terrain.stairs.height_m;
+      gait_options.stair_depth_m = config.terrain.stairs.depth_m;
+      gait_options.stair_start_x_m = config.terrain.stairs.start_x_m;
+    }
+    auto source = gaits::CreateCommandSource(scenario, robot, gait_options);
     const double commanded_speed = source->CommandedSpeed();
     sim::SimRunner runner(robot, config, std::move(source));
     sim::RunSummary summary(config, runner.simulation().TotalWeightN(), commanded_speed);

@@ -28,6 +28,7 @@ struct Variant {
   bool two_friction;
   double erp_friction = 0.2;
   double erp_contact = 0.2;
+  double residual = 0.0;
 };
 
 // CPU time of this thread: the machine is shared, wall time would measure the neighbours.
@@ -96,12 +97,17 @@ int main(int argc, char** argv) {
   const RobotDescription robot = LoadRobotDescription(DefaultConfigPath("robot.yaml"));
   const sim::SimConfig base = sim::LoadSimConfig(sim_path);
   const std::vector<Variant> variants = {
-      {"it10", 10, 1, 0.9, 0.85, true},  {"it20", 20, 1, 0.9, 0.85, true},
-      {"it50", 50, 1, 0.9, 0.85, true},  {"it10 no-warm", 10, 1, 0.9, 0.0, true}, {"it10 warm1", 10, 1, 0.9, 1.0, true}, {"it5", 5, 1, 0.9, 0.85, true},
-      {"it20 erp0.5", 20, 1, 0.5, 1.0, true}, {"it20 1fric", 20, 1, 0.9, 1.0, false},
-      {"it5 2sub", 5, 2, 0.9, 0.85, true},
-      {"it10 ferp0", 10, 1, 0.9, 0.85, true, 0.0},
-      {"it10 erp1", 10, 1, 1.0, 0.85, true},
+      {"it10", 10, 1, 0.9, 0.85, true},
+      {"it20", 20, 1, 0.9, 0.85, true},
+      {"it50", 50, 1, 0.9, 0.85, true},
+      {"it20 no-warm", 20, 1, 0.9, 0.0, true},
+      {"it20 warm1", 20, 1, 0.9, 1.0, true},
+      {"it20 erp0.5", 20, 1, 0.5, 0.85, true},
+      {"it20 1fric", 20, 1, 0.9, 0.85, false},
+      {"it10 2sub", 10, 2, 0.9, 0.85, true},
+      {"it30 res1e-4", 30, 1, 0.9, 0.85, true, 0.2, 0.2, 1e-4},
+      {"it30 res1e-5", 30, 1, 0.9, 0.85, true, 0.2, 0.2, 1e-5},
+      {"it30 res1e-5 w.95", 30, 1, 0.9, 0.95, true, 0.2, 0.2, 1e-5},
   };
   std::printf("%-14s | %-36s | %-36s\n", "", "stand (flat, theta 100 deg)", "sweep 17-160 deg in 0.3 s (air)");
   std::printf("%-14s | %7s %6s %9s %9s %7s | %7s %6s %9s %9s\n", "variant", "us/tick", "RTF",
@@ -116,6 +122,7 @@ int main(int argc, char** argv) {
     cfg.physics.two_friction_directions = v.two_friction;
     cfg.physics.erp_friction = v.erp_friction;
     cfg.physics.erp_contact = v.erp_contact;
+    cfg.physics.residual_threshold_ns = v.residual;
     const Result s = Run(robot, cfg, false, duration);
     const Result w = Run(robot, cfg, true, std::min(duration, 1.2));
     std::printf("%-14s | %7.1f %6.1f %7.1fum %7.1fum %7.4f | %7.1f %6.1f %7.1fum %7.1fum\n",

@@ -170,6 +170,7 @@ void Simulation::Impl::BuildWorld() {
   // it every row restarts from zero each step.
   if (p.warmstart > 0.0) info.m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
   info.m_articulatedWarmstartingFactor = p.warmstart;
+  info.m_leastSquaresResidualThreshold = p.residual_threshold_ns * p.residual_threshold_ns;
   if (p.two_friction_directions) info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
 }
 

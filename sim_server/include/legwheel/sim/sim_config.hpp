@@ -19,6 +19,9 @@ struct PhysicsConfig {
   bool two_friction_directions = true;
   double closure_max_impulse_ns = 1.0;  ///< per-row impulse guard, N s
   double warmstart = 0.85;  ///< Bullet articulated warm-starting factor (0: off)
+  /// PGS stops early once no row's impulse changed by more than this in an iteration, N s
+  /// (0: always run solver_iterations).
+  double residual_threshold_ns = 0.0;
   double hip_mount_mass_kg = 0.5;       ///< body mass carried by each leg's hip mount
   bool fixed_body = false;  ///< tests: the body is held in space (huge mass, no gravity)
   double PhysicsDt() const { return 1.0 / (control_rate_hz * substeps); }
