@@ -1,14 +1,16 @@
-# Trot (paper Sec. IV: 0.4 m/s): diagonal pairs LF+RH and RF+LH, half a period apart.
+# Trot (paper Sec. IV: 0.4 m/s): diagonal pairs LF+RH and RF+LH, half a period apart. Duty 0.65
+# (both pairs down for 0.15 of each half cycle): in the simulator duty 0.55-0.62 pitched and
+# slipped (0.25-0.32 m/s for 0.4 commanded), 0.65 tracks the speed within 5 %.
 name: trot
 kind: legged
 timing:
   period_s: 0.5
-  duty_factor: 0.55
+  duty_factor: 0.65
   phase_offset: [0.0, 0.5, 0.0, 0.5]   # LF, RF, RH, LH
 motion:
   speed_mps: 0.4
   stand_height_m: 0.25
-  swing_height_m: 0.05
+  swing_height_m: 0.04
 stance:
   segment: toe
   foot_x_m: 0.0
