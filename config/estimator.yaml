@@ -28,6 +28,7 @@ localisation:
   upper_rim_max_deg: 135.0
   torque_weight: 10.0
   min_jacobian_cond: 0.001
+  tangential_force_weight: 0.01 # + kappa F_t^2 per leg (prior: force along the normal); 0 = paper
   friction_cone_mu: 1.5         # unilateral contact + friction cone on candidates; 0 = off (paper)
   refine: true
   refine_iterations: 8

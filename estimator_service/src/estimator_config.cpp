@@ -34,6 +34,7 @@ EstimatorConfig FromReader(const ConfigReader& r) {
                        "localisation.torque_weight",
                        "localisation.min_jacobian_cond",
                        "localisation.friction_cone_mu",
+                       "localisation.tangential_force_weight",
                        "localisation.refine",
                        "localisation.refine_iterations",
                        "limits.max_abs_torque_nm",
@@ -73,6 +74,8 @@ EstimatorConfig FromReader(const ConfigReader& r) {
   l.torque_weight = r.Number("localisation.torque_weight", 1e-6, 1e6, l.torque_weight);
   l.min_jacobian_cond = r.Number("localisation.min_jacobian_cond", 0.0, 0.5, l.min_jacobian_cond);
   l.friction_cone_mu = r.Number("localisation.friction_cone_mu", 0.0, 100.0, l.friction_cone_mu);
+  l.tangential_force_weight = r.Number("localisation.tangential_force_weight", 0.0, 100.0,
+                                       l.tangential_force_weight);
   l.refine = r.Bool("localisation.refine", l.refine);
   l.refine_iterations =
       static_cast<int>(r.Integer("localisation.refine_iterations", 0, 50, l.refine_iterations));

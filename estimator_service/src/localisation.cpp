@@ -25,6 +25,7 @@ int BuildTree(const CandidateSet& set, int lo, int hi, SearchScratch::Node* node
   if (hi - lo == 1) {
     nodes[id].left = nodes[id].right = -1;
     nodes[id].bmin = nodes[id].bmax = set.w[lo];
+    nodes[id].pmin = set.penalty[lo];
     nodes[id].width = 0.0;
     return id;
   }
@@ -36,6 +37,7 @@ int BuildTree(const CandidateSet& set, int lo, int hi, SearchScratch::Node* node
   nd.right = r;
   nd.bmin = nodes[l].bmin.cwiseMin(nodes[r].bmin);
   nd.bmax = nodes[l].bmax.cwiseMax(nodes[r].bmax);
+  nd.pmin = std::min(nodes[l].pmin, nodes[r].pmin);
   nd.width = (nd.bmax - nd.bmin).maxCoeff();
   return id;
 }
@@ -59,31 +61,34 @@ double BruteForceSearch(const CandidateSet* const* sets, int n, const Vec4& t,
   const CandidateSet& s0 = *sets[0];
   for (int a = 0; a < s0.size; ++a) {
     const Vec4 p1 = zero + s0.w[a];
+    const double q1 = 0.0 + s0.penalty[a];
     if (n == 1) {
-      const double c = SearchCost(t, p1);
+      const double c = SearchCost(t, p1) + q1;
       if (c < best_cost) { best_cost = c; *best = {a, -1, -1, -1}; }
       continue;
     }
     const CandidateSet& s1 = *sets[1];
     for (int b = 0; b < s1.size; ++b) {
       const Vec4 p2 = p1 + s1.w[b];
+      const double q2 = q1 + s1.penalty[b];
       if (n == 2) {
-        const double c = SearchCost(t, p2);
+        const double c = SearchCost(t, p2) + q2;
         if (c < best_cost) { best_cost = c; *best = {a, b, -1, -1}; }
         continue;
       }
       const CandidateSet& s2 = *sets[2];
       for (int c2 = 0; c2 < s2.size; ++c2) {
         const Vec4 p3 = p2 + s2.w[c2];
+        const double q3 = q2 + s2.penalty[c2];
         if (n == 3) {
-          const double c = SearchCost(t, p3);
+          const double c = SearchCost(t, p3) + q3;
           if (c < best_cost) { best_cost = c; *best = {a, b, c2, -1}; }
           continue;
         }
         const CandidateSet& s3 = *sets[3];
         for (int d = 0; d < s3.size; ++d) {
           const Vec4 p4 = p3 + s3.w[d];
-          const double c = SearchCost(t, p4);
+          const double c = SearchCost(t, p4) + (q3 + s3.penalty[d]);
           if (c < best_cost) { best_cost = c; *best = {a, b, c2, d}; }
         }
       }
@@ -103,6 +108,7 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
     f.size = sets_in[i]->size;
     for (int c = 0; c < f.size; ++c) {
       f.w[c] = sets_in[i]->w[c];
+      f.penalty[c] = sets_in[i]->penalty[c];
       sc->original[i][c] = static_cast<int16_t>(c);
     }
     sets[i] = &f;
@@ -110,27 +116,33 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
   if (std::isfinite(U) && n > 1) {
     for (int pass = 0; pass < 4; ++pass) {
       Vec4 lo[kNumLegs], hi[kNumLegs];
+      double pmin[kNumLegs];
       for (int i = 0; i < n; ++i) {
         const CandidateSet& f = sc->filtered[i];
         lo[i] = hi[i] = f.w[0];
+        pmin[i] = f.penalty[0];
         for (int c = 1; c < f.size; ++c) {
           lo[i] = lo[i].cwiseMin(f.w[c]);
           hi[i] = hi[i].cwiseMax(f.w[c]);
+          pmin[i] = std::min(pmin[i], f.penalty[c]);
         }
       }
       bool changed = false;
       for (int i = 0; i < n; ++i) {
         Vec4 olo = Vec4::Zero(), ohi = Vec4::Zero();
+        double open = 0.0;
         for (int j = 0; j < n; ++j)
           if (j != i) {
             olo += lo[j];
             ohi += hi[j];
+            open += pmin[j];
           }
         CandidateSet& f = sc->filtered[i];
         int m = 0;
         for (int c = 0; c < f.size; ++c) {
-          if (prune(BoxGap(olo, ohi, t - f.w[c]))) continue;
+          if (prune(BoxGap(olo, ohi, t - f.w[c]) + f.penalty[c] + open)) continue;
           f.w[m] = f.w[c];
+          f.penalty[m] = f.penalty[c];
           sc->original[i][m] = sc->original[i][c];
           ++m;
         }
@@ -155,8 +167,12 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
   best->fill(-1);
   auto consider = [&](const std::array<int, kNumLegs>& idx) {
     Vec4 s = Vec4::Zero();
-    for (int i = 0; i < n; ++i) s = s + sets[i]->w[idx[i]];
-    const double c = SearchCost(t, s);
+    double q = 0.0;
+    for (int i = 0; i < n; ++i) {
+      s = s + sets[i]->w[idx[i]];
+      q = q + sets[i]->penalty[idx[i]];
+    }
+    const double c = SearchCost(t, s) + q;
     if (c < U || (c == U && (!have_best || TupleLess(idx, best_local, n)))) {
       U = c;
       best_local = idx;
@@ -168,11 +184,13 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
   root.node.fill(0);
   root.sum_lo.setZero();
   root.sum_hi.setZero();
+  root.pen = 0.0;
   for (int i = 0; i < n; ++i) {
     root.sum_lo += sc->tree[i][0].bmin;
     root.sum_hi += sc->tree[i][0].bmax;
+    root.pen += sc->tree[i][0].pmin;
   }
-  root.lb = BoxGap(root.sum_lo, root.sum_hi, t);
+  root.lb = BoxGap(root.sum_lo, root.sum_hi, t) + root.pen;
   sc->visits = 0;
   while (top > 0) {
     const SearchScratch::Entry e = sc->stack[--top];
@@ -208,7 +226,9 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
     const Vec4 base_lo = e.sum_lo - nd.bmin, base_hi = e.sum_hi - nd.bmax;
     const Vec4 l_lo = base_lo + L.bmin, l_hi = base_hi + L.bmax;
     const Vec4 r_lo = base_lo + R.bmin, r_hi = base_hi + R.bmax;
-    const double lb_l = BoxGap(l_lo, l_hi, t), lb_r = BoxGap(r_lo, r_hi, t);
+    const double pen_base = e.pen - nd.pmin;
+    const double pen_l = pen_base + L.pmin, pen_r = pen_base + R.pmin;
+    const double lb_l = BoxGap(l_lo, l_hi, t) + pen_l, lb_r = BoxGap(r_lo, r_hi, t) + pen_r;
     // Push the worse child first; on equal bounds the left (lower indices) is visited first.
     const bool left_first = lb_l <= lb_r;
     for (int pass = 0; pass < 2; ++pass) {
@@ -220,6 +240,7 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
       c.node[split] = static_cast<int16_t>(push_left ? nd.left : nd.right);
       c.sum_lo = push_left ? l_lo : r_lo;
       c.sum_hi = push_left ? l_hi : r_hi;
+      c.pen = push_left ? pen_l : pen_r;
       c.lb = lb;
     }
   }
@@ -236,6 +257,7 @@ Localiser::Localiser(const RobotDescription& robot, const DynamicsModel& model,
   sqrt_w_ = std::sqrt(config.torque_weight);
   const double c = config.min_jacobian_cond;
   cond_ratio_ = c / (1.0 + c * c);
+  sqrt_kt_ = std::sqrt(config.tangential_force_weight);
   cone_cos_ = config.friction_cone_mu > 0.0
                   ? 1.0 / std::sqrt(1.0 + config.friction_cone_mu * config.friction_cone_mu)
                   : 0.0;
@@ -254,7 +276,7 @@ Vec4 Localiser::LegWrench(int leg, const Eigen::Vector2d& p_H, const Eigen::Vect
 }
 
 bool Localiser::Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled,
-                          Eigen::Vector2d* f_H, RimPoint* rp) const {
+                          Eigen::Vector2d* f_H, RimPoint* rp, double* ft_scaled) const {
   *rp = EvaluateRimPoint(geom_[k], seg, alpha, in_[k].beta_rad);
   const Mat2& J = rp->J_phi;
   const double det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
@@ -271,6 +293,8 @@ bool Localiser::Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled,
     const double push = -(f_H->x() * rp->n_H.x() + f_H->y() * rp->n_H.y());
     if (!(push >= cone_cos_ * f_H->norm())) return false;
   }
+  // Tangential force (along the surface), weighted: the prior that friction is small.
+  *ft_scaled = sqrt_kt_ * (f_H->x() * -rp->n_H.y() + f_H->y() * rp->n_H.x());
   Vec4 w = LegWrench(in_[k].leg, rp->p_H, *f_H);
   w[2] *= sqrt_w_;
   w[3] *= sqrt_w_;
@@ -278,33 +302,43 @@ bool Localiser::Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled,
   return true;
 }
 
-double Localiser::Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w, double cost) {
-  // Levenberg-Marquardt over the n alphas jointly: residual r = t - sum_k w_k(alpha_k) (4),
-  // dr/dalpha_k = -dw_k/dalpha_k (forward differences), each alpha boxed to its grid cell
-  // neighbourhood [alpha* - step, alpha* + step] within its segment.
+double Localiser::Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
+                         std::array<double, kNumLegs>* ft, double cost) {
+  // Levenberg-Marquardt over the n alphas jointly. Residual (4 + n): the scaled base rows
+  // t - sum_k w_k(alpha_k) and the weighted tangential forces -ft_k(alpha_k); derivatives by
+  // forward differences; each alpha boxed to [alpha* - step, alpha* + step] within its segment.
+  using Vec8 = Eigen::Matrix<double, 8, 1>;
   double lo[kNumLegs], hi[kNumLegs];
   for (int k = 0; k < n; ++k) {
     const SegmentFrame& f = geom_[k][seg_[k]];
     lo[k] = std::max(f.alpha_min, alpha_[k] - step_rad_);
     hi[k] = std::min(f.alpha_max, alpha_[k] + step_rad_);
   }
+  auto residual = [&](const std::array<Vec4, kNumLegs>& ww, const std::array<double, kNumLegs>& ff) {
+    Vec8 r = Vec8::Zero();
+    Vec4 sum = Vec4::Zero();
+    for (int k = 0; k < n; ++k) sum += ww[k];
+    r.head<4>() = t - sum;
+    for (int k = 0; k < n; ++k) r[4 + k] = -ff[k];
+    return r;
+  };
   double mu = 1e-3;
   const double h = 1e-6;
   for (int it = 0; it < config_.refine_iterations; ++it) {
-    Vec4 sum = Vec4::Zero();
-    for (int k = 0; k < n; ++k) sum += (*w)[k];
-    const Vec4 r = t - sum;
-    Eigen::Matrix<double, 4, kNumLegs> J = Eigen::Matrix<double, 4, kNumLegs>::Zero();
+    const Vec8 r = residual(*w, *ft);
+    Eigen::Matrix<double, 8, kNumLegs> J = Eigen::Matrix<double, 8, kNumLegs>::Zero();
     for (int k = 0; k < n; ++k) {
       const double hk = alpha_[k] + h <= hi[k] ? h : -h;
       Vec4 wk;
+      double fk;
       Eigen::Vector2d fH;
       RimPoint rp;
-      if (!Candidate(k, seg_[k], alpha_[k] + hk, &wk, &fH, &rp)) return cost;
-      J.col(k) = (wk - (*w)[k]) / hk;  // d(sum)/d(alpha_k) = -dr/d(alpha_k)
+      if (!Candidate(k, seg_[k], alpha_[k] + hk, &wk, &fH, &rp, &fk)) return cost;
+      J.col(k).head<4>() = (wk - (*w)[k]) / hk;  // = -dr/dalpha_k
+      J(4 + k, k) = (fk - (*ft)[k]) / hk;
     }
-    // Normal equations of the model r - J d: (J^T J + mu diag) d = J^T r.
-    Eigen::Matrix<double, kNumLegs, kNumLegs> A = J.transpose() * J;
+    // Linearised r(alpha + d) = r - J d; normal equations (J^T J + mu diag) d = J^T r.
+    const Eigen::Matrix<double, kNumLegs, kNumLegs> A = J.transpose() * J;
     const Eigen::Matrix<double, kNumLegs, 1> g = J.transpose() * r;
     bool improved = false;
     for (int tries = 0; tries < 6 && !improved; ++tries) {
@@ -314,21 +348,21 @@ double Localiser::Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w, do
       const Eigen::Matrix<double, kNumLegs, 1> d = Am.ldlt().solve(g);
       std::array<double, kNumLegs> a_new = alpha_;
       std::array<Vec4, kNumLegs> w_new = *w;
+      std::array<double, kNumLegs> f_new = *ft;
       bool ok = true;
-      Vec4 s2 = Vec4::Zero();
       for (int k = 0; k < n && ok; ++k) {
         a_new[k] = std::min(hi[k], std::max(lo[k], alpha_[k] + d[k]));
         Eigen::Vector2d fH;
         RimPoint rp;
-        ok = Candidate(k, seg_[k], a_new[k], &w_new[k], &fH, &rp);
-        s2 += w_new[k];
+        ok = Candidate(k, seg_[k], a_new[k], &w_new[k], &fH, &rp, &f_new[k]);
       }
-      const double c2 = ok ? SearchCost(t, s2) : kInf;
+      const double c2 = ok ? residual(w_new, f_new).squaredNorm() : kInf;
       if (c2 < cost) {
         double step = 0.0;
         for (int k = 0; k < n; ++k) step = std::max(step, std::abs(a_new[k] - alpha_[k]));
         alpha_ = a_new;
         *w = w_new;
+        *ft = f_new;
         cost = c2;
         mu = std::max(1e-9, mu * 0.1);
         improved = true;
@@ -368,7 +402,10 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
     for (int c = 0; c < grids_[k].size; ++c) {
       Eigen::Vector2d fH;
       RimPoint rp;
-      if (Candidate(k, grids_[k].c[c].segment, grids_[k].c[c].alpha_rad, &s.w[s.size], &fH, &rp)) {
+      double ft;
+      if (Candidate(k, grids_[k].c[c].segment, grids_[k].c[c].alpha_rad, &s.w[s.size], &fH, &rp,
+                    &ft)) {
+        s.penalty[s.size] = ft * ft;
         s.grid_index[s.size++] = static_cast<int16_t>(c);
       }
     }
@@ -383,6 +420,7 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
     // Grid candidates nearest the previous solution: a feasible combination, so its cost
     // bounds the optimum from above.
     Vec4 sum = Vec4::Zero();
+    double pen = 0.0;
     bool ok = true;
     for (int k = 0; k < num && ok; ++k) {
       int pick = -1;
@@ -396,31 +434,41 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
         }
       }
       ok = pick >= 0;
-      if (ok) sum += sets_[k].w[pick];
+      if (ok) {
+        sum += sets_[k].w[pick];
+        pen += sets_[k].penalty[pick];
+      }
     }
-    if (ok) incumbent = SearchCost(t, sum);
+    if (ok) incumbent = SearchCost(t, sum) + pen;
   }
   const double grid_cost = mode == SearchMode::kBruteForce
                                ? BruteForceSearch(sets, num, t, &best)
                                : FastSearch(sets, num, t, &scratch_, &best, incumbent);
   if (!std::isfinite(grid_cost)) return false;
   std::array<Vec4, kNumLegs> w;
+  std::array<double, kNumLegs> ft{};
   for (int k = 0; k < num; ++k) {
     const RimCandidate& c = grids_[k].c[sets_[k].grid_index[best[k]]];
     seg_[k] = c.segment;
     alpha_[k] = c.alpha_rad;
     w[k] = sets_[k].w[best[k]];
+    ft[k] = std::sqrt(sets_[k].penalty[best[k]]);  // sign recomputed by the first LM step
+    Eigen::Vector2d fH;
+    RimPoint rp;
+    Vec4 wk;
+    Candidate(k, seg_[k], alpha_[k], &wk, &fH, &rp, &ft[k]);
   }
   double cost = grid_cost;
   if (config_.refine) {
-    cost = Refine(num, t, &w, cost);
+    cost = Refine(num, t, &w, &ft, cost);
   }
   for (int k = 0; k < num; ++k) {
     LegContactPoint& out = result->legs[legs[k].leg];
     Vec4 ws;
     RimPoint rp;
     Eigen::Vector2d fH;
-    Candidate(k, seg_[k], alpha_[k], &ws, &fH, &rp);
+    double ftk;
+    Candidate(k, seg_[k], alpha_[k], &ws, &fH, &rp, &ftk);
     out.segment = seg_[k];
     out.alpha_rad = alpha_[k];
     out.p_HoC_H = rp.p_H;

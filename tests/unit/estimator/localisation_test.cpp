@@ -32,6 +32,7 @@ class LocalisationTest : public ::testing::Test {
   RobotDescription robot = test::TestRobot();
   DynamicsModel model = MakeDynamicsModel(robot);
   EstimatorConfig config = test::TestConfig();
+  double friction_ = 0.8;  // |F_t| <= friction_ * N in the synthetic forces
 
   // A random case with n stance legs. on_grid: alphas are grid candidates.
   Case MakeCase(std::mt19937& rng, int n, bool on_grid, const LocalisationConfig& lc) {
@@ -75,7 +76,7 @@ class LocalisationTest : public ::testing::Test {
       }
       const RimPoint rp = EvaluateRimPoint(geom, c.segment, c.alpha, beta);
       // A ground force: normal push N along -n plus friction |T| <= 0.8 N (inside the cone).
-      const double N = 20.0 + 100.0 * u(rng), T = 0.8 * N * (2.0 * u(rng) - 1.0);
+      const double N = 20.0 + 100.0 * u(rng), T = friction_ * N * (2.0 * u(rng) - 1.0);
       const Eigen::Vector2d tangent(-rp.n_H.y(), rp.n_H.x());
       c.f_H = -N * rp.n_H + T * tangent;
       const Eigen::Vector2d tau_eta = rp.J_eta.transpose() * c.f_H;  // (theta, beta) rows
@@ -162,6 +163,7 @@ TEST_F(LocalisationTest, GridSearchFindsTrueGridPoint) {
   std::mt19937 rng(11);
   LocalisationConfig lc = config.localisation;
   lc.refine = false;
+  lc.tangential_force_weight = 0.0;  // the paper's cost (forces here have friction)
   Localiser loc(robot, model, lc);
   for (int n = 1; n <= 4; ++n) {
     int posed = 0, found = 0;
@@ -189,7 +191,8 @@ TEST_F(LocalisationTest, GridSearchFindsTrueGridPoint) {
 TEST_F(LocalisationTest, RefinementKeepsGridSolutionWithinOneMillimetre) {
   // True alphas on the grid: the refined point stays within 1 mm of the truth.
   std::mt19937 rng(13);
-  const LocalisationConfig lc = config.localisation;
+  LocalisationConfig lc = config.localisation;
+  lc.tangential_force_weight = 0.0;
   Localiser loc(robot, model, lc);
   for (int n = 1; n <= 4; ++n) {
     int posed = 0;
@@ -214,6 +217,7 @@ TEST_F(LocalisationTest, RefinementOffGridWithinOneMillimetre) {
   // (the grid cannot resolve them) are counted and reported, not failed.
   std::mt19937 rng(12);
   LocalisationConfig lc = config.localisation;
+  lc.tangential_force_weight = 0.0;
   LocalisationConfig lc_grid = lc;
   lc_grid.refine = false;
   Localiser loc(robot, model, lc), loc_grid(robot, model, lc_grid);
@@ -255,6 +259,32 @@ TEST_F(LocalisationTest, RefinementOffGridWithinOneMillimetre) {
                 "after refinement); %d of all well-posed within 1 mm\n",
                 n, posed, resolved, worst * 1e3, within);
   }
+}
+
+TEST_F(LocalisationTest, TangentialPriorExactForNormalForces) {
+  // With the default tangential-force prior (kappa > 0) and forces along the normal (no
+  // friction) the truth still has zero cost: grid truth found, refined within 1 mm.
+  std::mt19937 rng(14);
+  LocalisationConfig lc = config.localisation;
+  ASSERT_GT(lc.tangential_force_weight, 0.0);
+  Localiser loc(robot, model, lc);
+  friction_ = 0.0;
+  for (int n = 1; n <= 4; ++n) {
+    int posed = 0;
+    for (int trial = 0; trial < (n == 4 ? 400 : 100); ++trial) {
+      const Case cs = MakeCase(rng, n, true, lc);
+      if (!WellPosed(cs, lc)) continue;
+      ++posed;
+      LocalisationResult res;
+      ASSERT_TRUE(loc.Solve(cs.in.data(), n, cs.w_body, cs.q[kIdxRoll], cs.q[kIdxPitch],
+                            SearchMode::kFast, &res));
+      EXPECT_LT(res.grid_cost, 1e-12);
+      for (int k = 0; k < n; ++k)
+        EXPECT_LT((res.legs[cs.c[k].leg].p_HoC_H - cs.c[k].p_H).norm(), 1e-3);
+    }
+    EXPECT_GT(posed, 5);
+  }
+  friction_ = 0.8;
 }
 
 TEST_F(LocalisationTest, ZeroStanceLegsIsTrivial) {

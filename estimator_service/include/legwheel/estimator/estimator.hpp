@@ -77,6 +77,9 @@ struct LocalisationConfig {
   /// within a friction cone of this coefficient about the surface normal (the ground can only
   /// push). 0 disables the test (the paper's unconstrained candidate set).
   double friction_cone_mu = 1.5;
+  /// kappa of the added cost term kappa * F_t^2 per stance leg (F_t: candidate force along the
+  /// surface), 1/N^2 scale as the wrench rows; 0 = the paper's cost.
+  double tangential_force_weight = 0.01;
   bool refine = true;                 ///< continuous refinement of alpha after the grid search
   int refine_iterations = 8;          ///< Levenberg-Marquardt iterations (max)
 };

@@ -10,7 +10,11 @@
 // with (x, y, z) the point in {B} and R = R_W'B; at zero roll and pitch this is exactly
 // [F_x, F_z, y F_z, z F_x - x F_z] of the paper. The residual is
 //   gamma = W_body - sum_i W_i,   cost = gamma^T diag(1, 1, w, w) gamma         (eq. 18)
-// and is computed on rows pre-scaled by sqrt(diag(1, 1, w, w)).
+// and is computed on rows pre-scaled by sqrt(diag(1, 1, w, w)). One addition to eq. 18
+// (tangential_force_weight kappa, 0 = the paper's cost): + kappa sum_i F_t,i^2, the squared
+// tangential component of each candidate force. On a small tyre (the toe) every point on the
+// force's line of action explains the wrench equally well; the prior picks the point whose
+// normal carries the force (small friction), which is what the ground does.
 //
 // Searches (both exact on the same grid, same tie-break: the lexicographically first index
 // tuple among equal costs):
@@ -49,6 +53,7 @@ namespace legwheel {
 struct CandidateSet {
   int size = 0;
   std::array<Vec4, kMaxRimCandidates> w;         ///< scaled W_i of each valid candidate
+  std::array<double, kMaxRimCandidates> penalty;  ///< kappa F_t^2 of each (tangential prior)
   std::array<int16_t, kMaxRimCandidates> grid_index;  ///< index into the leg's RimGrid
 };
 
@@ -59,6 +64,7 @@ struct SearchScratch {
     int lo = 0, hi = 0;          // candidate index range [lo, hi)
     int left = -1, right = -1;   // children (-1: leaf)
     double width = 0.0;          // largest box extent
+    double pmin = 0.0;           // smallest penalty of the node's candidates
   };
   static constexpr int kMaxNodes = 2 * kMaxRimCandidates;
   std::array<std::array<Node, kMaxNodes>, kNumLegs> tree;
@@ -66,6 +72,7 @@ struct SearchScratch {
   struct Entry {
     Vec4 sum_lo, sum_hi;         // Minkowski sum of the boxes
     std::array<int16_t, kNumLegs> node;
+    double pen;                  // sum of the nodes' smallest penalties
     double lb;
   };
   static constexpr int kMaxStack = 256;  // depth-first: <= sum of tree depths + 1 entries
@@ -76,7 +83,8 @@ struct SearchScratch {
   int kept = 0;     ///< candidates kept by the pre-pass, all legs (diagnostics)
 };
 
-/// The canonical cost of a sum s against target t (scaled rows), used by both searches.
+/// The canonical cost of a sum s against target t (scaled rows), used by both searches; the
+/// candidates' penalties are added to it in leg order.
 inline double SearchCost(const Vec4& t, const Vec4& s) {
   const double r0 = t[0] - s[0], r1 = t[1] - s[1], r2 = t[2] - s[2], r3 = t[3] - s[3];
   return r0 * r0 + r1 * r1 + r2 * r2 + r3 * r3;
@@ -136,15 +144,17 @@ class Localiser {
  private:
   /// Force and scaled wrench of one candidate; false if J_p is near singular.
   bool Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled, Eigen::Vector2d* f_H,
-                 RimPoint* rp) const;
-  double Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w, double cost);
+                 RimPoint* rp, double* ft_scaled) const;
+  double Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
+                std::array<double, kNumLegs>* ft, double cost);
 
   LinkageGeometry linkage_;
   DynamicsModel model_;
   LocalisationConfig config_;
   double step_rad_ = 0.0, upper_max_rad_ = 0.0, sqrt_w_ = 1.0;
   double cond_ratio_ = 0.0;  // threshold on |det J| / |J|_F^2
-  double cone_cos_ = 0.0;    // cos of the friction cone half-angle (0: no cone test)
+  double cone_cos_ = 0.0;
+  double sqrt_kt_ = 0.0;     // sqrt of the tangential-force weight    // cos of the friction cone half-angle (0: no cone test)
   double cr_ = 1, sr_ = 0, cp_ = 1, sp_ = 0;  // attitude of the current Solve
   std::array<StanceLegInput, kNumLegs> in_;
   std::array<RimGeometry, kNumLegs> geom_;
