@@ -3,7 +3,7 @@
 physics:
   control_rate_hz: 1000      # sensor / command / truth rate (one Step())
   substeps: 1                # physics steps per control tick (dt = 1 / (rate * substeps))
-  solver_iterations: 20
+  solver_iterations: 20       # PGS iterations (warm-started; see README for the trade-off)
   erp_closure: 0.9           # solver m_erp: loop closures and the hip fixed constraints
   erp_contact: 0.2           # solver m_erp2: contacts
   erp_friction: 0.2          # solver m_frictionERP

@@ -53,8 +53,12 @@ void ThetaStopConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
   row.m_solverBodyIdB = data.m_fixedBodyId;
   const btVector3 zero(0, 0, 0);
   // Penetration convention of Bullet: negative when violated; impulse >= 0 opens the gap.
-  fillMultiBodyConstraint(row, data, jac_.data(), nullptr, zero, zero, zero, zero, gap, info, 0.0,
-                          m_maxAppliedImpulse);
+  // Bullet applies the non-contact ERP (m_erp, stiff for the loop closures) to every
+  // multibody constraint row; a unilateral stop behaves like a contact and needs the contact
+  // ERP (m_erp2), or it bounces and pumps energy. Scale the error to get that.
+  const double pos_error = info.m_erp > 0.0 ? gap * info.m_erp2 / info.m_erp : gap;
+  fillMultiBodyConstraint(row, data, jac_.data(), nullptr, zero, zero, zero, zero, pos_error, info,
+                          0.0, m_maxAppliedImpulse);
 }
 
 }  // namespace legwheel::sim

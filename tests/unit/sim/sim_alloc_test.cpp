@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <vector>
 
 #include "legwheel/sim/simulation.hpp"
 #include "sim_test_util.hpp"
@@ -33,6 +34,17 @@ extern "C" void* realloc(void* p, size_t n) {
 
 namespace legwheel::sim {
 namespace {
+
+TEST(SimAllocation, CounterSeesAllocations) {
+  g_allocs = 0;
+  g_counting = true;
+  std::vector<int>* v = new std::vector<int>(100);
+  void* p = std::malloc(64);
+  g_counting = false;
+  std::free(p);
+  delete v;
+  EXPECT_GE(g_allocs.load(), 3);
+}
 
 TEST(SimAllocation, TickAllocatesNothingAfterWarmUp) {
   const RobotDescription& robot = test::Robot();
