@@ -25,15 +25,24 @@ class RunSummary {
   /// Wall-clock time spent stepping, s (for the real-time factor).
   void SetWallTimeS(double wall_s) { wall_s_ = wall_s; }
 
+  /// Simulated time covered by the added ticks, s.
   double DurationS() const { return duration_s_; }
+  /// Simulated time / wall time given to SetWallTimeS (0 before).
   double RealtimeFactor() const { return wall_s_ > 0.0 ? duration_s_ / wall_s_ : 0.0; }
+  /// Largest closure error passed to Add, m.
   double MaxClosureErrorM() const { return max_closure_m_; }
+  /// Mean over ticks of the sum of the four legs' truth normal forces, N.
   double MeanTotalNormalForceN() const { return n_ ? sum_fn_ / n_ : 0.0; }
+  /// Body COM x displacement between the first and last tick over their time difference, m/s.
   double MeanForwardSpeedMps() const;
+  /// True once any tick met the fall condition (see the class comment).
   bool Fell() const { return fell_; }
+  /// Largest |roll| and |pitch| (ZYX Euler) of the body, rad.
   double MaxRollRad() const { return max_roll_; }
   double MaxPitchRad() const { return max_pitch_; }
+  /// Step tops reached by all four legs (stairs terrain; 0 on flat ground).
   int StepsClimbed() const;
+  /// Fraction of ticks with truth contact on leg `leg` (0..3).
   double StanceFraction(int leg) const { return n_ ? double(stance_[leg]) / n_ : 0.0; }
 
   /// Writes summary.json; `scenario` and `seed` are echoed. Throws std::runtime_error if the

@@ -5,6 +5,17 @@
 //
 // Bullet types stay inside the library (pimpl): users see only the plain types of types.hpp.
 // After construction a Step() allocates nothing.
+//
+// Structure: the body is a btMultiBody without links; each leg is its own btMultiBody whose
+// base (a hip mount, hip_mount_mass of the body's 19 kg) is welded to the body by a 6-row
+// constraint; the ten bars are revolute links (axis (0, -1, 0): a positive joint angle is a
+// positive complex angle), the four loop closures (C on each side, E, G) are 2-row planar
+// pin constraints. Rims are implicit convex arc shapes with the tyre radius as margin; the toe
+// is the round end cap at G of the right lower rim. Wheel mode is held by the position PID at
+// theta >= theta_min + motor.theta_stop_margin (a hard stop row at theta_min is available but
+// off, see SimConfig); a hard stop at theta_max is always simulated.
+// Ground truth sums every rim-terrain manifold point (impulse / dt); contacts of the body box
+// with the terrain are simulated but not part of the legs' truth.
 #pragma once
 
 #include <memory>
