@@ -55,7 +55,8 @@ class ClimbPlanner {
                              : s_.RiserX(s_.num_steps) + hx + g_.climb.nosing_margin_m + 0.15;
     if (x_end <= 0.0) PlanFail(g_, "climb.end_x_m", "the climb must end ahead of the start");
     if (s_.start_x_m < hx + 0.2) {
-      PlanFail(g_, "stair_start_x_m", "the first riser must be at least 0.2 m ahead of the front hips");
+      PlanFail(g_, "stair_start_x_m",
+               "the first riser must be at least 0.2 m ahead of the front hips");
     }
     // Body runs at speed_mps with a C1 ramp up and down: x(t) = v * integral of the weight.
     g_.stop_time_s = g_.start_delay_s + x_end / g_.speed_mps;
@@ -98,7 +99,8 @@ class ClimbPlanner {
         stances[leg][k] = stance;
         const double d = targets[leg][k].norm();
         std::ostringstream os;
-        if (d < d_min || d > d_max) os << kLegNames[leg] << (stance ? " stance" : " swing") << " t " << t;
+        if (d < d_min || d > d_max)
+          os << kLegNames[leg] << (stance ? " stance" : " swing") << " t " << t;
         if (d < d_min) d_min = d, where_min = os.str();
         if (d > d_max) d_max = d, where_max = os.str();
       }
@@ -178,7 +180,7 @@ class ClimbPlanner {
   // Moves a nominal foothold x off the forbidden bands next to each riser.
   double SafeFootX(double x) const {
     for (int k = 1; k <= s_.num_steps; ++k) {
-      const double lo = s_.RiserX(k) - g_.climb.edge_margin_m;  // toe in front of the riser face
+      const double lo = s_.RiserX(k) - g_.climb.edge_margin_m;    // toe in front of the riser face
       const double hi = s_.RiserX(k) + g_.climb.nosing_margin_m;  // toe behind the nosing
       if (x > lo && x < hi) return (x - lo < hi - x) ? lo : hi;
     }
@@ -191,7 +193,7 @@ class ClimbPlanner {
     Foothold first;
     first.t_td = 0.0;
     const double x0 = HipW(leg, Body(0.0)).x() + g_.foot_x_m;
-    first.p_W = Vec2(x0, s_.HeightAt(x0) + r);
+    first.p_W = Vec2(x0, s_.HeightAt(x0) + r);  // where the robot is spawned
     holds.push_back(first);
     const double T = g_.period_s, t0 = g_.start_delay_s;
     const double t_swing = (1.0 - g_.duty_factor) * T;
@@ -215,7 +217,9 @@ class ClimbPlanner {
             g_.climb.foothold_tilt * std::tan(b_mid.pitch) * (hip.y() - s_.HeightAt(x) - r);
       }
       x = SafeFootX(x);
-      h.p_W = Vec2(x, s_.HeightAt(x) + r);
+      // Toe planned stance_press below the tread: every stance leg keeps pushing on the tread
+      // although the position-controlled legs sag under load by different amounts.
+      h.p_W = Vec2(x, s_.HeightAt(x) + r - g_.climb.stance_press_m);
       holds.push_back(h);
     }
     holds.back().t_lo = t_end + 1.0;

@@ -48,24 +48,28 @@ double SmoothIntegral(double u) {
 
 const char* ToString(GaitKind kind) {
   switch (kind) {
-    case GaitKind::kLegged: return "legged";
-    case GaitKind::kWheel: return "wheel";
-    case GaitKind::kClimb: return "climb";
+    case GaitKind::kLegged:
+      return "legged";
+    case GaitKind::kWheel:
+      return "wheel";
+    case GaitKind::kClimb:
+      return "climb";
   }
   return "unknown";
 }
 
 double StairGeometry::HeightAt(double x_W_m) const {
   if (x_W_m < start_x_m) return 0.0;
-  const int k = std::min(num_steps, 1 + static_cast<int>(std::floor((x_W_m - start_x_m) / depth_m)));
+  const int k =
+      std::min(num_steps, 1 + static_cast<int>(std::floor((x_W_m - start_x_m) / depth_m)));
   return k * rise_m;
 }
 
 std::string GaitFilePath(const std::string& scenario, const std::string& gait_dir) {
   const char* env = std::getenv("LEGWHEEL_GAIT_DIR");
-  const std::string dir = !gait_dir.empty()    ? gait_dir
-                          : (env && *env) ? std::string(env)
-                                          : std::string(LEGWHEEL_GAIT_DIR);
+  const std::string dir = !gait_dir.empty() ? gait_dir
+                          : (env && *env)   ? std::string(env)
+                                            : std::string(LEGWHEEL_GAIT_DIR);
   return dir + "/" + scenario + ".yaml";
 }
 
@@ -77,10 +81,12 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
   g.source = source;
   g.name = cfg.String("name");
   const std::string kind = cfg.String("kind", {"legged", "wheel", "climb"});
-  g.kind = kind == "legged" ? GaitKind::kLegged : kind == "wheel" ? GaitKind::kWheel : GaitKind::kClimb;
+  g.kind = kind == "legged"  ? GaitKind::kLegged
+           : kind == "wheel" ? GaitKind::kWheel
+                             : GaitKind::kClimb;
 
-  std::vector<std::string> known = {"name", "kind", "motion.speed_mps", "start.delay_s",
-                                    "start.ramp_s", "start.stop_time_s"};
+  std::vector<std::string> known = {"name",          "kind",         "motion.speed_mps",
+                                    "start.delay_s", "start.ramp_s", "start.stop_time_s"};
   g.speed_mps = cfg.Number("motion.speed_mps", 0.0, 1.5);
   g.start_delay_s = cfg.Number("start.delay_s", 0.0, 5.0, 0.2);
   g.ramp_s = cfg.Number("start.ramp_s", 0.1, 5.0, 1.0);
@@ -102,20 +108,22 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
     g.stance_segment_hind =
         ParseSegment(cfg.String("stance.segment_hind", {"toe", "lower_L", "lower_R"}, seg));
     if ((g.stance_segment == RimSegment::kToe) != (g.stance_segment_hind == RimSegment::kToe)) {
-      Bad(g, "stance.segment_hind", "front and hind legs must both stand on the toe or both on a lower rim");
+      Bad(g, "stance.segment_hind",
+          "front and hind legs must both stand on the toe or both on a lower rim");
     }
     if (g.stance_segment == RimSegment::kToe) {
       g.foot_x_m = cfg.Number("stance.foot_x_m", -0.1, 0.1, 0.0);
     } else {
       g.stance_theta_rad = cfg.Number("stance.theta_deg", 30.0, 160.0) * kDeg;
     }
-    known.insert(known.end(), {"timing.period_s", "timing.duty_factor", "timing.phase_offset",
-                               "motion.stand_height_m", "motion.swing_height_m", "motion.body_sway_m",
-                               "stance.segment", "stance.segment_hind",
-                               "stance.foot_x_m", "stance.theta_deg"});
+    known.insert(known.end(),
+                 {"timing.period_s", "timing.duty_factor", "timing.phase_offset",
+                  "motion.stand_height_m", "motion.swing_height_m", "motion.body_sway_m",
+                  "stance.segment", "stance.segment_hind", "stance.foot_x_m", "stance.theta_deg"});
   }
   if (g.kind == GaitKind::kClimb) {
-    if (g.stance_segment != RimSegment::kToe) Bad(g, "stance.segment", "the climb needs toe stance");
+    if (g.stance_segment != RimSegment::kToe)
+      Bad(g, "stance.segment", "the climb needs toe stance");
     g.stairs.num_steps = static_cast<int>(cfg.Integer("stairs.num_steps", 1, 10));
     g.stairs.rise_m = cfg.Number("stairs.rise_m", 0.02, 0.2);
     g.stairs.depth_m = cfg.Number("stairs.depth_m", 0.2, 1.0);
@@ -126,10 +134,11 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
     g.climb.end_x_m = cfg.Number("climb.end_x_m", 0.0, 20.0, 0.0);
     g.climb.pitch_gain = cfg.Number("climb.pitch_gain", 0.0, 1.5, 1.0);
     g.climb.foothold_tilt = cfg.Number("climb.foothold_tilt", 0.0, 1.0, 0.0);
+    g.climb.stance_press_m = cfg.Number("climb.stance_press_m", 0.0, 0.05, 0.0);
     known.insert(known.end(), {"stairs.num_steps", "stairs.rise_m", "stairs.depth_m",
                                "stairs.start_x_m", "stairs.top_depth_m", "climb.edge_margin_m",
                                "climb.nosing_margin_m", "climb.end_x_m", "climb.pitch_gain",
-                               "climb.foothold_tilt"});
+                               "climb.foothold_tilt", "climb.stance_press_m"});
   }
   cfg.RejectUnknownKeys(known);
   ValidateGait(g);
@@ -183,7 +192,8 @@ void ValidateGait(const Gait& g) {
   auto half_apart = [](double a, double b) { return std::abs(std::abs(a - b) - 0.5) < 1e-9; };
   if (g.body_sway_m > 0.0 && !(half_apart(g.phase_offset[kLF], g.phase_offset[kRF]) &&
                                half_apart(g.phase_offset[kRH], g.phase_offset[kLH]))) {
-    Bad(g, "motion.body_sway_m", "sway needs LF/RF and RH/LH half a period apart (a four-beat walk)");
+    Bad(g, "motion.body_sway_m",
+        "sway needs LF/RF and RH/LH half a period apart (a four-beat walk)");
   }
   if (g.kind == GaitKind::kClimb) {
     CheckRange(g, "stair_height_m", g.stairs.rise_m, 0.02, 0.2);

@@ -72,8 +72,8 @@ void CheckTheta(const RobotDescription& robot, const Gait& g, const LegAngles& a
 
 // Rolling stance: solves C(theta, beta) = (X_mid - rho (phi - phi_mid) - v tau, z_c) by Newton
 // from `seed`.
-LegAngles SolveStance(const RobotDescription& robot, const Gait& g, RimSegment seg, double rho, double z_c,
-                      double x_mid, double phi_mid, double tau, LegAngles seed) {
+LegAngles SolveStance(const RobotDescription& robot, const Gait& g, RimSegment seg, double rho,
+                      double z_c, double x_mid, double phi_mid, double tau, LegAngles seed) {
   LegAngles a = seed;
   for (int it = 0; it < 40; ++it) {
     const SegmentPose s = ComputeSegmentPose(robot, seg, a);
@@ -95,11 +95,12 @@ LegAngles SolveStance(const RobotDescription& robot, const Gait& g, RimSegment s
 }
 
 // Centre of the segment at `target` (swing), by the model's toe IK or Newton on the rim centre.
-LegAngles SolveCentre(const RobotDescription& robot, const Gait& g, RimSegment seg, const Vec2& target,
-                      LegAngles seed) {
+LegAngles SolveCentre(const RobotDescription& robot, const Gait& g, RimSegment seg,
+                      const Vec2& target, LegAngles seed) {
   if (seg == RimSegment::kToe) {
     const IkResult ik = SolveToeIk(robot, target);
-    if (!ik.ok()) PlanFail(g, "swing_height_m / speed_mps", std::string("swing: ") + ToString(ik.status));
+    if (!ik.ok())
+      PlanFail(g, "swing_height_m / speed_mps", std::string("swing: ") + ToString(ik.status));
     return ik.angles;
   }
   LegAngles a = seed;
@@ -156,7 +157,8 @@ void PlanLegCycle(const RobotDescription& robot, GaitPlan* plan, int leg, int n)
     s.p_HoC_H = p.p_HoC_H;
     CheckTheta(robot, g, a, "stance");
   };
-  LegAngles a = SolveStance(robot, g, seg, rho, z_c, x_mid - sway(phase_of(k_mid)), phi_mid, tau_of(k_mid), mid);
+  LegAngles a = SolveStance(robot, g, seg, rho, z_c, x_mid - sway(phase_of(k_mid)), phi_mid,
+                            tau_of(k_mid), mid);
   fill_stance(k_mid, a);
   for (int k = k_mid + 1; k < num_stance; ++k) {
     a = SolveStance(robot, g, seg, rho, z_c, x_mid - sway(phase_of(k)), phi_mid, tau_of(k), a);
@@ -278,8 +280,9 @@ double LowestLegPointZ(const RobotDescription& robot, const LegAngles& angles) {
     const int steps = std::max(1, static_cast<int>(std::ceil((f.alpha_max - f.alpha_min) / kStep)));
     for (int k = 0; k <= steps; ++k) {
       const double alpha = f.alpha_min + (f.alpha_max - f.alpha_min) * k / steps;
-      z_min = std::min(z_min,
-                       EvaluateRimPoint(geom, static_cast<RimSegment>(s), alpha, angles.beta_rad).p_H.y());
+      z_min = std::min(
+          z_min,
+          EvaluateRimPoint(geom, static_cast<RimSegment>(s), alpha, angles.beta_rad).p_H.y());
     }
   }
   return z_min;
@@ -290,12 +293,18 @@ GaitPlan MakeGaitPlan(const RobotDescription& robot, const Gait& gait) {
   GaitPlan plan;
   plan.gait = gait;
   plan.theta0_rad = robot.linkage.theta0;
-  plan.rho_m = gait.stance_segment == RimSegment::kToe ? robot.linkage.r
-                                                       : robot.linkage.R + robot.linkage.r;
+  plan.rho_m =
+      gait.stance_segment == RimSegment::kToe ? robot.linkage.r : robot.linkage.R + robot.linkage.r;
   switch (gait.kind) {
-    case GaitKind::kLegged: PlanLegged(robot, &plan); break;
-    case GaitKind::kWheel: PlanWheel(robot, &plan); break;
-    case GaitKind::kClimb: PlanClimb(robot, &plan); break;
+    case GaitKind::kLegged:
+      PlanLegged(robot, &plan);
+      break;
+    case GaitKind::kWheel:
+      PlanWheel(robot, &plan);
+      break;
+    case GaitKind::kClimb:
+      PlanClimb(robot, &plan);
+      break;
   }
   return plan;
 }
@@ -318,12 +327,14 @@ LegAngles PlannedLegAngles(const GaitPlan& plan, int leg, double t_s) {
       return {n.theta_rad, n.beta_rad - PlannedDistance(plan, t_s) / plan.rho_m};
     case GaitKind::kClimb: {
       const auto& tl = plan.timeline[leg];
-      const double x = std::clamp(t_s / plan.timeline_dt_s, 0.0, static_cast<double>(tl.size() - 1));
+      const double x =
+          std::clamp(t_s / plan.timeline_dt_s, 0.0, static_cast<double>(tl.size() - 1));
       const size_t i = std::min(static_cast<size_t>(x), tl.size() - 1);
       const size_t j = std::min(i + 1, tl.size() - 1);
       return Interp(tl[i], tl[j], x - static_cast<double>(i));
     }
-    case GaitKind::kLegged: break;
+    case GaitKind::kLegged:
+      break;
   }
   const double w = GaitWeight(g, t_s);
   if (w <= 0.0) return n;
@@ -338,14 +349,16 @@ LegAngles PlannedLegAngles(const GaitPlan& plan, int leg, double t_s) {
 bool PlannedStance(const GaitPlan& plan, int leg, double t_s) {
   const Gait& g = plan.gait;
   switch (g.kind) {
-    case GaitKind::kWheel: return true;
+    case GaitKind::kWheel:
+      return true;
     case GaitKind::kClimb: {
       const auto& tl = plan.timeline[leg];
-      const size_t i = std::min(static_cast<size_t>(std::max(0.0, t_s / plan.timeline_dt_s)),
-                                tl.size() - 1);
+      const size_t i =
+          std::min(static_cast<size_t>(std::max(0.0, t_s / plan.timeline_dt_s)), tl.size() - 1);
       return tl[i].stance;
     }
-    case GaitKind::kLegged: break;
+    case GaitKind::kLegged:
+      break;
   }
   if (GaitWeight(g, t_s) <= 0.0) return true;  // standing
   return ScheduledStance(g, leg, t_s);

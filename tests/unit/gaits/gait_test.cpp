@@ -1,4 +1,6 @@
 // Gait files, their validation, the planned trajectories and the 1 kHz command path.
+#include "legwheel/gaits/gait.hpp"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -9,7 +11,6 @@
 
 #include "legwheel/config_reader.hpp"
 #include "legwheel/gaits/command_source.hpp"
-#include "legwheel/gaits/gait.hpp"
 #include "legwheel/gaits/gait_plan.hpp"
 #include "legwheel/rim.hpp"
 
@@ -169,8 +170,8 @@ TEST(GaitCommands, ContinuousAndWithinLimits) {
         max_step = std::max(max_step, std::abs(cur.motor_angle_rad[j] - prev.motor_angle_rad[j]));
       }
       for (int i = 0; i < kNumLegs; ++i) {
-        const LegAngles a = ToLegAngles({cur.motor_angle_rad[2 * i], cur.motor_angle_rad[2 * i + 1]},
-                                        robot.linkage.theta0);
+        const LegAngles a = ToLegAngles(
+            {cur.motor_angle_rad[2 * i], cur.motor_angle_rad[2 * i + 1]}, robot.linkage.theta0);
         ASSERT_GE(a.theta_rad, robot.theta_min) << "t " << t;
         ASSERT_LE(a.theta_rad, robot.theta_max) << "t " << t;
         if (std::string(name) != "wheel") {
@@ -220,10 +221,10 @@ void ExpectStanceSpeed(const std::string& name, double speed_scale) {
       const LegSample& b = cycle[k + 1];
       if (!a.stance || !b.stance) continue;
       const RimSegment seg = StanceSegment(g, leg);
-      const RimPoint pa = ComputeRimPoint(lk, seg, a.contact_alpha_rad,
-                                          a.angles.theta_rad, a.angles.beta_rad);
-      const RimPoint pb = ComputeRimPoint(lk, seg, b.contact_alpha_rad,
-                                          b.angles.theta_rad, b.angles.beta_rad);
+      const RimPoint pa =
+          ComputeRimPoint(lk, seg, a.contact_alpha_rad, a.angles.theta_rad, a.angles.beta_rad);
+      const RimPoint pb =
+          ComputeRimPoint(lk, seg, b.contact_alpha_rad, b.angles.theta_rad, b.angles.beta_rad);
       // Contact point at the stand height, normal straight down.
       ASSERT_NEAR(pa.p_H.y(), -g.stand_height_m, 1e-6);
       ASSERT_NEAR(pa.n_H.y(), -1.0, 1e-6);
@@ -251,20 +252,20 @@ TEST(GaitPlanTest, SwingClearsTheGround) {
     const GaitPlan plan = Plan(name);
     const Gait& g = plan.gait;
     for (int leg = 0; leg < kNumLegs; ++leg) {
-    const auto& cycle = plan.cycles[leg];
-    const size_t n = cycle.size();
-    // Middle half of the swing: the lowest point of the whole leg is well above the ground.
-    const size_t k0 = static_cast<size_t>(n * (g.duty_factor + 0.25 * (1.0 - g.duty_factor)));
-    const size_t k1 = static_cast<size_t>(n * (g.duty_factor + 0.75 * (1.0 - g.duty_factor)));
-    for (size_t k = k0; k < k1; ++k) {
-      const double z = LowestLegPointZ(Robot(), cycle[k].angles);
-      ASSERT_GT(z, -g.stand_height_m + 0.4 * g.swing_height_m) << "sample " << k;
-    }
-    // In stance, nothing of the leg is below the planned contact.
-    for (size_t k = 0; k < n; ++k) {
-      if (!cycle[k].stance) continue;
-      ASSERT_GT(LowestLegPointZ(Robot(), cycle[k].angles), -g.stand_height_m - 1e-3);
-    }
+      const auto& cycle = plan.cycles[leg];
+      const size_t n = cycle.size();
+      // Middle half of the swing: the lowest point of the whole leg is well above the ground.
+      const size_t k0 = static_cast<size_t>(n * (g.duty_factor + 0.25 * (1.0 - g.duty_factor)));
+      const size_t k1 = static_cast<size_t>(n * (g.duty_factor + 0.75 * (1.0 - g.duty_factor)));
+      for (size_t k = k0; k < k1; ++k) {
+        const double z = LowestLegPointZ(Robot(), cycle[k].angles);
+        ASSERT_GT(z, -g.stand_height_m + 0.4 * g.swing_height_m) << "sample " << k;
+      }
+      // In stance, nothing of the leg is below the planned contact.
+      for (size_t k = 0; k < n; ++k) {
+        if (!cycle[k].stance) continue;
+        ASSERT_GT(LowestLegPointZ(Robot(), cycle[k].angles), -g.stand_height_m - 1e-3);
+      }
     }
   }
 }
@@ -345,7 +346,8 @@ TEST(GaitPlanTest, HybridRollsOnTheLowerRim) {
         const SegmentPose p = ComputeSegmentPose(Robot(), seg, k.angles);
         a_min = std::min(a_min, k.contact_alpha_rad);
         a_max = std::max(a_max, k.contact_alpha_rad);
-        on_lower += (k.contact_alpha_rad >= p.alpha_min && k.contact_alpha_rad <= p.alpha_max) ? 1 : 0;
+        on_lower +=
+            (k.contact_alpha_rad >= p.alpha_min && k.contact_alpha_rad <= p.alpha_max) ? 1 : 0;
       }
       std::printf("[ info ] hybrid x%.2f %s: contact alpha %.1f..%.1f deg on %s\n", s,
                   kLegNames[leg], a_min / kDeg, a_max / kDeg, kSegmentNames[static_cast<int>(seg)]);
@@ -422,17 +424,18 @@ TEST(ClimbPlanTest, LegsAndBodyClearTheStair) {
         for (int j = 0; j <= 40; ++j) {
           const double alpha = f.alpha_min + (f.alpha_max - f.alpha_min) * j / 40.0;
           const Vec2 p = hip + rot * EvaluateRimPoint(geom, static_cast<RimSegment>(seg), alpha,
-                                                      s.angles.beta_rad).p_H;
+                                                      s.angles.beta_rad)
+                                         .p_H;
           if (s.stance && (p - toe).norm() < 0.035) continue;
           const double c = p.y() - st.HeightAt(p.x());
           if (c < worst_leg) {
             worst_leg = c;
             where = std::string(kLegNames[leg]) + (s.stance ? " stance " : " swing ") +
-                    kSegmentNames[seg] + " t " + std::to_string(k * plan.timeline_dt_s) +
-                    " hip (" + std::to_string(hip.x()) + ", " + std::to_string(hip.y()) +
-                    ") toe (" + std::to_string(toe.x()) + ", " + std::to_string(toe.y()) +
-                    ") point (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) +
-                    ") theta " + std::to_string(s.angles.theta_rad / kDeg) + " beta " +
+                    kSegmentNames[seg] + " t " + std::to_string(k * plan.timeline_dt_s) + " hip (" +
+                    std::to_string(hip.x()) + ", " + std::to_string(hip.y()) + ") toe (" +
+                    std::to_string(toe.x()) + ", " + std::to_string(toe.y()) + ") point (" +
+                    std::to_string(p.x()) + ", " + std::to_string(p.y()) + ") theta " +
+                    std::to_string(s.angles.theta_rad / kDeg) + " beta " +
                     std::to_string(s.angles.beta_rad / kDeg) + " pitch " +
                     std::to_string(b[2] / kDeg);
           }
@@ -440,9 +443,11 @@ TEST(ClimbPlanTest, LegsAndBodyClearTheStair) {
       }
     }
   }
-  std::printf("[ info ] climb: leg clearance %.1f mm (%s), body corner clearance %.1f mm, "
-              "end at %.1f s, body x %.2f m\n", worst_leg * 1e3, where.c_str(), worst_body * 1e3,
-              plan.end_time_s, plan.body_timeline.back()[0]);
+  std::printf(
+      "[ info ] climb: leg clearance %.1f mm (%s), body corner clearance %.1f mm, "
+      "end at %.1f s, body x %.2f m\n",
+      worst_leg * 1e3, where.c_str(), worst_body * 1e3, plan.end_time_s,
+      plan.body_timeline.back()[0]);
   EXPECT_GT(worst_leg, -0.003) << where;
   EXPECT_GT(worst_body, 0.02);
   // All four toes end on the top tread.

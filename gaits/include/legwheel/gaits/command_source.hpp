@@ -38,13 +38,13 @@ class CommandSource {
 /// Values a user can change without recompiling; NaN keeps the gait file's value.
 struct GaitOptions {
   static constexpr double kKeep = std::numeric_limits<double>::quiet_NaN();
-  double speed_mps = kKeep;         ///< forward speed
-  double stand_height_m = kKeep;    ///< hip height above the ground in stance
-  double swing_height_m = kKeep;    ///< toe clearance in swing
-  double stair_height_m = kKeep;    ///< climb: step rise
-  double stair_depth_m = kKeep;     ///< climb: step run
-  double stair_start_x_m = kKeep;   ///< climb: x of the first riser in the world frame
-  std::string gait_dir;             ///< folder of gait files; empty: the shipped gaits/data
+  double speed_mps = kKeep;        ///< forward speed
+  double stand_height_m = kKeep;   ///< hip height above the ground in stance
+  double swing_height_m = kKeep;   ///< toe clearance in swing
+  double stair_height_m = kKeep;   ///< climb: step rise
+  double stair_depth_m = kKeep;    ///< climb: step run
+  double stair_start_x_m = kKeep;  ///< climb: x of the first riser in the world frame
+  std::string gait_dir;            ///< folder of gait files; empty: the shipped gaits/data
 };
 
 /// Makes the command source of a scenario. "stand" holds the default standing pose; the gait

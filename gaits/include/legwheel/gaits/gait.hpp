@@ -22,11 +22,11 @@ const char* ToString(GaitKind kind);
 
 /// The stair the climb is planned for (world frame {W}: x forward, z up, ground at z = 0).
 struct StairGeometry {
-  int num_steps = 3;          ///< number of steps
-  double rise_m = 0.12;       ///< height of every step
-  double depth_m = 0.3;       ///< run (tread depth) of every step but the top one
-  double start_x_m = 0.8;     ///< x of the first riser in {W}; the body COM starts at x = 0
-  double top_depth_m = 1.0;   ///< tread depth of the top step (landing)
+  int num_steps = 3;         ///< number of steps
+  double rise_m = 0.12;      ///< height of every step
+  double depth_m = 0.3;      ///< run (tread depth) of every step but the top one
+  double start_x_m = 0.8;    ///< x of the first riser in {W}; the body COM starts at x = 0
+  double top_depth_m = 1.0;  ///< tread depth of the top step (landing)
   /// Terrain height at world x: 0 before the first riser, k * rise on the k-th tread.
   double HeightAt(double x_W_m) const;
   /// x of the riser (front face) of step k = 1..num_steps, m.
@@ -35,40 +35,41 @@ struct StairGeometry {
 
 /// Extra parameters of the climb gait.
 struct ClimbParams {
-  double edge_margin_m = 0.05;     ///< keep footholds at least this far behind a riser face
-  double nosing_margin_m = 0.04;   ///< and this far in front of a tread's front edge
-  double end_x_m = 0.0;            ///< 0: stop when all hips are well over the top tread
-  double pitch_gain = 1.0;         ///< fraction of the stair slope the body pitches
-  double foothold_tilt = 0.0;      ///< 0: footholds below the hips in {W}; 1: along body -z
+  double edge_margin_m = 0.05;    ///< keep footholds at least this far behind a riser face
+  double nosing_margin_m = 0.04;  ///< and this far in front of a tread's front edge
+  double end_x_m = 0.0;           ///< 0: stop when all hips are well over the top tread
+  double pitch_gain = 1.0;        ///< fraction of the stair slope the body pitches
+  double foothold_tilt = 0.0;     ///< 0: footholds below the hips in {W}; 1: along body -z
+  double stance_press_m = 0.0;    ///< toe targets this far below the tread in stance
 };
 
 /// One gait, as read from a gait file (plus options). All lengths m, angles rad, times s.
 struct Gait {
-  std::string name;                 ///< scenario name, e.g. "walk"
-  std::string source;               ///< file it was read from (for error messages)
+  std::string name;    ///< scenario name, e.g. "walk"
+  std::string source;  ///< file it was read from (for error messages)
   GaitKind kind = GaitKind::kLegged;
   // Timing (legged and climb).
-  double period_s = 1.0;            ///< cycle duration
-  double duty_factor = 0.5;         ///< stance fraction of the cycle, (0, 1)
+  double period_s = 1.0;     ///< cycle duration
+  double duty_factor = 0.5;  ///< stance fraction of the cycle, (0, 1)
   /// Phase of each leg at t = 0 as a cycle fraction in [0, 1), leg order LF, RF, RH, LH.
   /// Within a cycle a leg is in stance for phase in [0, duty_factor), in swing after.
   std::array<double, kNumLegs> phase_offset{};
   // Motion.
-  double speed_mps = 0.0;           ///< commanded forward body speed
-  double stand_height_m = 0.25;     ///< hip height above the ground in stance
-  double swing_height_m = 0.04;     ///< clearance of the stance point in swing
-  double body_sway_m = 0.0;         ///< four-beat walks: fore-aft body sway amplitude
+  double speed_mps = 0.0;        ///< commanded forward body speed
+  double stand_height_m = 0.25;  ///< hip height above the ground in stance
+  double swing_height_m = 0.04;  ///< clearance of the stance point in swing
+  double body_sway_m = 0.0;      ///< four-beat walks: fore-aft body sway amplitude
   // Stance (legged and climb).
   RimSegment stance_segment = RimSegment::kToe;       ///< front legs: toe, lower_L or lower_R
   RimSegment stance_segment_hind = RimSegment::kToe;  ///< hind legs (default: as the front)
-  double stance_theta_rad = 0.0;    ///< lower-rim stance: theta at mid-stance
-  double foot_x_m = 0.0;            ///< toe stance: x of the toe below the hip at mid-stance
+  double stance_theta_rad = 0.0;                      ///< lower-rim stance: theta at mid-stance
+  double foot_x_m = 0.0;  ///< toe stance: x of the toe below the hip at mid-stance
   // Wheel mode.
-  double wheel_theta_rad = 0.0;     ///< theta held in wheel mode (just above theta0)
+  double wheel_theta_rad = 0.0;  ///< theta held in wheel mode (just above theta0)
   // Start and stop.
-  double start_delay_s = 0.2;       ///< stand still this long first
-  double ramp_s = 1.0;              ///< blend from the standing pose into the gait over this time
-  double stop_time_s = 0.0;         ///< > 0: blend back to standing from this time, then Done()
+  double start_delay_s = 0.2;  ///< stand still this long first
+  double ramp_s = 1.0;         ///< blend from the standing pose into the gait over this time
+  double stop_time_s = 0.0;    ///< > 0: blend back to standing from this time, then Done()
   // Climb.
   StairGeometry stairs;
   ClimbParams climb;

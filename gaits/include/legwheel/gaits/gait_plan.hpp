@@ -24,19 +24,19 @@ namespace legwheel::gaits {
 
 /// One planned sample of a leg.
 struct LegSample {
-  LegAngles angles;                          ///< (theta, beta), rad
-  bool stance = false;                       ///< planned stance
-  double contact_alpha_rad = 0.0;            ///< planned contact alpha on the stance segment
-  Vec2 p_HoC_H = Vec2::Zero();               ///< stance-segment centre in the hip frame, m
+  LegAngles angles;                ///< (theta, beta), rad
+  bool stance = false;             ///< planned stance
+  double contact_alpha_rad = 0.0;  ///< planned contact alpha on the stance segment
+  Vec2 p_HoC_H = Vec2::Zero();     ///< stance-segment centre in the hip frame, m
 };
 
 /// Everything the 1 kHz path needs, computed once (immutable afterwards).
 struct GaitPlan {
   Gait gait;
-  double theta0_rad = 0.0;                       ///< from the robot description
-  double rho_m = 0.0;                            ///< contact radius of the stance segment
-  std::array<LegAngles, kNumLegs> neutral{};     ///< standing pose (mid-stance), rad
-  double body_height_m = 0.0;                    ///< body COM height above the ground at t = 0
+  double theta0_rad = 0.0;                    ///< from the robot description
+  double rho_m = 0.0;                         ///< contact radius of the stance segment
+  std::array<LegAngles, kNumLegs> neutral{};  ///< standing pose (mid-stance), rad
+  double body_height_m = 0.0;                 ///< body COM height above the ground at t = 0
   /// Legged gaits: one cycle per leg, sample k at the leg's phase k / size (legs differ only
   /// through the body sway, which follows global time).
   std::array<std::vector<LegSample>, kNumLegs> cycles;
@@ -44,7 +44,7 @@ struct GaitPlan {
   double timeline_dt_s = 0.0;
   std::array<std::vector<LegSample>, kNumLegs> timeline;
   std::vector<std::array<double, 3>> body_timeline;  ///< climb: planned body (x, z, pitch)
-  double end_time_s = 0.0;                       ///< climb: time the plan ends (on top)
+  double end_time_s = 0.0;                           ///< climb: time the plan ends (on top)
 };
 
 /// Plans a gait for a robot. Throws ConfigError naming the gait's source and the parameter
