@@ -18,6 +18,10 @@ ArcShape::ArcShape(const btVector3& centre_L, double radius, double start_angle,
   end0_ = centre_ + btVector3(radius * std::cos(start_), 0.0, radius * std::sin(start_));
   end1_ = centre_ + btVector3(radius * std::cos(start_ + span_), 0.0,
                               radius * std::sin(start_ + span_));
+  u0x_ = std::cos(start_);
+  u0z_ = std::sin(start_);
+  u1x_ = std::cos(start_ + span_);
+  u1z_ = std::sin(start_ + span_);
 }
 
 double ArcShape::RelativeAngle(const btVector3& p_L) const {
@@ -28,17 +32,17 @@ double ArcShape::RelativeAngle(const btVector3& p_L) const {
 btVector3 ArcShape::localGetSupportingVertexWithoutMargin(const btVector3& d) const {
   const double y = d.y() > 1e-12 ? half_width_ : (d.y() < -1e-12 ? -half_width_ : 0.0);
   const double dx = d.x(), dz = d.z();
+  const double n2 = dx * dx + dz * dz;
   btVector3 p;
-  if (dx * dx + dz * dz < 1e-24) {
+  // Inside the span (< pi) iff d lies counter-clockwise of the start direction and clockwise
+  // of the end direction (2-D cross products in (x, z); no trigonometry).
+  if (n2 > 1e-24 && u0x_ * dz - u0z_ * dx >= 0.0 && dx * u1z_ - dz * u1x_ >= 0.0) {
+    const double k = radius_ / std::sqrt(n2);
+    p = centre_ + btVector3(k * dx, 0.0, k * dz);
+  } else if (n2 <= 1e-24) {
     p = end0_;
   } else {
-    double a = std::atan2(dz, dx) - start_;
-    a -= 2.0 * M_PI * std::floor(a / (2.0 * M_PI));  // [0, 2 pi)
-    if (a <= span_) {
-      p = centre_ + btVector3(radius_ * std::cos(a + start_), 0.0, radius_ * std::sin(a + start_));
-    } else {
-      p = (dx * end0_.x() + dz * end0_.z() >= dx * end1_.x() + dz * end1_.z()) ? end0_ : end1_;
-    }
+    p = (dx * end0_.x() + dz * end0_.z() >= dx * end1_.x() + dz * end1_.z()) ? end0_ : end1_;
   }
   p.setY(y);
   return p;

@@ -13,7 +13,7 @@ class ArcShape final : public btConvexInternalShape {
  public:
   /// centre_L: arc centre in the link frame (y component ignored), radius: pitch radius R,
   /// start_angle/span: the arc runs counter-clockwise in atan2(z, x) from start over span
-  /// (0 < span < pi), half_width >= 0 along y, tyre: margin r > 0.
+  /// (0 < span < pi, required by the support function), half_width >= 0 along y, tyre: margin r > 0.
   ArcShape(const btVector3& centre_L, double radius, double start_angle, double span,
            double half_width, double tyre);
 
@@ -36,6 +36,7 @@ class ArcShape final : public btConvexInternalShape {
   btVector3 centre_;
   double radius_, start_, span_, half_width_;
   btVector3 end0_, end1_;  // arc end points (start, start + span), local
+  double u0x_ = 1, u0z_ = 0, u1x_ = 1, u1z_ = 0;  // unit directions of the two ends (x, z)
 };
 
 }  // namespace legwheel::sim

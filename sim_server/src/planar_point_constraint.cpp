@@ -2,6 +2,8 @@
 
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include <algorithm>
+
 namespace legwheel::sim {
 
 PlanarPointConstraint::PlanarPointConstraint(btMultiBody* body, int link_a, int link_b,
@@ -16,6 +18,8 @@ PlanarPointConstraint::PlanarPointConstraint(btMultiBody* body, int link_a, int 
       jac_b_(body->getNumDofs() + 6) {
   m_maxAppliedImpulse = max_impulse_ns;
   finalizeMultiDof();
+  for (int l = link_a; l >= 0; l = body->getLink(l).m_parent) chain_a_.push_back(l);
+  for (int l = link_b; l >= 0; l = body->getLink(l).m_parent) chain_b_.push_back(l);
 }
 
 void PlanarPointConstraint::finalizeMultiDof() {
@@ -35,7 +39,6 @@ void PlanarPointConstraint::createConstraintRows(btMultiBodyConstraintArray& row
                                                  const btContactSolverInfo& info) {
   const btVector3 p_A_W = m_bodyA->localPosToWorld(m_linkA, pivot_A_);
   const btVector3 p_B_W = m_bodyA->localPosToWorld(link_b_, pivot_B_);
-  const int ndof = m_bodyA->getNumDofs() + 6;
   const btMatrix3x3 R_WBase(m_bodyA->getWorldToBaseRot().inverse());
   const btVector3 zero(0, 0, 0);
   for (int i = 0; i < 2; ++i) {
@@ -52,11 +55,25 @@ void PlanarPointConstraint::createConstraintRows(btMultiBodyConstraintArray& row
     row.m_solverBodyIdB = data.m_fixedBodyId;
     const btVector3 n_W = -R_WBase.getColumn(i == 0 ? 0 : 2);
     const double pos_error = (p_A_W - p_B_W).dot(n_W);
-    m_bodyA->fillConstraintJacobianMultiDof(m_linkA, p_A_W, zero, n_W, jac_a_.data(),
-                                            data.scratch_r, data.scratch_v, data.scratch_m);
-    m_bodyA->fillConstraintJacobianMultiDof(link_b_, p_B_W, zero, n_W, jac_b_.data(),
-                                            data.scratch_r, data.scratch_v, data.scratch_m);
-    for (int k = 0; k < ndof; ++k) jac_a_[k] -= jac_b_[k];
+    // d/dt (p_A - p_B) . n: base angular part (p_A - p_B) x n (the base linear parts cancel),
+    // joint j on a chain: n . (axis_j x (p - pivot_j)), + for A's chain, - for B's.
+    std::fill(jac_a_.begin(), jac_a_.end(), 0.0);
+    const btVector3 w_base = (p_A_W - p_B_W).cross(n_W);
+    jac_a_[0] = w_base.x();
+    jac_a_[1] = w_base.y();
+    jac_a_[2] = w_base.z();
+    for (int pass = 0; pass < 2; ++pass) {
+      const std::vector<int>& chain = pass == 0 ? chain_a_ : chain_b_;
+      const btVector3& p_W = pass == 0 ? p_A_W : p_B_W;
+      const double sign = pass == 0 ? 1.0 : -1.0;
+      for (int l : chain) {
+        const btMultibodyLink& link = m_bodyA->getLink(l);
+        const btTransform& X_WL = link.m_cachedWorldTransform;
+        const btVector3 pivot_W = X_WL * (-link.m_dVector);
+        const btVector3 axis_W = X_WL.getBasis() * link.getAxisTop(0);
+        jac_a_[6 + link.m_dofOffset] += sign * n_W.dot(axis_W.cross(p_W - pivot_W));
+      }
+    }
     fillMultiBodyConstraint(row, data, jac_a_.data(), nullptr, zero, n_W, p_A_W, p_B_W, pos_error,
                             info, -m_maxAppliedImpulse, m_maxAppliedImpulse);
   }

@@ -4,7 +4,9 @@
 // the leg planar, so the lateral row of btMultiBodyPoint2Point is redundant and costs ~1/3 more.
 // Both pins are on the same multibody, so each row is set up as a one-sided row with the
 // relative Jacobian J_A - J_B: one inverse-inertia solve per row instead of two, and half the
-// work per PGS iteration.
+// work per PGS iteration. The Jacobian is built directly from the parallel joint axes and the
+// two short link chains (Bullet's generic fillConstraintJacobianMultiDof walks the whole tree
+// twice per row).
 #pragma once
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
@@ -33,6 +35,7 @@ class PlanarPointConstraint final : public btMultiBodyConstraint {
   btVector3 pivot_A_, pivot_B_;
   int link_b_ = 0;
   std::vector<btScalar> jac_a_, jac_b_;  // scratch, sized once (no allocation per step)
+  std::vector<int> chain_a_, chain_b_;   // link_a / link_b and their ancestors (tree order)
 };
 
 }  // namespace legwheel::sim
