@@ -27,6 +27,10 @@ struct Estimator::Impl {
         config(c),
         model(MakeDynamicsModel(r)),
         observer(2.0 * M_PI * c.observer.cutoff_hz, c.sample_period_s),
+        det_observer(2.0 * M_PI *
+                         (c.observer.detector_cutoff_hz > 0.0 ? c.observer.detector_cutoff_hz
+                                                              : c.observer.cutoff_hz),
+                     c.sample_period_s),
         localiser(r, model, c.localisation) {
     // theta and beta are half-sums of two encoders: their noise is sigma / sqrt(2).
     gains = MakeVelocityFilterGains(c.velocity.encoder_noise_rad / std::sqrt(2.0),
@@ -41,6 +45,7 @@ struct Estimator::Impl {
 
   void Reset() {
     observer.Reset();
+    det_observer.Reset();
     for (auto& f : leg_filters) f = AngleRateFilter{};
     for (auto& d : detectors) d.Reset();
     attitude_init = false;
@@ -155,6 +160,7 @@ struct Estimator::Impl {
     p.noalias() = M * qd;
     h = dT - g + tau - M.col(kIdxX) * ax - M.col(kIdxZ) * az;
     const VecQ& tau_hat = observer.Update(p, h);
+    const VecQ& tau_det = det_observer.Update(p, h);
     ++samples;
     if (samples <= warmup_samples) status |= kEstimateWarmUp;
 
@@ -166,13 +172,18 @@ struct Estimator::Impl {
       le.tau_beta_nm = tau_hat[BetaIndex(leg)];
       le.f_theta_nm = tau_hat[ThetaIndex(leg)];
       bool valid = false;
-      const double F = DetectorForce(le.f_theta_nm, model.dR_m.Eval(th),
-                                     config.detector.min_drm_dtheta_m, &valid);
+      const double drm = model.dR_m.Eval(th);
+      const double F = DetectorForce(le.f_theta_nm, drm, config.detector.min_drm_dtheta_m, &valid);
       le.f_rm_valid = valid;
       le.f_rm_n = valid ? F : 0.0;
+      // Detection on the detector channel (the same observer when detector_cutoff_hz = 0).
+      bool valid_det = false;
+      const double F_det = DetectorForce(tau_det[ThetaIndex(leg)], drm,
+                                         config.detector.min_drm_dtheta_m, &valid_det);
       double prob = 0.0;
-      const bool st = detectors[leg].Update(DetectorScore(config.detector, le.tau_beta_nm, F),
-                                            config.detector.mode, &prob);
+      const bool st = detectors[leg].Update(
+          DetectorScore(config.detector, tau_det[BetaIndex(leg)], F_det), config.detector.mode,
+          &prob);
       le.state = st ? ContactState::kStance : ContactState::kSwing;
       le.stance_probability = prob;
       le.segment = RimSegment::kNone;
@@ -228,6 +239,7 @@ struct Estimator::Impl {
   EstimatorConfig config;
   DynamicsModel model;
   MomentumObserver observer;
+  MomentumObserver det_observer;
   Localiser localiser;
   VelocityFilterGains gains;
   std::array<AngleRateFilter, 2 * kNumLegs> leg_filters;

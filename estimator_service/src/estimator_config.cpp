@@ -12,6 +12,7 @@ namespace {
 EstimatorConfig FromReader(const ConfigReader& r) {
   r.RejectUnknownKeys({"sample_period_s",
                        "observer.cutoff_hz",
+                       "observer.detector_cutoff_hz",
                        "observer.warmup_time_constants",
                        "velocity.encoder_noise_rad",
                        "velocity.accel_noise_radps2",
@@ -21,6 +22,7 @@ EstimatorConfig FromReader(const ConfigReader& r) {
                        "detector.eps_force_n",
                        "detector.min_drm_dtheta_m",
                        "detector.score_slope",
+                       "detector.exit_score",
                        "detector.p_touchdown",
                        "detector.p_liftoff",
                        "detector.p_enter",
@@ -35,6 +37,8 @@ EstimatorConfig FromReader(const ConfigReader& r) {
                        "localisation.min_jacobian_cond",
                        "localisation.friction_cone_mu",
                        "localisation.tangential_force_weight",
+                       "localisation.height_weight",
+                       "localisation.continuity_weight",
                        "localisation.refine",
                        "localisation.refine_iterations",
                        "limits.max_abs_torque_nm",
@@ -44,6 +48,8 @@ EstimatorConfig FromReader(const ConfigReader& r) {
   EstimatorConfig c;
   c.sample_period_s = r.Number("sample_period_s", 1e-5, 0.1, c.sample_period_s);
   c.observer.cutoff_hz = r.Number("observer.cutoff_hz", 0.1, 500.0, c.observer.cutoff_hz);
+  c.observer.detector_cutoff_hz =
+      r.Number("observer.detector_cutoff_hz", 0.0, 500.0, c.observer.detector_cutoff_hz);
   c.observer.warmup_time_constants =
       r.Number("observer.warmup_time_constants", 0.0, 100.0, c.observer.warmup_time_constants);
   c.velocity.encoder_noise_rad =
@@ -59,6 +65,7 @@ EstimatorConfig FromReader(const ConfigReader& r) {
   d.eps_force_n = r.Number("detector.eps_force_n", 1e-6, 1e4, d.eps_force_n);
   d.min_drm_dtheta_m = r.Number("detector.min_drm_dtheta_m", 1e-6, 1.0, d.min_drm_dtheta_m);
   d.score_slope = r.Number("detector.score_slope", 1e-3, 1e3, d.score_slope);
+  d.exit_score = r.Number("detector.exit_score", 0.01, 1.0, d.exit_score);
   d.p_touchdown = r.Number("detector.p_touchdown", 1e-9, 0.5, d.p_touchdown);
   d.p_liftoff = r.Number("detector.p_liftoff", 1e-9, 0.5, d.p_liftoff);
   d.p_enter = r.Number("detector.p_enter", 0.01, 0.99, d.p_enter);
@@ -76,6 +83,8 @@ EstimatorConfig FromReader(const ConfigReader& r) {
   l.friction_cone_mu = r.Number("localisation.friction_cone_mu", 0.0, 100.0, l.friction_cone_mu);
   l.tangential_force_weight = r.Number("localisation.tangential_force_weight", 0.0, 100.0,
                                        l.tangential_force_weight);
+  l.height_weight = r.Number("localisation.height_weight", 0.0, 1e9, l.height_weight);
+  l.continuity_weight = r.Number("localisation.continuity_weight", 0.0, 1e9, l.continuity_weight);
   l.refine = r.Bool("localisation.refine", l.refine);
   l.refine_iterations =
       static_cast<int>(r.Integer("localisation.refine_iterations", 0, 50, l.refine_iterations));
@@ -100,6 +109,9 @@ void ValidateEstimatorConfig(const EstimatorConfig& c) {
   Require(finite_pos(c.observer.cutoff_hz), "observer.cutoff_hz must be > 0");
   Require(2.0 * M_PI * c.observer.cutoff_hz * c.sample_period_s < 2.0,
           "observer.cutoff_hz too high for sample_period_s (lambda dt must be < 2)");
+  Require(c.observer.detector_cutoff_hz >= 0.0 &&
+              2.0 * M_PI * c.observer.detector_cutoff_hz * c.sample_period_s < 2.0,
+          "observer.detector_cutoff_hz must be >= 0 and lambda dt < 2");
   Require(c.observer.warmup_time_constants >= 0.0, "observer.warmup_time_constants must be >= 0");
   Require(finite_pos(c.velocity.encoder_noise_rad), "velocity.encoder_noise_rad must be > 0");
   Require(finite_pos(c.velocity.accel_noise_radps2), "velocity.accel_noise_radps2 must be > 0");

@@ -258,6 +258,9 @@ Localiser::Localiser(const RobotDescription& robot, const DynamicsModel& model,
   const double c = config.min_jacobian_cond;
   cond_ratio_ = c / (1.0 + c * c);
   sqrt_kt_ = std::sqrt(config.tangential_force_weight);
+  sqrt_kh_ = std::sqrt(config.height_weight);
+  sqrt_kp_ = std::sqrt(config.continuity_weight);
+  prev_valid_.fill(false);
   cone_cos_ = config.friction_cone_mu > 0.0
                   ? 1.0 / std::sqrt(1.0 + config.friction_cone_mu * config.friction_cone_mu)
                   : 0.0;
@@ -276,9 +279,20 @@ Vec4 Localiser::LegWrench(int leg, const Eigen::Vector2d& p_H, const Eigen::Vect
 }
 
 bool Localiser::Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled,
-                          Eigen::Vector2d* f_H, RimPoint* rp, double* ft_scaled) const {
+                          Eigen::Vector2d* f_H, RimPoint* rp, Vec4* prior) const {
   *rp = EvaluateRimPoint(geom_[k], seg, alpha, in_[k].beta_rad);
-  const Mat2& J = rp->J_phi;
+  return CandidateAt(k, *rp, w_scaled, f_H, prior);
+}
+
+double Localiser::HeightW(int k, const Eigen::Vector2d& p_H) const {
+  const Eigen::Vector3d& h = model_.p_BoH_B[in_[k].leg];
+  const double cx = h.x() + p_H.x(), cy = h.y(), cz = h.z() + p_H.y();
+  return -sp_ * cx + cp_ * (sr_ * cy + cr_ * cz);
+}
+
+bool Localiser::CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eigen::Vector2d* f_H,
+                            Vec4* prior) const {
+  const Mat2& J = rp.J_phi;
   const double det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
   const double fro2 = J.squaredNorm();
   if (!(std::abs(det) > cond_ratio_ * fro2) || det == 0.0) return false;
@@ -290,12 +304,20 @@ bool Localiser::Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled,
   f_H->y() = (-J(0, 1) * t0 + J(0, 0) * t1) / det;
   if (cone_cos_ > 0.0) {
     // The ground pushes: -F . n >= cos(atan mu) |F| (n: outward surface normal).
-    const double push = -(f_H->x() * rp->n_H.x() + f_H->y() * rp->n_H.y());
+    const double push = -(f_H->x() * rp.n_H.x() + f_H->y() * rp.n_H.y());
     if (!(push >= cone_cos_ * f_H->norm())) return false;
   }
-  // Tangential force (along the surface), weighted: the prior that friction is small.
-  *ft_scaled = sqrt_kt_ * (f_H->x() * -rp->n_H.y() + f_H->y() * rp->n_H.x());
-  Vec4 w = LegWrench(in_[k].leg, rp->p_H, *f_H);
+  // Prior rows (each squared into the cost): tangential force, height above the leg's lowest
+  // grid point (world z), and the jump from the previous sample's contact point.
+  Vec4 r = Vec4::Zero();
+  r[0] = sqrt_kt_ * (f_H->x() * -rp.n_H.y() + f_H->y() * rp.n_H.x());
+  if (sqrt_kh_ > 0.0) r[1] = sqrt_kh_ * std::max(0.0, HeightW(k, rp.p_H) - zmin_[k]);
+  if (sqrt_kp_ > 0.0 && prev_valid_[in_[k].leg]) {
+    r[2] = sqrt_kp_ * (rp.p_H.x() - prev_p_[in_[k].leg].x());
+    r[3] = sqrt_kp_ * (rp.p_H.y() - prev_p_[in_[k].leg].y());
+  }
+  *prior = r;
+  Vec4 w = LegWrench(in_[k].leg, rp.p_H, *f_H);
   w[2] *= sqrt_w_;
   w[3] *= sqrt_w_;
   *w_scaled = w;
@@ -303,39 +325,39 @@ bool Localiser::Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled,
 }
 
 double Localiser::Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
-                         std::array<double, kNumLegs>* ft, double cost) {
+                         std::array<Vec4, kNumLegs>* ft, double cost) {
   // Levenberg-Marquardt over the n alphas jointly. Residual (4 + n): the scaled base rows
   // t - sum_k w_k(alpha_k) and the weighted tangential forces -ft_k(alpha_k); derivatives by
   // forward differences; each alpha boxed to [alpha* - step, alpha* + step] within its segment.
-  using Vec8 = Eigen::Matrix<double, 8, 1>;
+  using Vec8 = Eigen::Matrix<double, 4 + 4 * kNumLegs, 1>;
   double lo[kNumLegs], hi[kNumLegs];
   for (int k = 0; k < n; ++k) {
     const SegmentFrame& f = geom_[k][seg_[k]];
     lo[k] = std::max(f.alpha_min, alpha_[k] - step_rad_);
     hi[k] = std::min(f.alpha_max, alpha_[k] + step_rad_);
   }
-  auto residual = [&](const std::array<Vec4, kNumLegs>& ww, const std::array<double, kNumLegs>& ff) {
+  auto residual = [&](const std::array<Vec4, kNumLegs>& ww, const std::array<Vec4, kNumLegs>& ff) {
     Vec8 r = Vec8::Zero();
     Vec4 sum = Vec4::Zero();
     for (int k = 0; k < n; ++k) sum += ww[k];
     r.head<4>() = t - sum;
-    for (int k = 0; k < n; ++k) r[4 + k] = -ff[k];
+    for (int k = 0; k < n; ++k) r.segment<4>(4 + 4 * k) = -ff[k];
     return r;
   };
   double mu = 1e-3;
   const double h = 1e-6;
   for (int it = 0; it < config_.refine_iterations; ++it) {
     const Vec8 r = residual(*w, *ft);
-    Eigen::Matrix<double, 8, kNumLegs> J = Eigen::Matrix<double, 8, kNumLegs>::Zero();
+    Eigen::Matrix<double, 4 + 4 * kNumLegs, kNumLegs> J =
+        Eigen::Matrix<double, 4 + 4 * kNumLegs, kNumLegs>::Zero();
     for (int k = 0; k < n; ++k) {
       const double hk = alpha_[k] + h <= hi[k] ? h : -h;
-      Vec4 wk;
-      double fk;
+      Vec4 wk, fk;
       Eigen::Vector2d fH;
       RimPoint rp;
       if (!Candidate(k, seg_[k], alpha_[k] + hk, &wk, &fH, &rp, &fk)) return cost;
       J.col(k).head<4>() = (wk - (*w)[k]) / hk;  // = -dr/dalpha_k
-      J(4 + k, k) = (fk - (*ft)[k]) / hk;
+      J.col(k).segment<4>(4 + 4 * k) = (fk - (*ft)[k]) / hk;
     }
     // Linearised r(alpha + d) = r - J d; normal equations (J^T J + mu diag) d = J^T r.
     const Eigen::Matrix<double, kNumLegs, kNumLegs> A = J.transpose() * J;
@@ -348,7 +370,7 @@ double Localiser::Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
       const Eigen::Matrix<double, kNumLegs, 1> d = Am.ldlt().solve(g);
       std::array<double, kNumLegs> a_new = alpha_;
       std::array<Vec4, kNumLegs> w_new = *w;
-      std::array<double, kNumLegs> f_new = *ft;
+      std::array<Vec4, kNumLegs> f_new = *ft;
       bool ok = true;
       for (int k = 0; k < n && ok; ++k) {
         a_new[k] = std::min(hi[k], std::max(lo[k], alpha_[k] + d[k]));
@@ -384,6 +406,7 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
   prev_num_ = 0;  // set again on success
   result->grid_cost = result->cost = 0.0;
   if (num <= 0) {
+    prev_valid_.fill(false);
     result->ok = true;
     return true;
   }
@@ -399,13 +422,17 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
     MakeRimGrid(geom_[k], step_rad_, upper_max_rad_, &grids_[k]);
     CandidateSet& s = sets_[k];
     s.size = 0;
+    zmin_[k] = kInf;
+    for (int c = 0; c < grids_[k].size; ++c) {
+      points_[k][c] = EvaluateRimPoint(geom_[k], grids_[k].c[c].segment, grids_[k].c[c].alpha_rad,
+                                       in_[k].beta_rad);
+      zmin_[k] = std::min(zmin_[k], HeightW(k, points_[k][c].p_H));
+    }
     for (int c = 0; c < grids_[k].size; ++c) {
       Eigen::Vector2d fH;
-      RimPoint rp;
-      double ft;
-      if (Candidate(k, grids_[k].c[c].segment, grids_[k].c[c].alpha_rad, &s.w[s.size], &fH, &rp,
-                    &ft)) {
-        s.penalty[s.size] = ft * ft;
+      Vec4 prior;
+      if (CandidateAt(k, points_[k][c], &s.w[s.size], &fH, &prior)) {
+        s.penalty[s.size] = prior.squaredNorm();
         s.grid_index[s.size++] = static_cast<int16_t>(c);
       }
     }
@@ -446,13 +473,12 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
                                : FastSearch(sets, num, t, &scratch_, &best, incumbent);
   if (!std::isfinite(grid_cost)) return false;
   std::array<Vec4, kNumLegs> w;
-  std::array<double, kNumLegs> ft{};
+  std::array<Vec4, kNumLegs> ft;
   for (int k = 0; k < num; ++k) {
     const RimCandidate& c = grids_[k].c[sets_[k].grid_index[best[k]]];
     seg_[k] = c.segment;
     alpha_[k] = c.alpha_rad;
     w[k] = sets_[k].w[best[k]];
-    ft[k] = std::sqrt(sets_[k].penalty[best[k]]);  // sign recomputed by the first LM step
     Eigen::Vector2d fH;
     RimPoint rp;
     Vec4 wk;
@@ -464,11 +490,10 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
   }
   for (int k = 0; k < num; ++k) {
     LegContactPoint& out = result->legs[legs[k].leg];
-    Vec4 ws;
+    Vec4 ws, prior;
     RimPoint rp;
     Eigen::Vector2d fH;
-    double ftk;
-    Candidate(k, seg_[k], alpha_[k], &ws, &fH, &rp, &ftk);
+    Candidate(k, seg_[k], alpha_[k], &ws, &fH, &rp, &prior);
     out.segment = seg_[k];
     out.alpha_rad = alpha_[k];
     out.p_HoC_H = rp.p_H;
@@ -477,7 +502,10 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
     out.valid = true;
   }
   prev_num_ = num;
+  prev_valid_.fill(false);
   for (int k = 0; k < num; ++k) {
+    prev_valid_[legs[k].leg] = true;
+    prev_p_[legs[k].leg] = result->legs[legs[k].leg].p_HoC_H;
     prev_leg_[k] = legs[k].leg;
     prev_seg_[k] = seg_[k];
     prev_alpha_[k] = alpha_[k];

@@ -163,7 +163,8 @@ TEST_F(LocalisationTest, GridSearchFindsTrueGridPoint) {
   std::mt19937 rng(11);
   LocalisationConfig lc = config.localisation;
   lc.refine = false;
-  lc.tangential_force_weight = 0.0;  // the paper's cost (forces here have friction)
+  lc.tangential_force_weight = 0.0;  // the paper's cost (forces here have friction, and
+  lc.height_weight = 0.0;            // contacts anywhere on the rim)
   Localiser loc(robot, model, lc);
   for (int n = 1; n <= 4; ++n) {
     int posed = 0, found = 0;
@@ -193,6 +194,7 @@ TEST_F(LocalisationTest, RefinementKeepsGridSolutionWithinOneMillimetre) {
   std::mt19937 rng(13);
   LocalisationConfig lc = config.localisation;
   lc.tangential_force_weight = 0.0;
+  lc.height_weight = 0.0;
   Localiser loc(robot, model, lc);
   for (int n = 1; n <= 4; ++n) {
     int posed = 0;
@@ -218,6 +220,7 @@ TEST_F(LocalisationTest, RefinementOffGridWithinOneMillimetre) {
   std::mt19937 rng(12);
   LocalisationConfig lc = config.localisation;
   lc.tangential_force_weight = 0.0;
+  lc.height_weight = 0.0;
   LocalisationConfig lc_grid = lc;
   lc_grid.refine = false;
   Localiser loc(robot, model, lc), loc_grid(robot, model, lc_grid);
@@ -267,6 +270,7 @@ TEST_F(LocalisationTest, TangentialPriorExactForNormalForces) {
   std::mt19937 rng(14);
   LocalisationConfig lc = config.localisation;
   ASSERT_GT(lc.tangential_force_weight, 0.0);
+  lc.height_weight = 0.0;  // contacts anywhere on the rim here
   Localiser loc(robot, model, lc);
   friction_ = 0.0;
   for (int n = 1; n <= 4; ++n) {

@@ -6,7 +6,8 @@
 //  - Paper (eq. 12): stance iff s > 1. Probability output 1 or 0.
 //  - Final: a two-state hidden Markov model, forward (Bayes) filter per sample:
 //      prior  P- = P (1 - p_liftoff) + (1 - P) p_touchdown
-//      LLR    l  = score_slope (s - 1), clamped to [-30, 30]
+//      LLR    l  = score_slope (s - s_ref), clamped to [-30, 30]; s_ref = 1 while the decided
+//                  state is swing, exit_score (< 1) while it is stance (score hysteresis)
 //      P      = P- e^l / (P- e^l + 1 - P-)
 //    The stance probability is P. The binary state has hysteresis (enter when P > p_enter,
 //    leave when P < p_exit) and minimum dwell times in each state.
@@ -43,7 +44,9 @@ class LegContactDetector {
   bool Update(double s, DetectorMode mode, double* probability) {
     // HMM forward step (run in both modes so that switching mode is seamless).
     const double prior = p_ * (1.0 - c_.p_liftoff) + (1.0 - p_) * c_.p_touchdown;
-    double l = c_.score_slope * (s - 1.0);
+    // Hysteresis in the emission: evidence is measured against 1 in swing, against
+    // exit_score (< 1) in stance, so a leg unloading at the end of stance stays in stance.
+    double l = c_.score_slope * (s - (stance_ ? c_.exit_score : 1.0));
     l = std::min(30.0, std::max(-30.0, l));
     const double el = std::exp(l);
     p_ = prior * el / (prior * el + 1.0 - prior);

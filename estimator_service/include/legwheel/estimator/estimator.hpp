@@ -33,6 +33,10 @@ enum class SearchMode : int {
 /// Discrete generalized momentum observer (paper eq. 11, sign corrected).
 struct ObserverConfig {
   double cutoff_hz = 30.0;          ///< lambda = 2 pi cutoff_hz, rad/s
+  /// Cut-off of a second observer channel (same p, h) whose leg wrenches feed the contact
+  /// detectors: a faster channel shortens the detection lag at touchdown/lift-off while the
+  /// localisation keeps the smoother cutoff_hz channel. 0 = use cutoff_hz for both.
+  double detector_cutoff_hz = 0.0;
   double warmup_time_constants = 5.0;  ///< kEstimateWarmUp for this many 1/lambda after reset
 };
 
@@ -56,7 +60,8 @@ struct DetectorConfig {
   double min_drm_dtheta_m = 0.02;   ///< |dR_m/dtheta| below this: F_Rm undefined, the theta row
                                     ///< is scaled with this value instead, m/rad
   // Final detector (HMM on the score s = max(|tau_beta|/eps_tau, |F_Rm|/eps_F)).
-  double score_slope = 3.0;         ///< log-likelihood ratio = slope * (s - 1)
+  double score_slope = 3.0;         ///< log-likelihood ratio = slope * (s - s_ref)
+  double exit_score = 0.5;          ///< s_ref while in stance (1 while in swing), in (0, 1]
   double p_touchdown = 0.02;        ///< P(swing -> stance) per sample
   double p_liftoff = 0.02;          ///< P(stance -> swing) per sample
   double p_enter = 0.6;             ///< enter stance when P(stance) > p_enter
@@ -80,6 +85,10 @@ struct LocalisationConfig {
   /// kappa of the added cost term kappa * F_t^2 per stance leg (F_t: candidate force along the
   /// surface), 1/N^2 scale as the wrench rows; 0 = the paper's cost.
   double tangential_force_weight = 0.01;
+  /// Prior on the candidate's height above the leg's lowest grid point, N^2/m^2; 0 = off.
+  double height_weight = 5000.0;
+  /// Prior on the jump from the previous sample's contact point of the leg, N^2/m^2; 0 = off.
+  double continuity_weight = 0.0;
   bool refine = true;                 ///< continuous refinement of alpha after the grid search
   int refine_iterations = 8;          ///< Levenberg-Marquardt iterations (max)
 };

@@ -14,7 +14,12 @@
 // (tangential_force_weight kappa, 0 = the paper's cost): + kappa sum_i F_t,i^2, the squared
 // tangential component of each candidate force. On a small tyre (the toe) every point on the
 // force's line of action explains the wrench equally well; the prior picks the point whose
-// normal carries the force (small friction), which is what the ground does.
+// normal carries the force (small friction), which is what the ground does. Two more
+// optional priors of the same additive form (0 = off): height_weight * max(0, z - z_min)^2
+// (z: world height of the candidate, z_min: the leg's lowest grid point; the ground is
+// below the robot, an obstacle costs its height) and continuity_weight * |p - p_prev|^2 (the
+// contact point rolls, it does not jump, p_prev: the leg's point at the previous sample).
+// Every prior is a per-candidate additive term, so both searches stay exact and agree.
 //
 // Searches (both exact on the same grid, same tie-break: the lexicographically first index
 // tuple among equal costs):
@@ -144,9 +149,12 @@ class Localiser {
  private:
   /// Force and scaled wrench of one candidate; false if J_p is near singular.
   bool Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled, Eigen::Vector2d* f_H,
-                 RimPoint* rp, double* ft_scaled) const;
+                 RimPoint* rp, Vec4* prior) const;
+  bool CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eigen::Vector2d* f_H,
+                   Vec4* prior) const;
+  double HeightW(int k, const Eigen::Vector2d& p_H) const;  // world z above the body COM
   double Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
-                std::array<double, kNumLegs>* ft, double cost);
+                std::array<Vec4, kNumLegs>* prior, double cost);
 
   LinkageGeometry linkage_;
   DynamicsModel model_;
@@ -154,7 +162,13 @@ class Localiser {
   double step_rad_ = 0.0, upper_max_rad_ = 0.0, sqrt_w_ = 1.0;
   double cond_ratio_ = 0.0;  // threshold on |det J| / |J|_F^2
   double cone_cos_ = 0.0;
-  double sqrt_kt_ = 0.0;     // sqrt of the tangential-force weight    // cos of the friction cone half-angle (0: no cone test)
+  double sqrt_kt_ = 0.0;     // sqrt of the tangential-force weight
+  double sqrt_kh_ = 0.0;     // sqrt of the height weight
+  double sqrt_kp_ = 0.0;     // sqrt of the continuity weight
+  std::array<double, kNumLegs> zmin_{};  // lowest grid point of each stance slot, world z
+  std::array<std::array<RimPoint, kMaxRimCandidates>, kNumLegs> points_;
+  std::array<bool, kNumLegs> prev_valid_{};          // by leg: in stance at the last Solve
+  std::array<Eigen::Vector2d, kNumLegs> prev_p_;     // by leg: last contact point, hip frame    // cos of the friction cone half-angle (0: no cone test)
   double cr_ = 1, sr_ = 0, cp_ = 1, sp_ = 0;  // attitude of the current Solve
   std::array<StanceLegInput, kNumLegs> in_;
   std::array<RimGeometry, kNumLegs> geom_;

@@ -1,0 +1,196 @@
+// Estimator API: config loading and validation, bad inputs, reset, status bits, detectors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "legwheel/config_reader.hpp"
+#include "legwheel/estimator/detector.hpp"
+#include "legwheel/estimator/estimator.hpp"
+#include "model_sim.hpp"
+#include "test_common.hpp"
+
+namespace legwheel {
+namespace {
+
+TEST(EstimatorConfig, LoadsShippedFile) {
+  const EstimatorConfig c = test::TestConfig();
+  EXPECT_GT(c.observer.cutoff_hz, 0.0);
+  EXPECT_EQ(c.localisation.search, SearchMode::kFast);
+  EXPECT_EQ(c.detector.mode, DetectorMode::kFinal);
+}
+
+TEST(EstimatorConfig, RejectsUnknownAndOutOfRange) {
+  EXPECT_THROW(LoadEstimatorConfigFromString("observer:\n  cutof_hz: 10\n", "typo"), ConfigError);
+  EXPECT_THROW(LoadEstimatorConfigFromString("observer:\n  cutoff_hz: -1\n", "neg"), ConfigError);
+  EXPECT_THROW(LoadEstimatorConfigFromString("detector:\n  mode: magic\n", "mode"), ConfigError);
+  EXPECT_THROW(LoadEstimatorConfigFromString("detector:\n  p_enter: 0.3\n  p_exit: 0.6\n", "hyst"),
+               ConfigError);
+  EXPECT_NO_THROW(LoadEstimatorConfigFromString("detector:\n  mode: paper\n", "ok"));
+  EstimatorConfig c;
+  c.localisation.torque_weight = 0.0;
+  EXPECT_THROW(ValidateEstimatorConfig(c), ConfigError);
+}
+
+class EstimatorTest : public ::testing::Test {
+ protected:
+  RobotDescription robot = test::TestRobot();
+  DynamicsModel model = MakeDynamicsModel(robot);
+  EstimatorConfig config = test::TestConfig();
+
+  std::vector<SensorSample> Samples(int n) {
+    test::ModelSim sim(robot, model);
+    sim.q = test::NominalPose();
+    test::ExternalForce ext;
+    ext.f_W = {3.0, 0.0, 60.0};
+    std::mt19937 rng(3);
+    std::vector<SensorSample> out;
+    const VecQ q0 = sim.q;
+    // Legs held by PD plus the static compensation of the force (the leg stays in range).
+    const test::TorqueFn tau = [&](double, const VecQ& q, const VecQ& qd) {
+      VecQ t = VecQ::Zero();
+      for (int j = 4; j < kNumDof; ++j) t[j] = 20.0 * (q0[j] - q[j]) - 0.5 * qd[j];
+      t.tail<8>() -= sim.ExternalGeneralized(q, ext).tail<8>();
+      return t;
+    };
+    for (int k = 0; k < n; ++k) {
+      out.push_back(sim.Sample(k, k * 1e-3, tau(0, sim.q, sim.qd), &ext, &rng, 1.0));
+      sim.Advance(k * 1e-3, 1e-3, 4, tau, &ext);
+    }
+    return out;
+  }
+};
+
+void ExpectSameEstimate(const ContactEstimate& a, const ContactEstimate& b) {
+  EXPECT_EQ(a.seq, b.seq);
+  EXPECT_EQ(a.status, b.status);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(a.w_body[i], b.w_body[i]);
+  for (int l = 0; l < kNumLegs; ++l) {
+    EXPECT_EQ(a.legs[l].state, b.legs[l].state);
+    EXPECT_EQ(a.legs[l].tau_beta_nm, b.legs[l].tau_beta_nm);
+    EXPECT_EQ(a.legs[l].alpha_rad, b.legs[l].alpha_rad);
+  }
+}
+
+TEST_F(EstimatorTest, NanAndInfAreFlaggedAndDoNotPropagate) {
+  const auto samples = Samples(80);
+  const double bad_values[] = {std::numeric_limits<double>::quiet_NaN(),
+                               std::numeric_limits<double>::infinity(), 1e9};
+  for (double bad : bad_values) {
+    for (int field = 0; field < 5; ++field) {
+      Estimator a(robot, config), b(robot, config);
+      ContactEstimate ea, eb;
+      for (int k = 0; k < 40; ++k) {
+        a.Step(samples[k], &ea);
+        b.Step(samples[k], &eb);
+      }
+      SensorSample s = samples[40];
+      switch (field) {
+        case 0: s.motor_angle_rad[3] = bad; break;
+        case 1: s.motor_torque_nm[5] = bad; break;
+        case 2: s.gyro_B[1] = bad; break;
+        case 3: s.accel_B[2] = bad; break;
+        case 4: s.q_WB[0] = bad; break;
+      }
+      const ContactEstimate before = ea;
+      const uint32_t st = a.Step(s, &ea);
+      EXPECT_TRUE(st & kEstimateBadInput) << "field " << field << " value " << bad;
+      EXPECT_EQ(ea.status, st);
+      EXPECT_EQ(ea.seq, s.seq);
+      // Output: the last good estimate, all finite.
+      for (int i = 0; i < 4; ++i) {
+        EXPECT_TRUE(std::isfinite(ea.w_body[i]));
+        EXPECT_EQ(ea.w_body[i], before.w_body[i]);
+      }
+      for (const auto& l : ea.legs) {
+        EXPECT_TRUE(std::isfinite(l.tau_beta_nm) && std::isfinite(l.f_theta_nm) &&
+                    std::isfinite(l.alpha_rad) && std::isfinite(l.stance_probability));
+      }
+      // State kept: continuing with good samples gives exactly what an estimator that never
+      // saw the bad sample gives.
+      for (int k = 41; k < 80; ++k) {
+        const uint32_t sa = a.Step(samples[k], &ea);
+        b.Step(samples[k], &eb);
+        EXPECT_FALSE(sa & kEstimateBadInput);
+        ExpectSameEstimate(ea, eb);
+      }
+    }
+  }
+}
+
+TEST_F(EstimatorTest, WarmUpResetAndStampGap) {
+  auto samples = Samples(60);
+  Estimator est(robot, config);
+  ContactEstimate e;
+  EXPECT_TRUE(est.Step(samples[0], &e) & kEstimateReset);
+  EXPECT_TRUE(e.status & kEstimateWarmUp);
+  for (int k = 1; k < 40; ++k) est.Step(samples[k], &e);
+  EXPECT_FALSE(e.status & kEstimateWarmUp);  // 5 / (2 pi 30 Hz) = 27 ms
+  EXPECT_FALSE(e.status & kEstimateReset);
+  SensorSample late = samples[40];
+  late.stamp_s += 1.0;  // a gap in the stream
+  EXPECT_TRUE(est.Step(late, &e) & kEstimateReset);
+  est.Reset();
+  EXPECT_TRUE(est.Step(samples[41], &e) & kEstimateReset);
+}
+
+TEST_F(EstimatorTest, LoadedLegInStanceAndLocalised) {
+  // 60 N on LF's toe: LF in stance (both detectors), others in swing, point on the toe.
+  for (DetectorMode mode : {DetectorMode::kPaper, DetectorMode::kFinal}) {
+    EstimatorConfig c = config;
+    c.detector.mode = mode;
+    Estimator est(robot, c);
+    ContactEstimate e;
+    for (const auto& s : Samples(80)) est.Step(s, &e);
+    EXPECT_EQ(e.legs[kLF].state, ContactState::kStance);
+    for (int l = 1; l < kNumLegs; ++l) EXPECT_EQ(e.legs[l].state, ContactState::kSwing) << l;
+    EXPECT_EQ(e.legs[kLF].segment, RimSegment::kToe);
+    EXPECT_NEAR(e.legs[kLF].f_contact_H[1], 60.0, 6.0);
+    EXPECT_FALSE(e.status & kEstimateNotLocalised);
+  }
+}
+
+TEST(Detector, PaperThresholdsExactly) {
+  DetectorConfig c;
+  c.eps_tau_beta_nm = 2.0;
+  c.eps_force_n = 10.0;
+  LegContactDetector d(c, 1e-3);
+  double p = 0;
+  EXPECT_FALSE(d.Update(DetectorScore(c, 1.99, 0.0), DetectorMode::kPaper, &p));
+  EXPECT_TRUE(d.Update(DetectorScore(c, -2.01, 0.0), DetectorMode::kPaper, &p));
+  EXPECT_TRUE(d.Update(DetectorScore(c, 0.0, -10.5), DetectorMode::kPaper, &p));
+  EXPECT_FALSE(d.Update(DetectorScore(c, 0.0, 9.9), DetectorMode::kPaper, &p));
+  EXPECT_EQ(p, 0.0);
+  bool valid = true;
+  EXPECT_DOUBLE_EQ(DetectorForce(1.0, 0.001, 0.02, &valid), 50.0);  // floored dR_m/dtheta
+  EXPECT_FALSE(valid);
+  EXPECT_DOUBLE_EQ(DetectorForce(1.0, -0.1, 0.02, &valid), -10.0);
+  EXPECT_TRUE(valid);
+}
+
+TEST(Detector, FinalSuppressesSingleSpikeAndHasHysteresis) {
+  DetectorConfig c;
+  c.score_slope = 3.0;
+  c.p_touchdown = c.p_liftoff = 0.02;
+  c.p_enter = 0.6;
+  c.p_exit = 0.4;
+  c.exit_score = 0.5;
+  c.min_stance_s = c.min_swing_s = 0.0;
+  LegContactDetector d(c, 1e-3);
+  double p = 0;
+  for (int k = 0; k < 20; ++k) d.Update(0.0, DetectorMode::kFinal, &p);
+  EXPECT_FALSE(d.Update(1.5, DetectorMode::kFinal, &p));  // one spike: still swing
+  EXPECT_FALSE(d.Update(0.0, DetectorMode::kFinal, &p));
+  int k = 0;
+  while (!d.Update(3.0, DetectorMode::kFinal, &p) && k < 50) ++k;
+  EXPECT_LT(k, 10);
+  for (int j = 0; j < 20; ++j) EXPECT_TRUE(d.Update(0.7, DetectorMode::kFinal, &p));  // > exit
+  EXPECT_GT(p, 0.9);
+  k = 0;
+  while (d.Update(0.0, DetectorMode::kFinal, &p) && k < 50) ++k;
+  EXPECT_LT(k, 10);
+  EXPECT_LT(p, 0.4);
+}
+
+}  // namespace
+}  // namespace legwheel
