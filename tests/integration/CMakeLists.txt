@@ -54,4 +54,17 @@ if(HAVE_DDS)
   add_test(NAME dds_wire_names_tshark
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wire_check.sh $<TARGET_FILE:dds_peer> ${LEGWHEEL_LOOPBACK_XML})
   set_tests_properties(dds_wire_names_tshark PROPERTIES LABELS dds SKIP_RETURN_CODE 77 TIMEOUT 60)
+
+  # Interop with a second DDS implementation (Fast DDS from Debian, ROS 2's default middleware):
+  # a Fast DDS subscriber of rt/<ns>/imu must match our Cyclone writer and decode the samples.
+  find_package(fastrtps QUIET)
+  if(fastrtps_FOUND)
+    add_executable(fastdds_imu_sub fastdds_imu_sub.cpp)
+    target_link_libraries(fastdds_imu_sub PRIVATE fastrtps fastcdr)
+    target_compile_options(fastdds_imu_sub PRIVATE -Wno-deprecated-declarations)
+    add_test(NAME dds_fastdds_interop
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fastdds_interop.sh $<TARGET_FILE:fastdds_imu_sub>
+              $<TARGET_FILE:dds_peer> ${LEGWHEEL_LOOPBACK_XML})
+    set_tests_properties(dds_fastdds_interop PROPERTIES LABELS dds TIMEOUT 60)
+  endif()
 endif()
