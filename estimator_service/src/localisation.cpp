@@ -53,6 +53,46 @@ inline double BoxGap(const Vec4& lo, const Vec4& hi, const Vec4& t) {
 
 }  // namespace
 
+void GridRimPoints(const RimGeometry& geom, const RimGrid& grid, double beta_rad, double step_rad,
+                   RimPoint* out) {
+  const double cb = std::cos(beta_rad), sb = std::sin(beta_rad);
+  const double cs = std::cos(step_rad), ss = std::sin(step_rad);
+  double c_psi = 0.0, s_psi = 0.0, prev_alpha = 0.0;
+  RimSegment prev_seg = RimSegment::kNone;
+  for (int i = 0; i < grid.size; ++i) {
+    const RimCandidate& g = grid.c[i];
+    const SegmentFrame& f = geom[g.segment];
+    if (g.segment == prev_seg && std::abs(g.alpha_rad - prev_alpha - step_rad) < 1e-12) {
+      const double c2 = c_psi * cs - s_psi * ss, s2 = s_psi * cs + c_psi * ss;
+      c_psi = c2;
+      s_psi = s2;
+    } else {
+      const double psi = g.alpha_rad + f.ref_angle;
+      c_psi = std::cos(psi);
+      s_psi = std::sin(psi);
+    }
+    prev_seg = g.segment;
+    prev_alpha = g.alpha_rad;
+    // Same formulas as EvaluateRimPoint (rim.cpp), with the trigonometry shared.
+    const double nx = s_psi, nz = -c_psi;                 // DirectionFromDown(psi)
+    const double px = f.center.x() + f.radius * nx, pz = f.center.y() + f.radius * nz;
+    const double k = f.radius * f.dref_dtheta;
+    const double dx = f.dcenter_dtheta.x() + k * c_psi, dz = f.dcenter_dtheta.y() + k * s_psi;
+    RimPoint& r = out[i];
+    r.p_H = {cb * px - sb * pz, sb * px + cb * pz};
+    r.n_H = {cb * nx - sb * nz, sb * nx + cb * nz};
+    r.J_eta(0, 0) = cb * dx - sb * dz;
+    r.J_eta(1, 0) = sb * dx + cb * dz;
+    r.J_eta(0, 1) = -r.p_H.y();
+    r.J_eta(1, 1) = r.p_H.x();
+    // J_phi = J_eta * d(theta, beta)/d(phi_R, phi_L) = J_eta * [0.5 -0.5; 0.5 0.5].
+    r.J_phi(0, 0) = 0.5 * (r.J_eta(0, 0) + r.J_eta(0, 1));
+    r.J_phi(1, 0) = 0.5 * (r.J_eta(1, 0) + r.J_eta(1, 1));
+    r.J_phi(0, 1) = 0.5 * (r.J_eta(0, 1) - r.J_eta(0, 0));
+    r.J_phi(1, 1) = 0.5 * (r.J_eta(1, 1) - r.J_eta(1, 0));
+  }
+}
+
 double BruteForceSearch(const CandidateSet* const* sets, int n, const Vec4& t,
                         std::array<int, kNumLegs>* best) {
   double best_cost = kInf;
@@ -264,6 +304,7 @@ Localiser::Localiser(const RobotDescription& robot, const DynamicsModel& model,
   cone_cos_ = config.friction_cone_mu > 0.0
                   ? 1.0 / std::sqrt(1.0 + config.friction_cone_mu * config.friction_cone_mu)
                   : 0.0;
+  cone_cos2_ = cone_cos_ * cone_cos_;
 }
 
 Vec4 Localiser::LegWrench(int leg, const Eigen::Vector2d& p_H, const Eigen::Vector2d& f_H) const {
@@ -305,7 +346,7 @@ bool Localiser::CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eigen::Ve
   if (cone_cos_ > 0.0) {
     // The ground pushes: -F . n >= cos(atan mu) |F| (n: outward surface normal).
     const double push = -(f_H->x() * rp.n_H.x() + f_H->y() * rp.n_H.y());
-    if (!(push >= cone_cos_ * f_H->norm())) return false;
+    if (!(push >= 0.0) || push * push < cone_cos2_ * f_H->squaredNorm()) return false;
   }
   // Prior rows (each squared into the cost): tangential force, height above the leg's lowest
   // grid point (world z), and the jump from the previous sample's contact point.
@@ -385,10 +426,11 @@ double Localiser::Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
         alpha_ = a_new;
         *w = w_new;
         *ft = f_new;
-        cost = c2;
         mu = std::max(1e-9, mu * 0.1);
         improved = true;
-        if (step < 1e-9) return cost;
+        const bool converged = step < 1e-9 || cost - c2 < 1e-9 * (1.0 + cost);
+        cost = c2;
+        if (converged) return cost;
       } else {
         mu *= 10.0;
       }
@@ -423,11 +465,9 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
     CandidateSet& s = sets_[k];
     s.size = 0;
     zmin_[k] = kInf;
-    for (int c = 0; c < grids_[k].size; ++c) {
-      points_[k][c] = EvaluateRimPoint(geom_[k], grids_[k].c[c].segment, grids_[k].c[c].alpha_rad,
-                                       in_[k].beta_rad);
+    GridRimPoints(geom_[k], grids_[k], in_[k].beta_rad, step_rad_, points_[k].data());
+    for (int c = 0; c < grids_[k].size; ++c)
       zmin_[k] = std::min(zmin_[k], HeightW(k, points_[k][c].p_H));
-    }
     for (int c = 0; c < grids_[k].size; ++c) {
       Eigen::Vector2d fH;
       Vec4 prior;

@@ -291,6 +291,27 @@ TEST_F(LocalisationTest, TangentialPriorExactForNormalForces) {
   friction_ = 0.8;
 }
 
+TEST_F(LocalisationTest, GridRimPointsEqualsEvaluateRimPoint) {
+  std::mt19937 rng(15);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 50; ++i) {
+    const double theta = robot.theta_min + (robot.theta_max - robot.theta_min) * u(rng);
+    const double beta = 6.0 * (u(rng) - 0.5);
+    const RimGeometry g = ComputeRimGeometry(robot.linkage, theta);
+    RimGrid grid;
+    MakeRimGrid(g, 5.0 * M_PI / 180, 135.0 * M_PI / 180, &grid);
+    std::vector<RimPoint> pts(grid.size);
+    GridRimPoints(g, grid, beta, 5.0 * M_PI / 180, pts.data());
+    for (int c = 0; c < grid.size; ++c) {
+      const RimPoint r = EvaluateRimPoint(g, grid.c[c].segment, grid.c[c].alpha_rad, beta);
+      EXPECT_LT((r.p_H - pts[c].p_H).norm(), 1e-12);
+      EXPECT_LT((r.n_H - pts[c].n_H).norm(), 1e-12);
+      EXPECT_LT((r.J_eta - pts[c].J_eta).norm(), 1e-12);
+      EXPECT_LT((r.J_phi - pts[c].J_phi).norm(), 1e-12);
+    }
+  }
+}
+
 TEST_F(LocalisationTest, ZeroStanceLegsIsTrivial) {
   Localiser loc(robot, model, config.localisation);
   LocalisationResult res;

@@ -104,6 +104,11 @@ double BruteForceSearch(const CandidateSet* const* sets, int n, const Vec4& t,
 double FastSearch(const CandidateSet* const* sets, int n, const Vec4& t, SearchScratch* scratch,
                   std::array<int, kNumLegs>* best, double upper_bound);
 
+/// EvaluateRimPoint for every candidate of `grid` (same formulas, trigonometry shared along
+/// each segment's lattice by angle addition). out: grid.size points.
+void GridRimPoints(const RimGeometry& geom, const RimGrid& grid, double beta_rad, double step_rad,
+                   RimPoint* out);
+
 /// Input of one stance leg.
 struct StanceLegInput {
   int leg = 0;
@@ -162,6 +167,7 @@ class Localiser {
   double step_rad_ = 0.0, upper_max_rad_ = 0.0, sqrt_w_ = 1.0;
   double cond_ratio_ = 0.0;  // threshold on |det J| / |J|_F^2
   double cone_cos_ = 0.0;
+  double cone_cos2_ = 0.0;   // its square
   double sqrt_kt_ = 0.0;     // sqrt of the tangential-force weight
   double sqrt_kh_ = 0.0;     // sqrt of the height weight
   double sqrt_kp_ = 0.0;     // sqrt of the continuity weight
