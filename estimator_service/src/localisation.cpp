@@ -481,22 +481,30 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
   }
   std::array<int, kNumLegs> best;
   double incumbent = kInf;
-  bool same_set = prev_num == num;
-  for (int k = 0; k < num && same_set; ++k) same_set = prev_leg_[k] == legs[k].leg;
-  if (mode == SearchMode::kFast && same_set) {
-    // Grid candidates nearest the previous solution: a feasible combination, so its cost
-    // bounds the optimum from above.
+  if (mode == SearchMode::kFast) {
+    // A feasible combination bounds the optimum from above (only speeds the search up): per
+    // leg the grid candidate nearest its previous contact point (same segment) if it was in
+    // stance at the last Solve, else its lowest candidate (where a touchdown happens).
     Vec4 sum = Vec4::Zero();
     double pen = 0.0;
     bool ok = true;
     for (int k = 0; k < num && ok; ++k) {
+      const int leg = legs[k].leg;
+      const bool warm = prev_num > 0 && prev_valid_[leg];
       int pick = -1;
-      double dist = kInf;
+      double best_key = kInf;
       for (int c = 0; c < sets_[k].size; ++c) {
-        const RimCandidate& g = grids_[k].c[sets_[k].grid_index[c]];
-        const double d = std::abs(g.alpha_rad - prev_alpha_[k]);
-        if (g.segment == prev_seg_[k] && d < dist) {
-          dist = d;
+        const int gi = sets_[k].grid_index[c];
+        const RimCandidate& g = grids_[k].c[gi];
+        double key;
+        if (warm) {
+          if (g.segment != prev_seg_leg_[leg]) continue;
+          key = std::abs(g.alpha_rad - prev_alpha_leg_[leg]);
+        } else {
+          key = HeightW(k, points_[k][gi].p_H);
+        }
+        if (key < best_key) {
+          best_key = key;
           pick = c;
         }
       }
@@ -545,6 +553,8 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
   prev_valid_.fill(false);
   for (int k = 0; k < num; ++k) {
     prev_valid_[legs[k].leg] = true;
+    prev_seg_leg_[legs[k].leg] = seg_[k];
+    prev_alpha_leg_[legs[k].leg] = alpha_[k];
     prev_p_[legs[k].leg] = result->legs[legs[k].leg].p_HoC_H;
     prev_leg_[k] = legs[k].leg;
     prev_seg_[k] = seg_[k];

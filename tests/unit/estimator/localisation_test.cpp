@@ -145,7 +145,7 @@ class LocalisationTest : public ::testing::Test {
       const Vec4 others = total - wk(c.alpha, &p);
       const double da = 0.05 * M_PI / 180.0;
       double prev2 = 1e300, prev1 = 1e300;
-      Eigen::Vector2d p1;
+      Eigen::Vector2d p1 = Eigen::Vector2d::Zero();
       for (double a = f.alpha_min; a <= f.alpha_max; a += da) {
         const double cost = (total - others - wk(a, &p)).squaredNorm();
         if (prev1 < prev2 && prev1 <= cost && prev1 < 1e-2 && (p1 - c.p_H).norm() > 1e-3)

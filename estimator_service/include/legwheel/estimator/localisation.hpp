@@ -29,8 +29,9 @@
 //    pruned when the distance from W_body to the Minkowski sum of the boxes (a lower bound of
 //    every leaf cost below it) exceeds the best cost found. Exact, typically a few hundred
 //    node visits instead of 9.2 million evaluations with four legs. The incumbent is seeded
-//    with the grid points nearest the previous sample's solution when the stance set is
-//    unchanged (this only speeds the search up; the result is the same). With an incumbent
+//    with, per leg, the grid point nearest its previous contact point (if it was in stance at
+//    the last sample) or its lowest grid point (this only speeds the search up; the result
+//    is the same). With an incumbent
 //    cost U, a pre-pass drops every candidate c of leg i with
 //    dist^2(t - W_i(c), sum_{j != i} box_j) > U (no combination through it can reach U),
 //    repeated while boxes shrink; the tree search runs on the survivors (original indices
@@ -174,7 +175,9 @@ class Localiser {
   std::array<double, kNumLegs> zmin_{};  // lowest grid point of each stance slot, world z
   std::array<std::array<RimPoint, kMaxRimCandidates>, kNumLegs> points_;
   std::array<bool, kNumLegs> prev_valid_{};          // by leg: in stance at the last Solve
-  std::array<Eigen::Vector2d, kNumLegs> prev_p_;     // by leg: last contact point, hip frame    // cos of the friction cone half-angle (0: no cone test)
+  std::array<Eigen::Vector2d, kNumLegs> prev_p_;     // by leg: last contact point, hip frame
+  std::array<RimSegment, kNumLegs> prev_seg_leg_{};  // by leg: last segment
+  std::array<double, kNumLegs> prev_alpha_leg_{};    // by leg: last alpha    // cos of the friction cone half-angle (0: no cone test)
   double cr_ = 1, sr_ = 0, cp_ = 1, sp_ = 0;  // attitude of the current Solve
   std::array<StanceLegInput, kNumLegs> in_;
   std::array<RimGeometry, kNumLegs> geom_;
