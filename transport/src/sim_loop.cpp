@@ -1,9 +1,14 @@
 #include "legwheel/transport/sim_loop.hpp"
 
+#include <pthread.h>
+#include <sched.h>
 #include <sys/resource.h>
 
 #include <cstdio>
+#include <cstring>
 #include <thread>
+
+#include "legwheel/logging.hpp"
 
 namespace legwheel::transport {
 namespace {
@@ -60,6 +65,19 @@ void SimLoop::Start() {
     throw TransportError("lockstep: no estimator_service connected within " +
                          Trim(options_.connect_timeout_s) + " s (" + bridge_.DescribeLink() +
                          "); start estimator_service with the same --domain and --namespace");
+  }
+  if (options_.mode == ClockMode::kRealtime && options_.realtime_priority > 0) {
+    sched_param param{};
+    param.sched_priority = options_.realtime_priority;
+    const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
+    stats_.realtime_priority_applied = rc == 0;
+    if (rc != 0) {
+      GetLogger("transport")
+          ->warn(
+              "realtime: cannot set SCHED_FIFO priority {} ({}); running with normal "
+              "scheduling, deadline misses are likely on a loaded machine",
+              options_.realtime_priority, std::strerror(rc));
+    }
   }
   next_deadline_ = Clock::now() + Seconds(options_.period_s);
 }
@@ -138,6 +156,7 @@ std::string SimLoop::SummaryJsonMembers() const {
          ", \"estimates_dropped\": " + u(c.estimates_dropped) + ", \"ticks\": " + u(s.ticks) +
          ", \"deadline_misses\": " + u(s.deadline_misses) +
          ", \"bridge_blocked_ticks\": " + u(s.bridge_blocked_ticks) +
+         ", \"realtime_priority_applied\": " + (s.realtime_priority_applied ? "true" : "false") +
          ", \"bridge_work_us\": " + LatencyJson(s.bridge_work_us) + "}";
 }
 
