@@ -50,7 +50,12 @@ struct RimInfo {
   int leg = 0;
   int link = 0;
   const ArcShape* shape = nullptr;
-  int cap_end = -1;  // arc end (0 start, 1 end) whose round cap is a valid contact (toe), or -1
+  // Whether the round tyre cap beyond each arc end (0: start, 1: end of the span) is a real
+  // contact surface. Both rims of a side end at their shared pin F; keeping one cap there
+  // (the lower rim's) covers the corner F makes when theta > theta0 without a duplicate. The
+  // upper rims' ends H are free ends (caps kept); at G only the right lower rim's cap is kept:
+  // it is the toe.
+  bool keep_cap[2] = {false, false};
   btVector3 end_L[2];
 };
 
@@ -69,9 +74,8 @@ class LegwheelWorld final : public btMultiBodyDynamicsWorld {
     const double a = rim.shape->RelativeAngle(p_L);
     constexpr double kTol = 1e-9;
     if (a >= -kTol && a <= rim.shape->span() + kTol) return true;
-    if (rim.cap_end < 0) return false;
     const int nearer = (p_L - rim.end_L[0]).length2() <= (p_L - rim.end_L[1]).length2() ? 0 : 1;
-    return nearer == rim.cap_end;
+    return rim.keep_cap[nearer];
   }
   void FilterRimContacts() {
     btDispatcher* d = getDispatcher();
@@ -371,8 +375,11 @@ void Simulation::Impl::BuildLeg(int leg, const LegAngles& angles) {
     info.end_L[1] = a_first ? b_L : a_L;
     info.end_L[0].setY(0.0);
     info.end_L[1].setY(0.0);
-    // The toe (tyre round G) is the G cap of the right lower rim only (one contact, not two).
-    info.cap_end = (kind == 4 && right) ? (a_first ? 1 : 0) : -1;
+    // Caps kept: upper rims at H (free end), lower rims at F, right lower rim at G (the toe).
+    const bool keep_a = kind == 3 ? true : true;           // a = H (upper) or F (lower)
+    const bool keep_b = kind == 3 ? false : right;         // b = F (upper) or G (lower)
+    info.keep_cap[0] = a_first ? keep_a : keep_b;
+    info.keep_cap[1] = a_first ? keep_b : keep_a;
     make_collider(k, shape.get(), kGroupRim, kGroupTerrain, &info);
     shapes.push_back(std::move(shape));
   }

@@ -163,12 +163,14 @@ TEST(SimStanding, NormalForcesCarryTheWeightAndBodyStaysPut) {
 
 // Wheel mode (theta held at theta0 by the PID), all four legs rolling at a constant rate:
 // smooth normal force and a contact point that walks smoothly along the rim.
-// KNOWN FAILING, disabled: the robot rolls and the contact walks along the rim correctly, but
-// the normal force spikes (ripple 2-15 x the mean) at the rim joints F; see the issue report.
+// KNOWN FAILING, disabled: the robot rolls without slip and the contact walks along the rim,
+// but the normal force rings (ripple 1.5-2 x the mean, brief lift-offs): theta held by the PID
+// sags ~0.5 deg below theta0 under load, so the rims no longer form one circle; a hard stop
+// at theta0 (motor.mechanical_stop) makes the near-singular linkage unstable in Bullet.
 TEST(SimRolling, DISABLED_WheelModeRollsWithSmoothForceAndContact) {
   const RobotDescription& robot = Robot();
   const double rho = robot.linkage.R + robot.linkage.r;
-  const double omega = 4.0;  // rad/s -> 0.48 m/s
+  const double omega = 2.0;  // rad/s -> 0.24 m/s
   const double t_ramp = 0.5;
   auto src = std::make_unique<ScriptedSource>(
       "roll", robot, UniformPose(robot.theta_min, 0.0, rho),
@@ -186,12 +188,16 @@ TEST(SimRolling, DISABLED_WheelModeRollsWithSmoothForceAndContact) {
   int segment_changes = 0;
   std::array<RimSegment, kNumLegs> seg_prev{};
   const double x0 = runner.Tick().truth.p_WB[0];
-  const int n = 3000;  // 1.4 wheel turns
+  const int n = 4000;  // 1.3 wheel turns
+  int lost = 0;
   for (int k = 0; k < n; ++k) {
     const TickOutput& out = runner.Tick();
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const LegTruth& l = out.truth.legs[leg];
-      ASSERT_TRUE(l.contact) << "leg " << leg << " lost contact at tick " << k;
+      if (!l.contact) {
+        ++lost;
+        continue;
+      }
       fn[leg].push_back(l.normal_force_n);
       // In wheel mode alpha is the polar angle of the wheel: the bottom point has alpha = -beta.
       const double offset = std::remainder(l.alpha_rad + out.truth.beta_rad[leg], 2 * M_PI);
@@ -204,6 +210,7 @@ TEST(SimRolling, DISABLED_WheelModeRollsWithSmoothForceAndContact) {
       seg_prev[leg] = l.segment;
     }
   }
+  EXPECT_EQ(lost, 0) << "leg-ticks without contact";
   const double dx = runner.Tick().truth.p_WB[0] - x0;
   EXPECT_NEAR(dx / (n * 1e-3), omega * rho, 0.05 * omega * rho) << "not rolling without slip";
   for (int leg = 0; leg < kNumLegs; ++leg) {
