@@ -27,6 +27,8 @@ climb:
   nosing_margin_m: 0.06     # and this far behind a tread's front edge
   end_x_m: 0                # 0: stop with the rear hips 0.15 m past the last nosing
   pitch_gain: 1.0
+  keep_com_inside: false    # true: shift the body so the COM stays com_margin_m inside the
+  com_margin_m: 0.04        #   support polygon (needs more reach than the legs have here)
   stance_press_m: 0.0       # toe targets this far below the tread in stance (keeps legs loaded)
   foothold_tilt: 0.5        # 0: footholds below the hips in the world, 1: along body -z
 start:

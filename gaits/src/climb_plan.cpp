@@ -65,6 +65,10 @@ class ClimbPlanner {
     const double t_end = t_body_stop + g_.period_s + 0.5;
     const int n = static_cast<int>(std::ceil(t_end / kDt)) + 1;
     plan_.timeline_dt_s = kDt;
+    // Footholds on the nominal body path, then the body shift that keeps the COM over them.
+    std::array<std::vector<Foothold>, kNumLegs> holds_of;
+    for (int leg = 0; leg < kNumLegs; ++leg) holds_of[leg] = Footholds(leg, t_body_stop, t_end);
+    if (g_.climb.keep_com_inside) ComputeShift(holds_of, n);
     plan_.body_timeline.assign(n, {0.0, 0.0, 0.0});
     for (int k = 0; k < n; ++k) {
       const BodyPose b = Body(k * kDt);
@@ -80,7 +84,7 @@ class ClimbPlanner {
     std::array<std::vector<Vec2>, kNumLegs> targets;
     std::array<std::vector<bool>, kNumLegs> stances;
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      const std::vector<Foothold> holds = Footholds(leg, t_body_stop, t_end);
+      const std::vector<Foothold>& holds = holds_of[leg];
       t_done = std::max(t_done, holds.back().t_td);
       targets[leg].resize(n);
       stances[leg].resize(n);
@@ -147,6 +151,75 @@ class ClimbPlanner {
   }
 
  private:
+  double ShiftAt(double t) const {
+    if (shift_.empty()) return 0.0;
+    const double x = std::clamp(t / kDt, 0.0, static_cast<double>(shift_.size() - 1));
+    const size_t i = std::min(static_cast<size_t>(x), shift_.size() - 1);
+    const size_t j = std::min(i + 1, shift_.size() - 1);
+    return shift_[i] + (shift_[j] - shift_[i]) * (x - static_cast<double>(i));
+  }
+
+  // Where the line y = 0 (the body's centre line) crosses the support polygon of the stance
+  // toes at time index k: [*lo, *hi] in world x. Toes at the hips' y, polygon LF-RF-RH-LH.
+  void SupportInterval(const std::array<std::vector<Foothold>, kNumLegs>& holds, int k, double* lo,
+                       double* hi) const {
+    const double t = k * kDt;
+    Vec2 pts[kNumLegs];
+    int m = 0;
+    for (int leg : {kLF, kRF, kRH, kLH}) {
+      const auto& h = holds[leg];
+      size_t j = 0;
+      while (j + 1 < h.size() && t >= h[j + 1].t_td) ++j;
+      if (t >= h[j].t_lo && j + 1 < h.size()) continue;  // swinging
+      pts[m++] = Vec2(h[j].p_W.x(), robot_.p_BoH_B[leg].y());
+    }
+    *lo = 1e9;
+    *hi = -1e9;
+    for (int e = 0; e < m; ++e) {
+      const Vec2& p = pts[e];
+      const Vec2& q = pts[(e + 1) % m];
+      if ((p.y() > 0.0) == (q.y() > 0.0)) continue;
+      const double x = p.x() + (q.x() - p.x()) * (0.0 - p.y()) / (q.y() - p.y());
+      *lo = std::min(*lo, x);
+      *hi = std::max(*hi, x);
+    }
+  }
+
+  // Fore-aft body shift (m, on the time grid) that keeps the COM com_margin_m inside the
+  // support polygon along the centre line: the smallest shift at every sample, spread over
+  // +-0.35 s (largest magnitude wins) and smoothed over +-0.2 s so it starts before each swing.
+  void ComputeShift(const std::array<std::vector<Foothold>, kNumLegs>& holds, int n) {
+    const double m = g_.climb.com_margin_m;
+    std::vector<double> raw(n, 0.0);
+    for (int k = 0; k < n; ++k) {
+      double lo, hi;
+      SupportInterval(holds, k, &lo, &hi);
+      if (lo > hi) continue;
+      const double x = g_.speed_mps * GaitWeightIntegral(g_, k * kDt);
+      if (lo + m > hi - m) {
+        raw[k] = 0.5 * (lo + hi) - x;
+      } else if (x < lo + m) {
+        raw[k] = lo + m - x;
+      } else if (x > hi - m) {
+        raw[k] = hi - m - x;
+      }
+    }
+    const int w1 = static_cast<int>(0.35 / kDt), w2 = static_cast<int>(0.2 / kDt);
+    std::vector<double> wide(n, 0.0);
+    for (int k = 0; k < n; ++k) {
+      for (int j = std::max(0, k - w1); j <= std::min(n - 1, k + w1); ++j) {
+        if (std::abs(raw[j]) > std::abs(wide[k])) wide[k] = raw[j];
+      }
+    }
+    shift_.assign(n, 0.0);
+    for (int k = 0; k < n; ++k) {
+      double sum = 0.0;
+      int cnt = 0;
+      for (int j = std::max(0, k - w2); j <= std::min(n - 1, k + w2); ++j, ++cnt) sum += wide[j];
+      shift_[k] = sum / cnt;
+    }
+  }
+
   double ToeDistance(double theta) const {
     return ComputeLegPoints(robot_.linkage, theta, 0.0).side[0].G.norm();
   }
@@ -160,7 +233,8 @@ class ClimbPlanner {
   BodyPose Body(double t) const {
     const double hx = robot_.p_BoH_B[0].x();
     BodyPose b;
-    b.x = g_.speed_mps * GaitWeightIntegral(g_, t);
+    // Forward motion plus the fore-aft shift that keeps the COM inside the support triangle.
+    b.x = g_.speed_mps * GaitWeightIntegral(g_, t) + ShiftAt(t);
     const double z_f = StairLine(b.x + hx) + g_.stand_height_m;
     const double z_r = StairLine(b.x - hx) + g_.stand_height_m;
     b.pitch = g_.climb.pitch_gain * std::atan2(z_f - z_r, 2.0 * hx);
@@ -245,6 +319,7 @@ class ClimbPlanner {
   GaitPlan& plan_;
   Gait g_;
   StairGeometry s_;
+  std::vector<double> shift_;  // fore-aft body shift on the planning grid, m
 };
 
 }  // namespace

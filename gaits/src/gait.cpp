@@ -135,10 +135,13 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
     g.climb.pitch_gain = cfg.Number("climb.pitch_gain", 0.0, 1.5, 1.0);
     g.climb.foothold_tilt = cfg.Number("climb.foothold_tilt", 0.0, 1.0, 0.0);
     g.climb.stance_press_m = cfg.Number("climb.stance_press_m", 0.0, 0.05, 0.0);
-    known.insert(known.end(), {"stairs.num_steps", "stairs.rise_m", "stairs.depth_m",
-                               "stairs.start_x_m", "stairs.top_depth_m", "climb.edge_margin_m",
-                               "climb.nosing_margin_m", "climb.end_x_m", "climb.pitch_gain",
-                               "climb.foothold_tilt", "climb.stance_press_m"});
+    g.climb.keep_com_inside = cfg.Bool("climb.keep_com_inside", false);
+    g.climb.com_margin_m = cfg.Number("climb.com_margin_m", 0.0, 0.15, 0.04);
+    known.insert(known.end(),
+                 {"stairs.num_steps", "stairs.rise_m", "stairs.depth_m", "stairs.start_x_m",
+                  "stairs.top_depth_m", "climb.edge_margin_m", "climb.nosing_margin_m",
+                  "climb.end_x_m", "climb.pitch_gain", "climb.foothold_tilt",
+                  "climb.stance_press_m", "climb.com_margin_m", "climb.keep_com_inside"});
   }
   cfg.RejectUnknownKeys(known);
   ValidateGait(g);

@@ -443,6 +443,30 @@ TEST(ClimbPlanTest, LegsAndBodyClearTheStair) {
       }
     }
   }
+  // Static stability of the planned climb (reported, not asserted: see the gait file).
+  double worst_margin = 1.0;
+  for (size_t k = 0; k < n; k += 20) {
+    const double t = k * plan.timeline_dt_s;
+    if (t < RunStart(g)) continue;
+    Vec2 feet[kNumLegs];
+    int m = 0;
+    const auto& b = plan.body_timeline[k];
+    for (int i : {kLF, kRF, kRH, kLH}) {
+      const LegSample& s = plan.timeline[i][k];
+      if (!s.stance) continue;
+      const Vec2 hip = Vec2(b[0], b[1]) + RotBeta(b[2]) * Vec2(robot.p_BoH_B[i].x(), 0.0);
+      const Vec2 toe = hip + RotBeta(b[2]) * s.p_HoC_H;
+      feet[m++] = Vec2(toe.x() - b[0], robot.p_BoH_B[i].y());
+    }
+    double margin = 1.0;
+    for (int e = 0; e < m; ++e) {
+      const Vec2 p = feet[e], q = feet[(e + 1) % m];
+      const Vec2 d = (q - p).normalized();
+      margin = std::min(margin, -(d.x() * (-p.y()) - d.y() * (-p.x())));
+    }
+    worst_margin = std::min(worst_margin, margin);
+  }
+  std::printf("[ info ] climb: worst static stability margin %.1f mm\n", worst_margin * 1e3);
   std::printf(
       "[ info ] climb: leg clearance %.1f mm (%s), body corner clearance %.1f mm, "
       "end at %.1f s, body x %.2f m\n",

@@ -41,6 +41,8 @@ struct ClimbParams {
   double pitch_gain = 1.0;        ///< fraction of the stair slope the body pitches
   double foothold_tilt = 0.0;     ///< 0: footholds below the hips in {W}; 1: along body -z
   double stance_press_m = 0.0;    ///< toe targets this far below the tread in stance
+  bool keep_com_inside = false;   ///< shift the body fore-aft to keep the COM over the support
+  double com_margin_m = 0.04;     ///< ... by this margin along the body centre line
 };
 
 /// One gait, as read from a gait file (plus options). All lengths m, angles rad, times s.
