@@ -226,6 +226,37 @@ TEST(SimRolling, DISABLED_WheelModeRollsWithSmoothForceAndContact) {
   EXPECT_GT(segment_changes, 4) << "the rolling did not cross rim segments";
 }
 
+// Standing on a step top: the stair boxes (rounded edges) keep their nominal height and the
+// truth sees the contacts there.
+TEST(SimTerrain, RobotStandsOnAStepTop) {
+  const RobotDescription& robot = Robot();
+  SimConfig cfg = Config();
+  cfg.terrain.type = TerrainType::kStairs;
+  cfg.terrain.stairs.count = 2;
+  cfg.terrain.stairs.height_m = 0.12;
+  cfg.terrain.stairs.depth_m = 2.0;
+  cfg.terrain.stairs.start_x_m = -1.0;  // the body (x = 0) stands mid-way on step 1
+  auto stand = gaits::CreateCommandSource("stand", robot);
+  gaits::InitialPose pose = stand->Initial();
+  pose.body_height_m += 0.12;
+  auto src = std::make_unique<ScriptedSource>(
+      "stand_on_step", robot, pose, [pose](double, std::array<LegAngles, kNumLegs>* legs) {
+        *legs = pose.legs;
+      });
+  SimRunner runner(robot, cfg, std::move(src));
+  for (int k = 0; k < 500; ++k) runner.Tick();
+  const GroundTruth& t = runner.Tick().truth;
+  double fn = 0.0;
+  for (const LegTruth& l : t.legs) {
+    EXPECT_TRUE(l.contact);
+    EXPECT_EQ(l.segment, RimSegment::kToe);
+    EXPECT_NEAR(l.p_contact_W[2], 0.12, 1e-3);
+    fn += l.normal_force_n;
+  }
+  EXPECT_NEAR(fn / runner.simulation().TotalWeightN(), 1.0, 0.01);
+  EXPECT_NEAR(t.p_WB[2], pose.body_height_m, 2e-3);
+}
+
 // A leg swinging in the air reports no contact.
 TEST(SimContact, SwingingLegInAirReportsNoContact) {
   SimConfig cfg = Config();
