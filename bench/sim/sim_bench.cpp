@@ -1,6 +1,7 @@
 // sim_bench: real-time factor and loop-closure error of the full-robot simulation for a few
 // solver settings side by side: standing (theta = 100 deg, 4 legs on flat ground) and a fast
-// theta sweep 17 -> 160 deg in 0.3 s on every leg with the body held in the air.
+// theta sweep 17 -> 160 deg in 0.3 s on every leg with the body held in the air, and the trot
+// gait on flat ground.
 #include <CLI/CLI.hpp>
 
 #include <time.h>
@@ -42,9 +43,11 @@ struct Result {
   double us_per_tick = 0, rtf = 0, closure_max = 0, closure_mean = 0, force_ratio = 0, drift = 0;
 };
 
-Result Run(const RobotDescription& robot, sim::SimConfig cfg, bool sweep, double duration_s) {
+enum class Case { kStand, kSweep, kTrot };
+
+Result Run(const RobotDescription& robot, sim::SimConfig cfg, Case c, double duration_s) {
   std::unique_ptr<gaits::CommandSource> src;
-  if (sweep) {
+  if (c == Case::kSweep) {
     cfg.physics.fixed_body = true;
     gaits::InitialPose pose;
     for (auto& l : pose.legs) l = {robot.theta_min + 0.02, 0.0};
@@ -58,7 +61,7 @@ Result Run(const RobotDescription& robot, sim::SimConfig cfg, bool sweep, double
           for (auto& l : *legs) l = {t0 + (t1 - t0) * s, 0.0};
         });
   } else {
-    src = gaits::CreateCommandSource("stand", robot);
+    src = gaits::CreateCommandSource(c == Case::kTrot ? "trot" : "stand", robot);
   }
   sim::SimRunner runner(robot, cfg, std::move(src));
   const long ticks = std::lround(duration_s * cfg.physics.control_rate_hz);
@@ -98,21 +101,21 @@ int main(int argc, char** argv) {
   const sim::SimConfig base = sim::LoadSimConfig(sim_path);
   const std::vector<Variant> variants = {
       {"it10", 10, 1, 0.9, 0.85, true},
-      {"it20", 20, 1, 0.9, 0.85, true},
+      {"it20 (default)", 20, 1, 0.9, 0.85, true},
       {"it50", 50, 1, 0.9, 0.85, true},
       {"it20 no-warm", 20, 1, 0.9, 0.0, true},
       {"it20 warm1", 20, 1, 0.9, 1.0, true},
       {"it20 erp0.5", 20, 1, 0.5, 0.85, true},
       {"it20 1fric", 20, 1, 0.9, 0.85, false},
       {"it10 2sub", 10, 2, 0.9, 0.85, true},
-      {"it30 res1e-4", 30, 1, 0.9, 0.85, true, 0.2, 0.2, 1e-4},
-      {"it30 res1e-5", 30, 1, 0.9, 0.85, true, 0.2, 0.2, 1e-5},
-      {"it30 res1e-5 w.95", 30, 1, 0.9, 0.95, true, 0.2, 0.2, 1e-5},
   };
-  std::printf("%-14s | %-36s | %-36s\n", "", "stand (flat, theta 100 deg)", "sweep 17-160 deg in 0.3 s (air)");
-  std::printf("%-14s | %7s %6s %9s %9s %7s | %7s %6s %9s %9s\n", "variant", "us/tick", "RTF",
-              "clos.max", "clos.mean", "Fn/W", "us/tick", "RTF", "clos.max", "clos.mean");
-  std::printf("(us/tick and RTF from this thread's CPU time, physics dt = 1 ms / substeps)\n");
+  std::printf("%-15s| %-35s| %-27s| %-27s\n", "", "stand (flat, theta 100 deg)",
+              "sweep 17-160 deg/0.3 s, air", "trot (flat)");
+  std::printf("%-15s| %7s %5s %8s %8s %6s| %7s %5s %12s| %7s %5s %12s\n", "variant", "us/tick",
+              "RTF", "clos.max", "clos.avg", "Fn/W", "us/tick", "RTF", "clos.max/avg", "us/tick",
+              "RTF", "clos.max/avg");
+  std::printf("(us/tick and RTF from this thread's CPU time; physics dt = 1 ms / substeps; closure"
+              " errors in um)\n");
   for (const Variant& v : variants) {
     sim::SimConfig cfg = base;
     cfg.physics.solver_iterations = v.iterations;
@@ -123,11 +126,13 @@ int main(int argc, char** argv) {
     cfg.physics.erp_friction = v.erp_friction;
     cfg.physics.erp_contact = v.erp_contact;
     cfg.physics.residual_threshold_ns = v.residual;
-    const Result s = Run(robot, cfg, false, duration);
-    const Result w = Run(robot, cfg, true, std::min(duration, 1.2));
-    std::printf("%-14s | %7.1f %6.1f %7.1fum %7.1fum %7.4f | %7.1f %6.1f %7.1fum %7.1fum\n",
+    const Result s = Run(robot, cfg, Case::kStand, duration);
+    const Result w = Run(robot, cfg, Case::kSweep, std::min(duration, 1.2));
+    const Result t = Run(robot, cfg, Case::kTrot, duration);
+    std::printf("%-15s| %7.1f %5.1f %8.1f %8.1f %6.4f| %7.1f %5.1f %5.0f / %4.1f| %7.1f %5.1f %5.0f / %4.1f\n",
                 v.name.c_str(), s.us_per_tick, s.rtf, s.closure_max * 1e6, s.closure_mean * 1e6,
-                s.force_ratio, w.us_per_tick, w.rtf, w.closure_max * 1e6, w.closure_mean * 1e6);
+                s.force_ratio, w.us_per_tick, w.rtf, w.closure_max * 1e6, w.closure_mean * 1e6,
+                t.us_per_tick, t.rtf, t.closure_max * 1e6, t.closure_mean * 1e6);
   }
   return 0;
 }
