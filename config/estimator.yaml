@@ -28,11 +28,12 @@ localisation:
   search: fast                 # fast | brute
   grid_step_deg: 5.0
   upper_rim_max_deg: 135.0
-  torque_weight: 1.0
+  torque_weight: 0.3
   min_jacobian_cond: 0.001
   tangential_force_weight: 0.01 # + kappa F_t^2 per leg (prior: force along the normal); 0 = paper
   height_weight: 20000.0        # + kappa_h max(0, z - z_lowest)^2, N^2/m^2; 0 = off (paper)
-  continuity_weight: 0.0       # + kappa_p |p - p_prev|^2, N^2/m^2; 0 = off
+  continuity_weight: 1000000.0 # + kappa_p min(|p - p_prev|, cap)^2, N^2/m^2; 0 = off (paper)
+  continuity_cap_m: 0.02
   friction_cone_mu: 1.5         # unilateral contact + friction cone on candidates; 0 = off (paper)
   refine: true
   refine_iterations: 8

@@ -39,6 +39,7 @@ EstimatorConfig FromReader(const ConfigReader& r) {
                        "localisation.tangential_force_weight",
                        "localisation.height_weight",
                        "localisation.continuity_weight",
+                       "localisation.continuity_cap_m",
                        "localisation.refine",
                        "localisation.refine_iterations",
                        "limits.max_abs_torque_nm",
@@ -85,6 +86,7 @@ EstimatorConfig FromReader(const ConfigReader& r) {
                                        l.tangential_force_weight);
   l.height_weight = r.Number("localisation.height_weight", 0.0, 1e9, l.height_weight);
   l.continuity_weight = r.Number("localisation.continuity_weight", 0.0, 1e9, l.continuity_weight);
+  l.continuity_cap_m = r.Number("localisation.continuity_cap_m", 1e-4, 1.0, l.continuity_cap_m);
   l.refine = r.Bool("localisation.refine", l.refine);
   l.refine_iterations =
       static_cast<int>(r.Integer("localisation.refine_iterations", 0, 50, l.refine_iterations));

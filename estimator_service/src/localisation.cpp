@@ -354,8 +354,17 @@ bool Localiser::CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eigen::Ve
   r[0] = sqrt_kt_ * (f_H->x() * -rp.n_H.y() + f_H->y() * rp.n_H.x());
   if (sqrt_kh_ > 0.0) r[1] = sqrt_kh_ * std::max(0.0, HeightW(k, rp.p_H) - zmin_[k]);
   if (sqrt_kp_ > 0.0 && prev_valid_[in_[k].leg]) {
-    r[2] = sqrt_kp_ * (rp.p_H.x() - prev_p_[in_[k].leg].x());
-    r[3] = sqrt_kp_ * (rp.p_H.y() - prev_p_[in_[k].leg].y());
+    // Truncated quadratic: a jump beyond continuity_cap_m costs a fixed kappa_p cap^2, so a
+    // clearly better point elsewhere still wins (no lock-in on an early wrong solution).
+    double dx = rp.p_H.x() - prev_p_[in_[k].leg].x(), dz = rp.p_H.y() - prev_p_[in_[k].leg].y();
+    const double d2 = dx * dx + dz * dz, cap = config_.continuity_cap_m;
+    if (d2 > cap * cap) {
+      const double scale = cap / std::sqrt(d2);
+      dx *= scale;
+      dz *= scale;
+    }
+    r[2] = sqrt_kp_ * dx;
+    r[3] = sqrt_kp_ * dz;
   }
   *prior = r;
   Vec4 w = LegWrench(in_[k].leg, rp.p_H, *f_H);

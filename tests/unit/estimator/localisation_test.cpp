@@ -163,8 +163,11 @@ TEST_F(LocalisationTest, GridSearchFindsTrueGridPoint) {
   std::mt19937 rng(11);
   LocalisationConfig lc = config.localisation;
   lc.refine = false;
-  lc.tangential_force_weight = 0.0;  // the paper's cost (forces here have friction, and
-  lc.height_weight = 0.0;            // contacts anywhere on the rim)
+  // The paper's cost: the forces here have friction, contacts lie anywhere on the rim and
+  // the cases are independent, so none of the priors applies.
+  lc.tangential_force_weight = 0.0;
+  lc.height_weight = 0.0;
+  lc.continuity_weight = 0.0;
   Localiser loc(robot, model, lc);
   for (int n = 1; n <= 4; ++n) {
     int posed = 0, found = 0;
@@ -195,6 +198,7 @@ TEST_F(LocalisationTest, RefinementKeepsGridSolutionWithinOneMillimetre) {
   LocalisationConfig lc = config.localisation;
   lc.tangential_force_weight = 0.0;
   lc.height_weight = 0.0;
+  lc.continuity_weight = 0.0;
   Localiser loc(robot, model, lc);
   for (int n = 1; n <= 4; ++n) {
     int posed = 0;
@@ -221,6 +225,7 @@ TEST_F(LocalisationTest, RefinementOffGridWithinOneMillimetre) {
   LocalisationConfig lc = config.localisation;
   lc.tangential_force_weight = 0.0;
   lc.height_weight = 0.0;
+  lc.continuity_weight = 0.0;
   LocalisationConfig lc_grid = lc;
   lc_grid.refine = false;
   Localiser loc(robot, model, lc), loc_grid(robot, model, lc_grid);
@@ -270,7 +275,8 @@ TEST_F(LocalisationTest, TangentialPriorExactForNormalForces) {
   std::mt19937 rng(14);
   LocalisationConfig lc = config.localisation;
   ASSERT_GT(lc.tangential_force_weight, 0.0);
-  lc.height_weight = 0.0;  // contacts anywhere on the rim here
+  lc.height_weight = 0.0;  // contacts anywhere on the rim here, independent cases
+  lc.continuity_weight = 0.0;
   Localiser loc(robot, model, lc);
   friction_ = 0.0;
   for (int n = 1; n <= 4; ++n) {
@@ -373,14 +379,15 @@ TEST_F(SearchEquivalenceTest, FourLegsFullGrid) { Compare(4, 5.0, 20, 24); }
 
 // The Localiser's two modes give identical outputs (refinement included).
 TEST_F(SearchEquivalenceTest, SolveModesAgree) {
+  // Two localisers fed the same sequence (the continuity prior carries state between solves).
   std::mt19937 rng(25);
-  Localiser loc(robot, model, config.localisation);
+  Localiser fast(robot, model, config.localisation), brute(robot, model, config.localisation);
   for (int i = 0; i < 20; ++i) {
-    const int n = 1 + i % 3;
+    const int n = 1 + (i / 4) % 3;
     const Case cs = MakeCase(rng, n, false, config.localisation);
     LocalisationResult a, b;
-    ASSERT_TRUE(loc.Solve(cs.in.data(), n, cs.w_body, 0, 0, SearchMode::kFast, &a));
-    ASSERT_TRUE(loc.Solve(cs.in.data(), n, cs.w_body, 0, 0, SearchMode::kBruteForce, &b));
+    ASSERT_TRUE(fast.Solve(cs.in.data(), n, cs.w_body, 0, 0, SearchMode::kFast, &a));
+    ASSERT_TRUE(brute.Solve(cs.in.data(), n, cs.w_body, 0, 0, SearchMode::kBruteForce, &b));
     EXPECT_EQ(a.cost, b.cost);
     for (int k = 0; k < n; ++k) EXPECT_EQ(a.legs[cs.c[k].leg].alpha_rad, b.legs[cs.c[k].leg].alpha_rad);
   }

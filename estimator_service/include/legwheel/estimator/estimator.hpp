@@ -89,6 +89,8 @@ struct LocalisationConfig {
   double height_weight = 5000.0;
   /// Prior on the jump from the previous sample's contact point of the leg, N^2/m^2; 0 = off.
   double continuity_weight = 0.0;
+  /// Jumps longer than this cost the same as this (truncated quadratic), m.
+  double continuity_cap_m = 0.02;
   bool refine = true;                 ///< continuous refinement of alpha after the grid search
   int refine_iterations = 8;          ///< Levenberg-Marquardt iterations (max)
 };
