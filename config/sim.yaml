@@ -10,6 +10,7 @@ physics:
   two_friction_directions: true
   closure_max_impulse_ns: 1.0  # blow-up guard only (impulse = force x dt)
   residual_threshold_ns: 0.0 # stop PGS early when no row impulse changes more than this, N s
+  friction_warmstart: 0.0    # friction rows also start from this fraction of last impulse
   warmstart: 0.85           # articulated warm starting factor of all multibody rows (0: off)
   hip_mount_mass: 0.5        # part of the 19 kg body carried by each leg's hip mount, kg
 motor:

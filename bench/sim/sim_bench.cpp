@@ -30,6 +30,7 @@ struct Variant {
   double erp_friction = 0.2;
   double erp_contact = 0.2;
   double residual = 0.0;
+  double friction_warm = 0.0;
 };
 
 // CPU time of this thread: the machine is shared, wall time would measure the neighbours.
@@ -108,6 +109,8 @@ int main(int argc, char** argv) {
       {"it20 erp0.5", 20, 1, 0.5, 0.85, true},
       {"it20 1fric", 20, 1, 0.9, 0.85, false},
       {"it10 2sub", 10, 2, 0.9, 0.85, true},
+      {"it10 fwarm.85", 10, 1, 0.9, 0.85, true, 0.2, 0.2, 0.0, 0.85},
+      {"it20 fwarm.85", 20, 1, 0.9, 0.85, true, 0.2, 0.2, 0.0, 0.85},
   };
   std::printf("%-15s| %-35s| %-27s| %-27s\n", "", "stand (flat, theta 100 deg)",
               "sweep 17-160 deg/0.3 s, air", "trot (flat)");
@@ -126,6 +129,7 @@ int main(int argc, char** argv) {
     cfg.physics.erp_friction = v.erp_friction;
     cfg.physics.erp_contact = v.erp_contact;
     cfg.physics.residual_threshold_ns = v.residual;
+    cfg.physics.friction_warmstart = v.friction_warm;
     const Result s = Run(robot, cfg, Case::kStand, duration);
     const Result w = Run(robot, cfg, Case::kSweep, std::min(duration, 1.2));
     const Result t = Run(robot, cfg, Case::kTrot, duration);

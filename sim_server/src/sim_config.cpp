@@ -12,7 +12,7 @@ constexpr double kDeg = M_PI / 180.0;
 SimConfig Load(const ConfigReader& c) {
   c.RejectUnknownKeys({"physics.control_rate_hz", "physics.substeps", "physics.solver_iterations",
                        "physics.erp_closure", "physics.erp_contact", "physics.erp_friction",
-                       "physics.two_friction_directions", "physics.closure_max_impulse_ns", "physics.warmstart", "physics.residual_threshold_ns",
+                       "physics.two_friction_directions", "physics.closure_max_impulse_ns", "physics.warmstart", "physics.friction_warmstart", "physics.residual_threshold_ns",
                        "physics.hip_mount_mass", "motor.kp", "motor.ki", "motor.kd",
                        "motor.integral_limit_nm", "motor.theta_stop_margin_deg", "motor.mechanical_stop", "sensors.seed",
                        "sensors.gyro_sigma", "sensors.accel_sigma", "sensors.attitude_sigma",
@@ -35,6 +35,8 @@ SimConfig Load(const ConfigReader& c) {
   p.closure_max_impulse_ns =
       c.Number("physics.closure_max_impulse_ns", 1e-3, 1e3, p.closure_max_impulse_ns);
   p.warmstart = c.Number("physics.warmstart", 0.0, 1.0, p.warmstart);
+  p.friction_warmstart =
+      c.Number("physics.friction_warmstart", 0.0, 1.0, p.friction_warmstart);
   p.residual_threshold_ns =
       c.Number("physics.residual_threshold_ns", 0.0, 1.0, p.residual_threshold_ns);
   p.hip_mount_mass_kg = c.Number("physics.hip_mount_mass", 0.01, 2.0, p.hip_mount_mass_kg);

@@ -94,6 +94,56 @@ class LegwheelWorld final : public btMultiBodyDynamicsWorld {
   }
 };
 
+// Bullet warm-starts multibody contact normals and constraint rows (articulated warm
+// starting) but restarts every friction row from zero each step, so the static friction that
+// holds a standing robot has to be rebuilt by the PGS iterations every millisecond. This solver
+// also starts the friction rows from their previous impulses (directions come from
+// btPlaneSpace1 of the contact normal, so they are the same from step to step).
+class WarmFrictionSolver final : public btMultiBodyConstraintSolver {
+ public:
+  explicit WarmFrictionSolver(double factor) : factor_(factor) {}
+
+ protected:
+  btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies,
+                                        btPersistentManifold** manifolds, int num_manifolds,
+                                        btTypedConstraint** constraints, int num_constraints,
+                                        const btContactSolverInfo& info,
+                                        btIDebugDraw* debug) override {
+    const btScalar r = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
+        bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug);
+    if (factor_ <= 0.0) return r;
+    const int dirs = (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) ? 2 : 1;
+    for (int i = 0; i < m_multiBodyNormalContactConstraints.size(); ++i) {
+      const btMultiBodySolverConstraint& c = m_multiBodyNormalContactConstraints[i];
+      const auto* pt = static_cast<const btManifoldPoint*>(c.m_originalContactPoint);
+      if (!pt || c.m_frictionIndex < 0) continue;
+      for (int k = 0; k < dirs; ++k) {
+        const int idx = c.m_frictionIndex + k;
+        if (idx >= m_multiBodyFrictionContactConstraints.size()) break;
+        btMultiBodySolverConstraint& f = m_multiBodyFrictionContactConstraints[idx];
+        const double impulse =
+            factor_ * (k == 0 ? pt->m_appliedImpulseLateral1 : pt->m_appliedImpulseLateral2);
+        if (impulse == 0.0) continue;
+        f.m_appliedImpulse = impulse;
+        if (f.m_multiBodyA) {
+          btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[f.m_jacAindex];
+          f.m_multiBodyA->applyDeltaVeeMultiDof2(dv, impulse);
+          applyDeltaVee(dv, impulse, f.m_deltaVelAindex, f.m_multiBodyA->getNumDofs() + 6);
+        }
+        if (f.m_multiBodyB) {
+          btScalar* dv = &m_data.m_deltaVelocitiesUnitImpulse[f.m_jacBindex];
+          f.m_multiBodyB->applyDeltaVeeMultiDof2(dv, impulse);
+          applyDeltaVee(dv, impulse, f.m_deltaVelBindex, f.m_multiBodyB->getNumDofs() + 6);
+        }
+      }
+    }
+    return r;
+  }
+
+ private:
+  double factor_;
+};
+
 struct LegParts {
   btMultiBody* mb = nullptr;
   btMultiBodyConstraint* mount = nullptr;
@@ -118,7 +168,7 @@ struct Simulation::Impl {
   std::unique_ptr<btDefaultCollisionConfiguration> collision_config;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
-  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<WarmFrictionSolver> solver;
   std::unique_ptr<LegwheelWorld> world;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCollisionObject>> objects;  // terrain
@@ -156,7 +206,7 @@ void Simulation::Impl::BuildWorld() {
   collision_config = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher = std::make_unique<btCollisionDispatcher>(collision_config.get());
   broadphase = std::make_unique<btDbvtBroadphase>();
-  solver = std::make_unique<btMultiBodyConstraintSolver>();
+  solver = std::make_unique<WarmFrictionSolver>(config.physics.friction_warmstart);
   world = std::make_unique<LegwheelWorld>(dispatcher.get(), broadphase.get(), solver.get(),
                                           collision_config.get());
   world->setGravity(btVector3(0, 0, -robot.gravity_mps2));

@@ -19,6 +19,7 @@ struct PhysicsConfig {
   bool two_friction_directions = true;
   double closure_max_impulse_ns = 1.0;  ///< per-row impulse guard, N s
   double warmstart = 0.85;  ///< Bullet articulated warm-starting factor (0: off)
+  double friction_warmstart = 0.0;  ///< friction rows start from this x last impulse (0: off)
   /// PGS stops early once no row's impulse changed by more than this in an iteration, N s
   /// (0: always run solver_iterations).
   double residual_threshold_ns = 0.0;
