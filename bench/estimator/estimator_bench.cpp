@@ -22,7 +22,8 @@ struct Inputs {
   std::vector<SensorSample> samples;
 };
 
-// 400 samples (0.4 s) of a robot with legs held by PD and forces of ~50 N on legs 0..n-1.
+// 400 samples (0.4 s) of a robot with legs held by PD and toe forces on n legs that carry its
+// weight.
 const Inputs& MakeInputs(int n) {
   static std::array<Inputs, 5> cache;
   Inputs& in = cache[n];
@@ -33,12 +34,20 @@ const Inputs& MakeInputs(int n) {
   const VecQ q0 = test::NominalPose();
   sim.q = q0;
   // One generalized external force: sum over the n legs, applied through a combined torque.
+  // Legs in stance and their share of the weight, chosen so the robot stays nearly balanced
+  // (free-floating model: no ground), n = 1: LF; 2: LF, RH; 3: LF, RH, RF; 4: all.
+  static const std::array<std::array<int, 4>, 5> kLegs = {{{0, 0, 0, 0}, {kLF, 0, 0, 0},
+                                                           {kLF, kRH, 0, 0}, {kLF, kRH, kRF, 0},
+                                                           {kLF, kRH, kRF, kLH}}};
+  static const std::array<std::array<double, 4>, 5> kShare = {{{0, 0, 0, 0}, {0.25, 0, 0, 0},
+                                                            {0.5, 0.5, 0, 0}, {0.4, 0.4, 0.2, 0},
+                                                            {0.25, 0.25, 0.25, 0.25}}};
   std::array<test::ExternalForce, kNumLegs> ext;
-  for (int k = 0; k < kNumLegs; ++k) {
-    ext[k].leg = k;
-    ext[k].segment = k % 2 ? RimSegment::kLowerL : RimSegment::kToe;
-    ext[k].alpha_rad = k % 2 ? 0.3 : 0.0;
-    ext[k].f_W = {4.0 + k, 0.0, 50.0};
+  for (int k = 0; k < n; ++k) {
+    ext[k].leg = kLegs[n][k];
+    ext[k].segment = RimSegment::kToe;
+    ext[k].alpha_rad = 0.0;
+    ext[k].f_W = {2.0, 0.0, kShare[n][k] * robot.TotalMass() * robot.gravity_mps2};
   }
   auto tau_ext = [&, n](const VecQ& q) {
     VecQ te = VecQ::Zero();
