@@ -1,7 +1,8 @@
 # Stair climb (paper Sec. IV: 3 steps of 0.12 m): an open-loop static walk (lateral sequence,
 # toe stance) whose footholds are planned on the treads, away from the risers and nosings,
 # while the hips keep stand_height_m above the line through the tread centres and the body
-# pitches with the stair. The stair must match the simulator's (config/sim.yaml
+# pitches with the stair, shifted fore-aft so that the COM stays over the support polygon of
+# the three or four planned toes (without the shift the plan tips at the second riser). The stair must match the simulator's (config/sim.yaml
 # terrain.stairs); the body COM starts at x = 0.
 name: climb
 kind: climb
@@ -11,7 +12,7 @@ timing:
   phase_offset: [0.75, 0.25, 0.5, 0.0]
 motion:
   speed_mps: 0.06
-  stand_height_m: 0.285
+  stand_height_m: 0.27
   swing_height_m: 0.03      # toe clearance above the higher of the two treads
 stance:
   segment: toe
@@ -24,13 +25,13 @@ stairs:
   top_depth_m: 1.5
 climb:
   edge_margin_m: 0.13       # toe centre at least this far in front of a riser face
-  nosing_margin_m: 0.06     # and this far behind a tread's front edge
+  nosing_margin_m: 0.04     # and this far behind a tread's front edge
   end_x_m: 0                # 0: stop with the rear hips 0.15 m past the last nosing
   pitch_gain: 1.0
-  keep_com_inside: false    # true: shift the body so the COM stays com_margin_m inside the
-  com_margin_m: 0.04        #   support polygon (needs more reach than the legs have here)
+  keep_com_inside: true     # shift the body fore-aft so the COM stays com_margin_m inside the
+  com_margin_m: 0.0         #   support polygon of the planned footholds (more needs more reach)
   stance_press_m: 0.0       # toe targets this far below the tread in stance (keeps legs loaded)
-  foothold_tilt: 0.5        # 0: footholds below the hips in the world, 1: along body -z
+  foothold_tilt: 0.0        # 0: footholds below the hips in the world, 1: along body -z
 start:
   delay_s: 0.2
   ramp_s: 1.0
