@@ -10,7 +10,7 @@ gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
 
 # Further test folders add themselves when their libraries exist.
 foreach(sub estimator sim gaits transport evaluation)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${sub}/CMakeLists.txt)
+  if(TARGET legwheel_${sub} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${sub}/CMakeLists.txt)
     add_subdirectory(unit/${sub})
   endif()
 endforeach()
