@@ -12,6 +12,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib   # report plots
   tshark                                     # independent RTPS dissector for the wire-name test
+  libfastrtps-dev                            # Fast DDS: a second DDS implementation for the interop test
 )
 
 missing=()
