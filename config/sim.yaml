@@ -3,7 +3,10 @@
 physics:
   control_rate_hz: 1000      # sensor / command / truth rate (one Step())
   substeps: 1                # physics steps per control tick (dt = 1 / (rate * substeps))
-  solver_iterations: 20       # PGS iterations (warm-started; see README for the trade-off)
+  solver_iterations: 20       # PGS iterations (warm-started; the maximum when adaptive)
+  min_solver_iterations: 10   # < solver_iterations: adaptive (minimum while closures are good)
+  adaptive_closure_threshold_m: 3.0e-5  # closure error that switches to the full count
+  adaptive_hold_steps: 50     # steps the full count is kept after that
   erp_closure: 0.9           # solver m_erp: loop closures and the hip fixed constraints
   erp_contact: 0.2           # solver m_erp2: contacts
   erp_friction: 0.2          # solver m_frictionERP

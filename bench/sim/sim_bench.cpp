@@ -31,6 +31,7 @@ struct Variant {
   double erp_contact = 0.2;
   double residual = 0.0;
   double friction_warm = 0.0;
+  int min_iterations = 0;  // 0: = iterations (fixed count)
 };
 
 // CPU time of this thread: the machine is shared, wall time would measure the neighbours.
@@ -110,7 +111,9 @@ int main(int argc, char** argv) {
       {"it20 1fric", 20, 1, 0.9, 0.85, false},
       {"it10 2sub", 10, 2, 0.9, 0.85, true},
       {"it10 fwarm.85", 10, 1, 0.9, 0.85, true, 0.2, 0.2, 0.0, 0.85},
-      {"it20 fwarm.85", 20, 1, 0.9, 0.85, true, 0.2, 0.2, 0.0, 0.85},
+      {"adapt 10..20", 20, 1, 0.9, 0.85, true, 0.2, 0.2, 0.0, 0.0, 10},
+      {"adapt 8..20", 20, 1, 0.9, 0.85, true, 0.2, 0.2, 0.0, 0.0, 8},
+      {"adapt 10..30", 30, 1, 0.9, 0.85, true, 0.2, 0.2, 0.0, 0.0, 10},
   };
   std::printf("%-15s| %-35s| %-27s| %-27s\n", "", "stand (flat, theta 100 deg)",
               "sweep 17-160 deg/0.3 s, air", "trot (flat)");
@@ -130,6 +133,7 @@ int main(int argc, char** argv) {
     cfg.physics.erp_contact = v.erp_contact;
     cfg.physics.residual_threshold_ns = v.residual;
     cfg.physics.friction_warmstart = v.friction_warm;
+    cfg.physics.min_solver_iterations = v.min_iterations > 0 ? v.min_iterations : v.iterations;
     const Result s = Run(robot, cfg, Case::kStand, duration);
     const Result w = Run(robot, cfg, Case::kSweep, std::min(duration, 1.2));
     const Result t = Run(robot, cfg, Case::kTrot, duration);

@@ -10,7 +10,8 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 SimConfig Load(const ConfigReader& c) {
-  c.RejectUnknownKeys({"physics.control_rate_hz", "physics.substeps", "physics.solver_iterations",
+  c.RejectUnknownKeys({"physics.control_rate_hz", "physics.substeps", "physics.solver_iterations", "physics.min_solver_iterations",
+                       "physics.adaptive_closure_threshold_m", "physics.adaptive_hold_steps",
                        "physics.erp_closure", "physics.erp_contact", "physics.erp_friction",
                        "physics.two_friction_directions", "physics.closure_max_impulse_ns", "physics.warmstart", "physics.friction_warmstart", "physics.residual_threshold_ns",
                        "physics.hip_mount_mass", "motor.kp", "motor.ki", "motor.kd",
@@ -27,6 +28,12 @@ SimConfig Load(const ConfigReader& c) {
   p.substeps = static_cast<int>(c.Integer("physics.substeps", 1, 20, p.substeps));
   p.solver_iterations =
       static_cast<int>(c.Integer("physics.solver_iterations", 1, 500, p.solver_iterations));
+  p.min_solver_iterations = static_cast<int>(
+      c.Integer("physics.min_solver_iterations", 1, p.solver_iterations, p.solver_iterations));
+  p.adaptive_closure_threshold_m =
+      c.Number("physics.adaptive_closure_threshold_m", 1e-7, 1e-2, p.adaptive_closure_threshold_m);
+  p.adaptive_hold_steps =
+      static_cast<int>(c.Integer("physics.adaptive_hold_steps", 1, 100000, p.adaptive_hold_steps));
   p.erp_closure = c.Number("physics.erp_closure", 0.0, 1.0, p.erp_closure);
   p.erp_contact = c.Number("physics.erp_contact", 0.0, 1.0, p.erp_contact);
   p.erp_friction = c.Number("physics.erp_friction", 0.0, 1.0, p.erp_friction);

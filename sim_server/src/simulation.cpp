@@ -148,6 +148,7 @@ struct LegParts {
   btMultiBody* mb = nullptr;
   btMultiBodyConstraint* mount = nullptr;
   std::array<PlanarPointConstraint*, 4> closures{};
+  std::array<ThetaStopConstraint*, 2> stops{};  // theta_min (may be null), theta_max
   std::array<btMultiBodyLinkCollider*, kNumLinks> colliders{};
   btMultiBodyLinkCollider* base_collider = nullptr;
   std::array<RimInfo, 4> rims;  // upper R, lower R, upper L, lower L
@@ -185,6 +186,9 @@ struct Simulation::Impl {
   std::array<double, kNumMotors> target_rad{};
   bool motors_enabled = true;
 
+  // Adaptive solver iterations.
+  int hold_steps_left = 0;
+
   // Sensors.
   std::mt19937_64 rng;
   std::normal_distribution<double> unit{0.0, 1.0};
@@ -197,6 +201,7 @@ struct Simulation::Impl {
   void ReadMotor(int leg, int k, double* phi, double* phidot) const;
   LegAngles TrueAngles(int leg) const;
   void ApplyMotorTorques();
+  void AdaptIterations(double closure_error_m);
   void FillSensors(SensorSample* s);
   void FillTruth(GroundTruth* t) const;
   double Noise(double sigma) { return sigma > 0.0 ? sigma * unit(rng) : 0.0; }
@@ -473,11 +478,13 @@ void Simulation::Impl::BuildLeg(int leg, const LegAngles& angles) {
     auto lo = std::make_unique<ThetaStopConstraint>(mb.get(), kCrankR, kCrankL, 1.0,
                                                     dphi0 - 2.0 * (robot.theta_min - g.theta0), 10.0);
     world->addMultiBodyConstraint(lo.get());
+    lp.stops[0] = lo.get();
     constraints.push_back(std::move(lo));
   }
   auto hi = std::make_unique<ThetaStopConstraint>(mb.get(), kCrankR, kCrankL, -1.0,
                                                   2.0 * (robot.theta_max - g.theta0) - dphi0, 10.0);
   world->addMultiBodyConstraint(hi.get());
+  lp.stops[1] = hi.get();
   constraints.push_back(std::move(hi));
   lp.phi0_R = m0.phi_R_rad;
   lp.phi0_L = m0.phi_L_rad;
@@ -485,6 +492,22 @@ void Simulation::Impl::BuildLeg(int leg, const LegAngles& angles) {
   target_rad[2 * leg + 1] = m0.phi_L_rad;
   lp.mb = mb.get();
   multibodies.push_back(std::move(mb));
+}
+
+void Simulation::Impl::AdaptIterations(double closure_error_m) {
+  const PhysicsConfig& p = config.physics;
+  if (p.min_solver_iterations >= p.solver_iterations) return;
+  bool on_stop = false;  // a leg resting on a stop: the stop rows need the full count
+  for (const LegParts& lp : legs) {
+    for (const ThetaStopConstraint* st : lp.stops) on_stop = on_stop || (st && st->Engaged());
+  }
+  if (on_stop || closure_error_m > p.adaptive_closure_threshold_m) {
+    hold_steps_left = p.adaptive_hold_steps;
+  } else if (hold_steps_left > 0) {
+    --hold_steps_left;
+  }
+  world->getSolverInfo().m_numIterations =
+      hold_steps_left > 0 ? p.solver_iterations : p.min_solver_iterations;
 }
 
 void Simulation::Impl::ReadMotor(int leg, int k, double* phi, double* phidot) const {
@@ -671,6 +694,7 @@ void Simulation::Step(const MotorCommand& command, SensorSample* sensors, Ground
     if (s.config.physics.fixed_body) s.body->addBaseForce(-s.body_mass_kg * s.world->getGravity());
     s.world->stepSimulation(s.dt, 0, s.dt);
     s.time_s += s.dt;
+    s.AdaptIterations(ClosureErrorM());
   }
   if (sensors) {
     s.FillSensors(sensors);

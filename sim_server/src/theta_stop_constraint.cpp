@@ -35,6 +35,8 @@ double ThetaStopConstraint::Gap() const {
   return sign_ * (m_bodyA->getJointPos(m_linkA) - m_bodyA->getJointPos(link_l_)) + gap_offset_;
 }
 
+bool ThetaStopConstraint::Engaged() const { return Gap() <= kEngageRad; }
+
 void ThetaStopConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
                                                btMultiBodyJacobianData& data,
                                                const btContactSolverInfo& info) {

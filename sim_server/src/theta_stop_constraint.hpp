@@ -24,6 +24,8 @@ class ThetaStopConstraint final : public btMultiBodyConstraint {
   void debugDraw(btIDebugDraw*) override {}
   /// Distance to the stop now, rad of (phi_R - phi_L), i.e. 2 |theta - theta_stop|.
   double Gap() const;
+  /// True when the stop row is made (the gap is within its engage distance).
+  bool Engaged() const;
 
  private:
   int link_l_;

@@ -12,7 +12,14 @@ enum class TerrainType : int { kFlat = 0, kStairs = 1 };
 struct PhysicsConfig {
   double control_rate_hz = 1000.0;  ///< one Step() per control tick
   int substeps = 1;                 ///< physics steps (and motor PID updates) per control tick
-  int solver_iterations = 20;
+  int solver_iterations = 20;  ///< PGS iterations (the maximum when adaptive)
+  /// Adaptive iterations: with min_solver_iterations < solver_iterations the solver runs the
+  /// minimum while the largest loop-closure error after a step stays below
+  /// adaptive_closure_threshold_m, and the full count for adaptive_hold_steps steps after it
+  /// exceeded it (fast motions, impacts, near-singular poses).
+  int min_solver_iterations = 20;
+  double adaptive_closure_threshold_m = 3e-5;
+  int adaptive_hold_steps = 50;
   double erp_closure = 0.9;          ///< Bullet m_erp: loop closures and hip mounts
   double erp_contact = 0.2;          ///< Bullet m_erp2: contacts
   double erp_friction = 0.2;         ///< Bullet m_frictionERP
