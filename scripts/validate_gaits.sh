@@ -10,8 +10,9 @@
 #   - wheel: every leg's true contact covers all 36 ten-degree sectors of the rim and all four
 #     rims;
 #   - climb (stairs terrain): no fall and steps_climbed = 3;
-#   - robustness: every gait with seed 2, and walk/hybrid/trot/wheel at 0.75x and 1.25x their
-#     default speed (gait files rewritten into a temporary LEGWHEEL_GAIT_DIR), without falling.
+#   - robustness: every gait with seed 2 and at 0.75x and 1.25x its default speed (gait files
+#     rewritten into a temporary LEGWHEEL_GAIT_DIR; the climb's period scaled by 1/x so its
+#     stride stays fitted to the stair), without falling.
 # Usage: scripts/validate_gaits.sh [path/to/sim_server] [output dir]
 #   (default binary: $SIM_SERVER, else build-sim/sim_server/sim_server, else
 #    build-gaits/sim_server/sim_server)
@@ -116,6 +117,8 @@ d, f = pathlib.Path(sys.argv[1]), float(sys.argv[2])
 for p in d.glob("*.yaml"):
     t = p.read_text()
     t = re.sub(r"(\n\s*speed_mps:\s*)([0-9.]+)", lambda m: m.group(1) + "%.4f" % (float(m.group(2)) * f), t)
+    if re.search(r"\nkind:\s*climb", t):  # the climb keeps its stride: cadence scales with speed
+        t = re.sub(r"(\n\s*period_s:\s*)([0-9.]+)", lambda m: m.group(1) + "%.4f" % (float(m.group(2)) / f), t)
     p.write_text(t)
 EOF
   echo "$dir"
@@ -139,6 +142,7 @@ for f in 0.75 1.25; do
   for g in walk hybrid trot wheel; do
     run "${g}_x$f" "$g" 20 "$dir" && check "${g}_x$f" "$g" fall
   done
+  run "climb_x$f" climb 80 "$dir" --terrain stairs && check "climb_x$f" climb fall
 done
 
 if [[ $FAILS -gt 0 ]]; then

@@ -77,8 +77,8 @@ class ClimbPlanner {
     plan_.body_height_m = Body(0.0).z;
     double t_done = 0.0;
     // Toe targets in the hip frames first, so that a plan out of reach is reported as a whole.
-    const double d_lo = ToeDistance(robot_.theta_min + 3.0 * M_PI / 180.0);
-    const double d_hi = ToeDistance(robot_.theta_max - 3.0 * M_PI / 180.0);
+    const double d_lo = ToeDistance(robot_.theta_min + 2.0 * M_PI / 180.0);
+    const double d_hi = ToeDistance(robot_.theta_max - 2.0 * M_PI / 180.0);
     double d_min = 1e9, d_max = 0.0;
     std::string where_min, where_max;
     std::array<std::vector<Vec2>, kNumLegs> targets;

@@ -150,7 +150,13 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
   auto apply = [&](double opt, double* field) {
     if (!std::isnan(opt)) *field = opt;
   };
+  const double file_speed = g.speed_mps;
   apply(options.speed_mps, &g.speed_mps);
+  if (g.kind == GaitKind::kClimb && g.speed_mps > 0.0) {
+    // The climb's stride is set by the stair (footholds on the treads): a speed override
+    // changes the cadence, not the stride.
+    g.period_s *= file_speed / g.speed_mps;
+  }
   apply(options.stand_height_m, &g.stand_height_m);
   apply(options.swing_height_m, &g.swing_height_m);
   apply(options.stair_height_m, &g.stairs.rise_m);

@@ -496,3 +496,22 @@ TEST(ClimbPlanTest, LegsAndBodyClearTheStair) {
 
 }  // namespace
 }  // namespace legwheel::gaits
+
+namespace legwheel::gaits {
+namespace {
+
+// A speed override of the climb changes its cadence, not its stride (footholds fit the stair),
+// and the plan stays feasible at 0.75x and 1.25x the default speed.
+TEST(ClimbPlanTest, SpeedOverrideKeepsStrideAndPlans) {
+  const Gait base = LoadGait(GaitFilePath("climb"));
+  for (double f : {0.75, 1.25}) {
+    GaitOptions opt;
+    opt.speed_mps = base.speed_mps * f;
+    const Gait g = LoadGait(GaitFilePath("climb"), opt);
+    EXPECT_NEAR(g.speed_mps * g.period_s, base.speed_mps * base.period_s, 1e-12);
+    EXPECT_NO_THROW(MakeGaitPlan(Robot(), g)) << "x" << f;
+  }
+}
+
+}  // namespace
+}  // namespace legwheel::gaits

@@ -83,8 +83,9 @@ struct Gait {
 std::string GaitFilePath(const std::string& scenario, const std::string& gait_dir = "");
 
 /// Loads and validates a gait file, then applies the options that are not NaN and validates
-/// again. Throws ConfigError naming the file, the key and its allowed range on any missing,
-/// unknown or out-of-range value, and naming the option when an override is out of range.
+/// again. For the climb a speed override rescales the period (same stride, other cadence). Throws
+/// ConfigError naming the file, the key and its allowed range on any missing, unknown or
+/// out-of-range value, and naming the option when an override is out of range.
 Gait LoadGait(const std::string& path, const GaitOptions& options = {});
 /// Same, from YAML text; `source` names it in errors.
 Gait LoadGaitFromString(const std::string& yaml, const std::string& source,
