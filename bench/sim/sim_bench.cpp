@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
   const sim::SimConfig base = sim::LoadSimConfig(sim_path);
   const std::vector<Variant> variants = {
       {"it10", 10, 1, 0.9, 0.85, true},
-      {"it20 (default)", 20, 1, 0.9, 0.85, true},
+      {"it20", 20, 1, 0.9, 0.85, true},
       {"it50", 50, 1, 0.9, 0.85, true},
       {"it20 no-warm", 20, 1, 0.9, 0.0, true},
       {"it20 warm1", 20, 1, 0.9, 1.0, true},
@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
       {"it20 1fric", 20, 1, 0.9, 0.85, false},
       {"it10 2sub", 10, 2, 0.9, 0.85, true},
       {"it10 fwarm.85", 10, 1, 0.9, 0.85, true, 0.2, 0.2, 0.0, 0.85},
-      {"adapt 10..20", 20, 1, 0.9, 0.85, true, 0.2, 0.2, 0.0, 0.0, 10},
+      {"adapt 10..20 *", 20, 1, 0.9, 0.85, true, 0.2, 0.2, 0.0, 0.0, 10},
       {"adapt 8..20", 20, 1, 0.9, 0.85, true, 0.2, 0.2, 0.0, 0.0, 8},
       {"adapt 10..30", 30, 1, 0.9, 0.85, true, 0.2, 0.2, 0.0, 0.0, 10},
   };
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
   std::printf("%-15s| %7s %5s %8s %8s %6s| %7s %5s %12s| %7s %5s %12s\n", "variant", "us/tick",
               "RTF", "clos.max", "clos.avg", "Fn/W", "us/tick", "RTF", "clos.max/avg", "us/tick",
               "RTF", "clos.max/avg");
-  std::printf("(us/tick and RTF from this thread's CPU time; physics dt = 1 ms / substeps; closure"
+  std::printf("(* = config/sim.yaml default; us/tick and RTF from this thread's CPU time; dt = 1 ms / substeps; closure"
               " errors in um)\n");
   for (const Variant& v : variants) {
     sim::SimConfig cfg = base;
