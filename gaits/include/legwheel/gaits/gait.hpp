@@ -18,6 +18,7 @@ enum class GaitKind : int {
   kWheel,       ///< wheel mode: theta held at ~theta0, every leg rotates beta continuously
   kClimb,       ///< stair climb: a static walk whose footholds are planned on the step tops
 };
+/// Name of a gait kind as written in gait files ("legged", "wheel", "climb").
 const char* ToString(GaitKind kind);
 
 /// The stair the climb is planned for (world frame {W}: x forward, z up, ground at z = 0).
