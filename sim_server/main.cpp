@@ -12,6 +12,9 @@
 #include "legwheel/recording.hpp"
 #include "legwheel/sim/run_summary.hpp"
 #include "legwheel/sim/simulation.hpp"
+#ifdef LEGWHEEL_WITH_DDS
+#include "legwheel/transport/sim_loop.hpp"
+#endif
 
 int main(int argc, char** argv) {
   using namespace legwheel;
@@ -28,6 +31,31 @@ int main(int argc, char** argv) {
   app.add_option("--sim-config", sim_path, "simulation YAML");
   app.add_option("--terrain", terrain, "override terrain.type")->check(CLI::IsMember({"flat", "stairs"}));
   app.add_option("--log-level", log_level, "trace..off");
+  double progress_s = 0.0;
+  app.add_option("--progress", progress_s, "log progress every this many simulated seconds (0: off)")
+      ->check(CLI::Range(0.0, 1e6));
+#ifdef LEGWHEEL_WITH_DDS
+  // DDS (issue 6): clock mode and where to talk; "offline" runs without DDS.
+  std::string mode = "offline";
+  transport::TransportOptions dds;
+  dds.domain_id = transport::DefaultDomainId();
+  transport::SimLoopOptions loop_options;
+  bool no_clock = false;
+  app.add_option("--mode", mode, "offline (no DDS), lockstep, realtime or fast")
+      ->check(CLI::IsMember({"offline", "lockstep", "realtime", "fast"}));
+  app.add_option("--domain", dds.domain_id, "DDS domain id (default: ROS_DOMAIN_ID or 0)")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--namespace", dds.ns, "ROS 2 namespace of the topics (rt/<ns>/...)");
+  app.add_option("--robot-id", dds.robot_id, "robot id written into every sample");
+  app.add_option("--estimate-timeout", loop_options.estimate_timeout_s,
+                 "lockstep: longest wait for one estimate, s");
+  app.add_option("--connect-timeout", loop_options.connect_timeout_s,
+                 "lockstep: longest wait for estimator_service at start, s");
+  app.add_flag("--no-clock", no_clock, "do not publish rosgraph_msgs/Clock on rt/clock");
+  app.add_option("--rt-priority", loop_options.realtime_priority,
+                 "realtime: SCHED_FIFO priority of the simulation thread (0 = off)")
+      ->check(CLI::Range(0, 99));
+#endif
   CLI11_PARSE(app, argc, argv);
 
   auto log = GetLogger("sim_server");
@@ -55,17 +83,41 @@ int main(int argc, char** argv) {
     std::optional<CsvWriter<SensorSample>> sensors_csv;
     std::optional<CsvWriter<GroundTruth>> truth_csv;
     std::optional<CsvWriter<MotorCommand>> commands_csv;
+    std::optional<CsvWriter<ContactEstimate>> estimates_csv;
+#ifdef LEGWHEEL_WITH_DDS
+    std::unique_ptr<transport::SimLoop> loop;
+    if (mode != "offline") {
+      loop_options.mode = transport::ParseClockMode(mode);
+      dds.publish_clock = !no_clock;
+      loop = std::make_unique<transport::SimLoop>(dds, loop_options);
+    }
+    constexpr int kMaxEstimatesPerTick = 64;
+    std::array<ContactEstimate, kMaxEstimatesPerTick> estimates;
+#endif
     if (!record_dir.empty()) {
       std::filesystem::create_directories(record_dir);
       const std::filesystem::path dir(record_dir);
       sensors_csv.emplace((dir / kSensorsCsv).string());
       truth_csv.emplace((dir / kTruthCsv).string());
       commands_csv.emplace((dir / kCommandsCsv).string());
+#ifdef LEGWHEEL_WITH_DDS
+      if (loop) estimates_csv.emplace((dir / kEstimatesCsv).string());
+#endif
     }
     log->info("scenario {} for {} s, dt {} s, {} solver iterations, seed {}", scenario, duration_s,
               config.physics.PhysicsDt(), config.physics.solver_iterations, config.noise.seed);
     const long ticks = std::lround(duration_s * config.physics.control_rate_hz);
     double wall_s = 0.0;
+    double next_progress_s = progress_s;
+    const auto run_start = std::chrono::steady_clock::now();
+#ifdef LEGWHEEL_WITH_DDS
+    if (loop) {
+      log->info("DDS {} mode: domain {}, namespace '{}', robot id {}", mode,
+                loop->bridge().options().domain_id, loop->bridge().options().ns,
+                loop->bridge().options().robot_id);
+      loop->Start();  // lockstep: waits for estimator_service (throws with a clear message)
+    }
+#endif
     for (long k = 0; k < ticks; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
       const sim::TickOutput& out = runner.Tick();
@@ -76,12 +128,45 @@ int main(int argc, char** argv) {
         truth_csv->Write(out.truth);
         commands_csv->Write(out.command);
       }
+#ifdef LEGWHEEL_WITH_DDS
+      if (loop) {
+        const int n = loop->Tick(out.sensors, out.truth, estimates.data(), kMaxEstimatesPerTick);
+        if (estimates_csv) {
+          for (int i = 0; i < n; ++i) estimates_csv->Write(estimates[i]);
+        }
+      }
+#endif
+      if (progress_s > 0.0 && out.truth.stamp_s >= next_progress_s) {
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                             run_start).count();
+        log->info("{}: {:.1f} / {:.1f} s simulated, {:.0f} samples/s", scenario,
+                  out.truth.stamp_s, duration_s, (k + 1) / std::max(elapsed, 1e-9));
+        next_progress_s += progress_s;
+      }
       if (runner.source().Done(out.truth.stamp_s)) break;
     }
     summary.SetWallTimeS(wall_s);
+#ifdef LEGWHEEL_WITH_DDS
+    if (loop) {
+      const int n = loop->Finish(0.5, estimates.data(), kMaxEstimatesPerTick);
+      if (estimates_csv) {
+        for (int i = 0; i < n; ++i) estimates_csv->Write(estimates[i]);
+      }
+      const transport::LatencySummary lat = loop->bridge().LatencyStats();
+      const transport::SimLoopStats st = loop->stats();
+      log->info("DDS: {} estimates for {} samples; e2e latency p50 {:.1f} us, p99 {:.1f} us, max "
+                "{:.1f} us; deadline misses {}, bridge-blocked ticks {}",
+                loop->bridge().counters().estimates_received, st.ticks, lat.p50_us, lat.p99_us,
+                lat.max_us, st.deadline_misses, st.bridge_blocked_ticks);
+    }
+#endif
     if (!record_dir.empty()) {
-      summary.WriteJson((std::filesystem::path(record_dir) / "summary.json").string(), scenario,
-                        config.noise.seed);
+      const std::string summary_path = (std::filesystem::path(record_dir) / "summary.json").string();
+      std::string extra;
+#ifdef LEGWHEEL_WITH_DDS
+      if (loop) extra = loop->SummaryJsonMembers();
+#endif
+      summary.WriteJson(summary_path, scenario, config.noise.seed, extra);
     }
     log->info("done: {:.3f} s simulated, real-time factor {:.1f}, max closure error {:.4f} mm, "
               "mean normal force / weight {:.4f}, fell {}",

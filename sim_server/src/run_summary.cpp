@@ -73,8 +73,8 @@ int RunSummary::StepsClimbed() const {
   return std::clamp(k, 0, s.count);
 }
 
-void RunSummary::WriteJson(const std::string& path, const std::string& scenario,
-                           uint64_t seed) const {
+void RunSummary::WriteJson(const std::string& path, const std::string& scenario, uint64_t seed,
+                           const std::string& extra_members) const {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path);
   f << std::setprecision(10);
@@ -109,8 +109,9 @@ void RunSummary::WriteJson(const std::string& path, const std::string& scenario,
       << (stance_total_ ? double(segment_count_[s]) / stance_total_ : 0.0);
   }
   f << "},\n";
-  f << "  \"steps_climbed\": " << StepsClimbed() << "\n";
-  f << "}\n";
+  f << "  \"steps_climbed\": " << StepsClimbed();
+  if (!extra_members.empty()) f << ",\n  " << extra_members;
+  f << "\n}\n";
 }
 
 }  // namespace legwheel::sim

@@ -45,9 +45,11 @@ class RunSummary {
   /// Fraction of ticks with truth contact on leg `leg` (0..3).
   double StanceFraction(int leg) const { return n_ ? double(stance_[leg]) / n_ : 0.0; }
 
-  /// Writes summary.json; `scenario` and `seed` are echoed. Throws std::runtime_error if the
-  /// file cannot be written.
-  void WriteJson(const std::string& path, const std::string& scenario, uint64_t seed) const;
+  /// Writes summary.json; `scenario` and `seed` are echoed. `extra_members` (e.g. the DDS
+  /// latency figures, `"a": 1, "b": {...}`) is appended inside the top-level object when not
+  /// empty. Throws std::runtime_error if the file cannot be written.
+  void WriteJson(const std::string& path, const std::string& scenario, uint64_t seed,
+                 const std::string& extra_members = "") const;
 
  private:
   SimConfig config_;
