@@ -4,6 +4,7 @@
 // to a JSON file.
 //   estimator_replay DIR [--config config/estimator.yaml] [--robot config/robot.yaml]
 //                        [--settle 1.0] [--period 0] [--json DIR/estimator_metrics.json]
+//                        [--prefix P]   (writes P + estimates.csv and P + estimates_paper.csv)
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
@@ -47,6 +48,10 @@ int main(int argc, char** argv) {
   app.add_option("--settle", opt.settle_time_s, "settling time excluded from the metrics, s");
   app.add_option("--period", opt.cycle_period_s, "gait period: evaluate whole cycles only, s");
   app.add_option("--json", json_path, "metrics output (default DIR/estimator_metrics.json)");
+  std::string prefix;
+  app.add_option("--prefix", prefix,
+                 "prefix of the estimate files written, e.g. 'replay_' to keep a DDS run's "
+                 "estimates.csv");
   CLI11_PARSE(app, argc, argv);
   auto log = legwheel::GetLogger("estimator_replay");
   try {
@@ -56,9 +61,9 @@ int main(int argc, char** argv) {
     const auto samples = legwheel::ReadCsv<legwheel::SensorSample>(dir + "/" + legwheel::kSensorsCsv);
     log->info("{} samples from {}", samples.size(), dir);
     const auto final_est = Run(robot, cfg, legwheel::DetectorMode::kFinal, samples,
-                               dir + "/" + legwheel::kEstimatesCsv);
+                               dir + "/" + prefix + legwheel::kEstimatesCsv);
     const auto paper_est = Run(robot, cfg, legwheel::DetectorMode::kPaper, samples,
-                               dir + "/estimates_paper.csv");
+                               dir + "/" + prefix + "estimates_paper.csv");
     std::ifstream probe(dir + "/" + legwheel::kTruthCsv);
     if (!probe) {
       log->warn("no truth.csv: estimates written, no metrics");

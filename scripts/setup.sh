@@ -10,7 +10,7 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools            # DDS transport (C API, idlc)
   libeigen3-dev libspdlog-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-numpy python3-matplotlib   # report plots
+  python3 python3-numpy python3-matplotlib python3-yaml  # report plots and configs
   tshark                                     # independent RTPS dissector for the wire-name test
   libfastrtps-dev                            # Fast DDS: a second DDS implementation for the interop test
 )

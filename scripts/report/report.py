@@ -1,0 +1,255 @@
+"""Writes the evaluation report (report.md, summary.json, plots) from the scenario folders of an
+`evaluate` run. Every figure comes from the files of that run: sim_server's summary.json and
+CSV recordings, the DDS estimates (estimates.csv), and the offline replay's metrics
+(estimator_metrics.json, computed by the C++ evaluation library)."""
+import datetime
+import json
+import os
+import subprocess
+
+import numpy as np
+import yaml
+
+import plots
+
+# Paper Table II (single-leg average, overall) and Sec. IV-C contact point RMS.
+PAPER = {"walk": (0.9916, 0.9676), "hybrid": (0.9504, 0.8028), "trot": (0.9730, 0.8920),
+         "climb": (0.9260, 0.7924)}
+PAPER_TROT_RMS_M = 0.0173
+TARGET_TROT_RMS_M = 0.010
+
+
+def _load_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def _pct(x):
+    return "n/a" if x is None else f"{100.0 * x:.2f} %"
+
+
+def _mm(x):
+    return "n/a" if x is None else f"{1000.0 * x:.1f} mm"
+
+
+def _git_commit(root):
+    try:
+        return subprocess.run(["git", "-C", root, "rev-parse", "--short", "HEAD"],
+                              capture_output=True, text=True, check=True).stdout.strip()
+    except Exception:  # noqa: BLE001 - a report outside a checkout has no commit
+        return "unknown"
+
+
+def _stats(values):
+    v = np.asarray(values, dtype=float)
+    if v.size == 0:
+        return {"count": 0, "p50": 0.0, "p99": 0.0, "max": 0.0}
+    return {"count": int(v.size), "p50": float(np.percentile(v, 50)),
+            "p99": float(np.percentile(v, 99)), "max": float(v.max())}
+
+
+def dds_equals_replay(dds, replay):
+    """Largest absolute difference between the DDS estimates and the offline replay over every
+    numeric column except the compute time, and whether every sample was answered."""
+    n = min(len(dds["seq"]), len(replay["seq"]))
+    worst = 0.0
+    for name, col in replay.items():
+        if name == "compute_time_us" or name not in dds:
+            continue
+        diff = np.abs(dds[name][:n] - col[:n])
+        worst = max(worst, float(np.nanmax(diff)) if n else 0.0)
+    return {"dds_estimates": int(len(dds["seq"])), "replay_estimates": int(len(replay["seq"])),
+            "max_abs_difference": worst}
+
+
+def scenario_figures(name, folder, out_dir, model_info, robot_yaml, thresholds, period_hint):
+    """Makes the plots of one scenario; returns their file names (relative to out_dir)."""
+    truth = plots.load_csv(os.path.join(folder, "truth.csv"))
+    dds = plots.load_csv(os.path.join(folder, "estimates.csv"))
+    paper = plots.load_csv(os.path.join(folder, "replay_estimates_paper.csv"))
+    n = min(len(truth["seq"]), len(dds["seq"]), len(paper["seq"]))
+    truth = {k: v[:n] for k, v in truth.items()}
+    dds = {k: v[:n] for k, v in dds.items()}
+    paper = {k: v[:n] for k, v in paper.items()}
+    t0 = 3.0
+    window = (t0, t0 + max(2.0, 3.0 * period_hint))
+    files = {}
+    files["fig6_final"] = f"fig6_{name}_final.png"
+    plots.plot_detection(truth, dds, thresholds, os.path.join(out_dir, files["fig6_final"]),
+                         f"{name}: final detector (over DDS), {window[0]:.1f}-{window[1]:.1f} s",
+                         t_window=window)
+    files["fig6_paper"] = f"fig6_{name}_paper.png"
+    plots.plot_detection(truth, paper, thresholds, os.path.join(out_dir, files["fig6_paper"]),
+                         f"{name}: paper threshold detector (eq. 12), {window[0]:.1f}-{window[1]:.1f} s",
+                         t_window=window)
+    files["fig7"] = f"fig7_{name}.png"
+    picks = plots.transition_samples(truth, count=3, settle_s=t0)
+    plots.plot_localisation(truth, dds, picks, model_info, robot_yaml,
+                            os.path.join(out_dir, files["fig7"]),
+                            f"{name}: true (green) and estimated (red) contact points, "
+                            f"estimated force (arrow)")
+    files["point_error"] = f"point_error_{name}.png"
+    plots.plot_contact_error(truth, dds, os.path.join(out_dir, files["point_error"]),
+                             f"{name}: contact point error, samples where truth and estimate "
+                             f"say stance")
+    return files
+
+
+def write_report(out_dir, folders, model_info, robot_yaml, estimator_yaml, seed):
+    """Writes report.md and summary.json into out_dir; returns the report path."""
+    with open(estimator_yaml) as f:
+        ecfg = yaml.safe_load(f)
+    det = ecfg.get("detector", {})
+    thresholds = {"tau_beta_nm": float(det.get("eps_tau_beta_nm", 0.0)),
+                  "f_rm_n": float(det.get("eps_force_n", 0.0))}
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    summary = {"generated": datetime.datetime.now().isoformat(timespec="seconds"),
+               "commit": _git_commit(root), "seed": seed, "scenarios": {}}
+    rows, figures = {}, {}
+    for name, folder in folders.items():
+        sim = _load_json(os.path.join(folder, "summary.json"))
+        met = _load_json(os.path.join(folder, "estimator_metrics.json"))
+        dds = plots.load_csv(os.path.join(folder, "estimates.csv"))
+        replay = plots.load_csv(os.path.join(folder, "replay_estimates.csv"))
+        eq = dds_equals_replay(dds, replay)
+        compute = _stats(dds["compute_time_us"])
+        entry = {"sim": {k: sim.get(k) for k in (
+                     "duration_s", "samples", "realtime_factor", "max_loop_closure_error_m",
+                     "commanded_speed_mps", "mean_forward_speed_mps", "fell", "steps_climbed",
+                     "stance_fraction", "segment_fraction")},
+                 "e2e_latency_us": sim.get("e2e_latency_us"),
+                 "estimator_compute_us": compute,
+                 "dds_vs_replay": eq,
+                 "evaluated_span_s": [met["final"]["t_begin_s"], met["final"]["t_end_s"]]}
+        for detector in ("paper", "final"):
+            m = met[detector]
+            entry[detector] = {
+                "single_leg_accuracy": m["single_leg_accuracy"],
+                "overall_accuracy": m["overall_accuracy"],
+                "contact_rms_m": m["point_rms_m"],
+                "contact_coverage": m["point_coverage"],
+                "contact_rms_misdetected_m": m["point_error_misdetected_m"]["rms"],
+                "contact_rms_all_correct_m": m["point_error_all_correct_m"]["rms"],
+                "precision": m["precision"], "recall": m["recall"],
+                "touchdown_delay_ms": m["touchdown"]["delay_ms"],
+                "liftoff_delay_ms": m["liftoff"]["delay_ms"],
+                "segment_agreement": m["segment_agreement"],
+            }
+        summary["scenarios"][name] = entry
+        rows[name] = entry
+        figures[name] = scenario_figures(name, folder, out_dir, model_info, robot_yaml,
+                                         thresholds, _period_from_metrics(met))
+    lat = [rows[n]["e2e_latency_us"] for n in rows if rows[n].get("e2e_latency_us")]
+    summary["e2e_latency_us"] = lat[0] if len(lat) == 1 else {n: rows[n]["e2e_latency_us"] for n in rows}
+    with open(os.path.join(out_dir, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    path = os.path.join(out_dir, "report.md")
+    with open(path, "w") as f:
+        f.write(_markdown(summary, rows, figures, folders, thresholds, out_dir))
+    return path
+
+
+def _period_from_metrics(met):
+    return float(met.get("cycle_period_s", 0.0) or 0.5)
+
+
+def _markdown(summary, rows, figures, folders, thresholds, out_dir):
+    L = []
+    L.append("# Contact estimation: evaluation report\n")
+    L.append(f"Generated {summary['generated']} from commit `{summary['commit']}`, sensor noise "
+             f"seed {summary['seed']}. sim_server and estimator_service ran as two processes "
+             "over Cyclone DDS in lockstep; the paper-detector figures come from an offline "
+             "replay of the same recording (the replay of the default detector is checked equal "
+             "to what came over DDS). Truth: a leg is in stance when the total normal force of "
+             "its rims on the terrain exceeds 1 N. Metrics exclude the first 2 s (start-up from "
+             "standing) and are computed over whole gait cycles.\n")
+    # Table II
+    L.append("## Contact state detection (layout of paper Table II)\n")
+    L.append("| gait | single-leg, paper | single-leg, ours: paper detector | single-leg, ours: final | "
+             "overall, paper | overall, ours: paper detector | overall, ours: final |")
+    L.append("|---|---|---|---|---|---|---|")
+    missed = []
+    for name, r in rows.items():
+        ps, po = PAPER.get(name, (None, None))
+        L.append(f"| {name} | {_pct(ps)} | {_pct(r['paper']['single_leg_accuracy'])} | "
+                 f"**{_pct(r['final']['single_leg_accuracy'])}** | {_pct(po)} | "
+                 f"{_pct(r['paper']['overall_accuracy'])} | **{_pct(r['final']['overall_accuracy'])}** |")
+        if ps is not None:
+            if r["final"]["single_leg_accuracy"] <= ps:
+                missed.append(f"{name}: single-leg accuracy {_pct(r['final']['single_leg_accuracy'])} "
+                              f"is not above the paper's {_pct(ps)}")
+            if r["final"]["overall_accuracy"] <= po:
+                missed.append(f"{name}: overall accuracy {_pct(r['final']['overall_accuracy'])} "
+                              f"is not above the paper's {_pct(po)}")
+    L.append("")
+    L.append(f"Thresholds (one set for every gait): eps_tau = {thresholds['tau_beta_nm']} N m, "
+             f"eps_F = {thresholds['f_rm_n']} N. Precision / recall of stance (final): " +
+             ", ".join(f"{n} {r['final']['precision']:.3f} / {r['final']['recall']:.3f}"
+                       for n, r in rows.items()) + ".\n")
+    # Contact point
+    L.append("## Contact point\n")
+    L.append("| gait | RMS, paper detector | RMS, final | coverage of true stance (final) | "
+             "RMS while another leg is misdetected | segment agreement |")
+    L.append("|---|---|---|---|---|---|")
+    for name, r in rows.items():
+        f_ = r["final"]
+        L.append(f"| {name} | {_mm(r['paper']['contact_rms_m'])} | **{_mm(f_['contact_rms_m'])}** | "
+                 f"{_pct(f_['contact_coverage'])} | {_mm(f_['contact_rms_misdetected_m'])} | "
+                 f"{_pct(f_['segment_agreement'])} |")
+    L.append("")
+    L.append(f"Paper (trot): {PAPER_TROT_RMS_M * 1000:.1f} mm. Error in the leg plane (hip frame) "
+             "over samples where truth and estimate both say stance.\n")
+    if "trot" in rows and rows["trot"]["final"]["contact_rms_m"] > TARGET_TROT_RMS_M:
+        missed.append(f"trot: contact point RMS {_mm(rows['trot']['final']['contact_rms_m'])} is "
+                      f"above the 10 mm target")
+    # Delays
+    L.append("## Detection delays (final detector; estimated minus true edge)\n")
+    L.append("| gait | touchdown mean / p90 | lift-off mean / p90 | true touchdowns matched |")
+    L.append("|---|---|---|---|")
+    for name, r in rows.items():
+        td, lo = r["final"]["touchdown_delay_ms"], r["final"]["liftoff_delay_ms"]
+        L.append(f"| {name} | {td['mean']:.1f} / {td['p90']:.1f} ms | {lo['mean']:.1f} / "
+                 f"{lo['p90']:.1f} ms | {td['count']} |")
+    L.append("")
+    # Timing
+    L.append("## Compute time and end-to-end latency\n")
+    L.append("| gait | estimator step p50 / p99 / max | DDS sample-to-estimate p50 / p99 / max | "
+             "answered / samples | DDS = replay (max abs diff) |")
+    L.append("|---|---|---|---|---|")
+    for name, r in rows.items():
+        c, e, q = r["estimator_compute_us"], r.get("e2e_latency_us") or {}, r["dds_vs_replay"]
+        L.append(f"| {name} | {c['p50']:.1f} / {c['p99']:.1f} / {c['max']:.1f} us | "
+                 f"{e.get('p50', 0):.1f} / {e.get('p99', 0):.1f} / {e.get('max', 0):.1f} us | "
+                 f"{q['dds_estimates']} / {r['sim']['samples']} | {q['max_abs_difference']:.3g} |")
+    L.append("")
+    # Simulation
+    L.append("## The simulated runs\n")
+    L.append("| gait | simulated | commanded / mean speed | fell | steps climbed | "
+             "real-time factor (physics alone) | max closure error |")
+    L.append("|---|---|---|---|---|---|---|")
+    for name, r in rows.items():
+        s = r["sim"]
+        L.append(f"| {name} | {s['duration_s']:.1f} s | {s['commanded_speed_mps']:.3f} / "
+                 f"{s['mean_forward_speed_mps']:.3f} m/s | {s['fell']} | {s['steps_climbed']} | "
+                 f"{s['realtime_factor']:.1f} | {1000 * s['max_loop_closure_error_m']:.3f} mm |")
+    L.append("")
+    # Verdict
+    L.append("## Targets\n")
+    if missed:
+        L.append("Missed (stated plainly):\n")
+        L.extend(f"- {m}" for m in missed)
+    else:
+        L.append("Every target of this run is met: accuracy above paper Table II on every gait "
+                 "evaluated, contact point RMS in trot at most 10 mm.")
+    L.append("")
+    # Figures
+    L.append("## Plots\n")
+    for name, figs in figures.items():
+        L.append(f"### {name}\n")
+        L.append(f"Detection, final detector (paper Fig. 6 style): ![]({figs['fig6_final']})\n")
+        L.append(f"Detection, paper detector: ![]({figs['fig6_paper']})\n")
+        L.append(f"Localisation at gait transitions (paper Fig. 7 style): ![]({figs['fig7']})\n")
+        L.append(f"Contact point error over time: ![]({figs['point_error']})\n")
+        L.append(f"Recordings (CSV, columns in common/include/legwheel/recording.hpp): "
+                 f"`{os.path.relpath(folders[name], out_dir)}/`\n")
+    return "\n".join(L) + "\n"
