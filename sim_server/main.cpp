@@ -3,11 +3,13 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <optional>
 
 #include "legwheel/config_reader.hpp"
+#include "legwheel/gaits/cli_options.hpp"
 #include "legwheel/logging.hpp"
 #include "legwheel/recording.hpp"
 #include "legwheel/sim/run_summary.hpp"
@@ -31,6 +33,8 @@ int main(int argc, char** argv) {
   app.add_option("--sim-config", sim_path, "simulation YAML");
   app.add_option("--terrain", terrain, "override terrain.type")->check(CLI::IsMember({"flat", "stairs"}));
   app.add_option("--log-level", log_level, "trace..off");
+  gaits::GaitOptions gait_options;  // --speed, --stand-height, ... (NaN: the gait file's value)
+  gaits::AddGaitOptions(app, &gait_options);
   double progress_s = 0.0;
   app.add_option("--progress", progress_s, "log progress every this many simulated seconds (0: off)")
       ->check(CLI::Range(0.0, 1e6));
@@ -69,11 +73,15 @@ int main(int argc, char** argv) {
     } else if (scenario == "climb") {
       config.terrain.type = sim::TerrainType::kStairs;  // the climb needs its stair
     }
-    gaits::GaitOptions gait_options;
-    if (config.terrain.type == sim::TerrainType::kStairs) {  // plan on the simulated stair
-      gait_options.stair_height_m = config.terrain.stairs.height_m;
-      gait_options.stair_depth_m = config.terrain.stairs.depth_m;
-      gait_options.stair_start_x_m = config.terrain.stairs.start_x_m;
+    // Stair flags change the simulated stair itself; the gait then plans on that stair.
+    auto& stairs = config.terrain.stairs;
+    if (!std::isnan(gait_options.stair_height_m)) stairs.height_m = gait_options.stair_height_m;
+    if (!std::isnan(gait_options.stair_depth_m)) stairs.depth_m = gait_options.stair_depth_m;
+    if (!std::isnan(gait_options.stair_start_x_m)) stairs.start_x_m = gait_options.stair_start_x_m;
+    if (config.terrain.type == sim::TerrainType::kStairs) {
+      gait_options.stair_height_m = stairs.height_m;
+      gait_options.stair_depth_m = stairs.depth_m;
+      gait_options.stair_start_x_m = stairs.start_x_m;
     }
     auto source = gaits::CreateCommandSource(scenario, robot, gait_options);
     const double commanded_speed = source->CommandedSpeed();
