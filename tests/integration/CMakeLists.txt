@@ -68,3 +68,11 @@ if(HAVE_DDS)
     set_tests_properties(dds_fastdds_interop PROPERTIES LABELS dds TIMEOUT 60)
   endif()
 endif()
+
+# The main job end to end: scripts/evaluate runs a short trot over DDS and writes the report.
+if(HAVE_DDS AND TARGET sim_server AND TARGET estimator_service AND TARGET estimator_replay)
+  add_test(NAME evaluate_short_trot
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/evaluate_short_trot.py ${CMAKE_SOURCE_DIR}
+            ${CMAKE_BINARY_DIR} ${LEGWHEEL_LOOPBACK_XML})
+  set_tests_properties(evaluate_short_trot PROPERTIES LABELS "dds;integration" TIMEOUT 600)
+endif()
