@@ -113,13 +113,32 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
     }
     if (g.stance_segment == RimSegment::kToe) {
       g.foot_x_m = cfg.Number("stance.foot_x_m", -0.1, 0.1, 0.0);
+      ToeSwingProfile& sw = g.swing;
+      sw.lift_fraction = cfg.Number("swing.lift_fraction", 0.05, 0.6, sw.lift_fraction);
+      sw.land_fraction = cfg.Number("swing.land_fraction", 0.05, 0.7, sw.land_fraction);
+      sw.approach_height_m = cfg.Number("swing.approach_height_m", 0.0, 0.03, 0.0);
+      sw.approach_fraction = cfg.Number("swing.approach_fraction", 0.0, 0.5, 0.0);
+      sw.lift_hold_fraction = cfg.Number("swing.lift_hold_fraction", 0.0, 0.3, 0.0);
+      sw.land_hold_fraction = cfg.Number("swing.land_hold_fraction", 0.0, 0.3, 0.0);
+      sw.match_ground_speed = cfg.Bool("swing.match_ground_speed", false);
+      if (sw.lift_fraction + sw.land_fraction > 1.0)
+        Bad(g, "swing.lift_fraction + swing.land_fraction", "must not exceed 1");
+      if (sw.approach_fraction >= sw.land_fraction - 0.02)
+        Bad(g, "swing.approach_fraction", "must be at least 0.02 below swing.land_fraction");
+      if ((sw.approach_fraction > 0.0) != (sw.approach_height_m > 0.0))
+        Bad(g, "swing.approach_height_m / swing.approach_fraction", "set both or neither");
+      if (sw.lift_hold_fraction + sw.land_hold_fraction > 0.5)
+        Bad(g, "swing.lift_hold_fraction + swing.land_hold_fraction", "must not exceed 0.5");
     } else {
       g.stance_theta_rad = cfg.Number("stance.theta_deg", 30.0, 160.0) * kDeg;
     }
     known.insert(known.end(),
                  {"timing.period_s", "timing.duty_factor", "timing.phase_offset",
                   "motion.stand_height_m", "motion.swing_height_m", "motion.body_sway_m",
-                  "stance.segment", "stance.segment_hind", "stance.foot_x_m", "stance.theta_deg"});
+                  "stance.segment", "stance.segment_hind", "stance.foot_x_m", "stance.theta_deg",
+                  "swing.lift_fraction", "swing.land_fraction", "swing.approach_height_m",
+                  "swing.approach_fraction", "swing.lift_hold_fraction",
+                  "swing.land_hold_fraction", "swing.match_ground_speed"});
   }
   if (g.kind == GaitKind::kClimb) {
     if (g.stance_segment != RimSegment::kToe)

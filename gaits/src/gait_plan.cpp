@@ -32,6 +32,47 @@ double SwingLift(double s) {
   return s < 0.5 ? smooth(s / 0.3) : smooth((1.0 - s) / 0.3);
 }
 
+// Toe swing point (stance-segment centre, hip frame) at swing fraction s in [0, 1] from the
+// lift-off centre c_lo to the touch-down centre c_td (see ToeSwingProfile).
+Vec2 ToeSwingPoint(const Gait& g, const Vec2& c_lo, const Vec2& c_td, double t_swing, double s) {
+  const ToeSwingProfile& sw = g.swing;
+  auto smooth = [](double u) {
+    u = std::clamp(u, 0.0, 1.0);
+    return u * u * (3.0 - 2.0 * u);
+  };
+  auto cycloid = [](double u) {
+    u = std::clamp(u, 0.0, 1.0);
+    return u - std::sin(2.0 * M_PI * u) / (2.0 * M_PI);
+  };
+  // Fore-aft: a cycloid (zero velocity and acceleration at its ends) between the hold phases;
+  // with match_ground_speed the toe also keeps the stance's backward motion in the hip frame
+  // (at the body speed: world-stationary), so it leaves and meets the ground vertically.
+  const double v = sw.match_ground_speed ? g.speed_mps * t_swing : 0.0;  // hip-frame, per unit s
+  const double a = sw.lift_hold_fraction, b = sw.land_hold_fraction;
+  const double x = c_lo.x() - v * s + (c_td.x() - c_lo.x() + v) * cycloid((s - a) / (1.0 - a - b));
+  // Height above the stance level.
+  const double h = g.swing_height_m;
+  double z;
+  if (s < 1.0 - sw.land_fraction) {
+    z = h * smooth(s / sw.lift_fraction);
+  } else if (sw.approach_fraction <= 0.0) {
+    z = h * smooth((1.0 - s) / sw.land_fraction);
+  } else {
+    const double ha = sw.approach_height_m, fa = sw.approach_fraction;
+    const double s1 = 1.0 - fa;
+    if (s >= s1) {
+      z = ha * (1.0 - s) / fa;  // constant slow descent onto the ground
+    } else {
+      // Cubic Hermite from the apex (zero slope) to (s1, ha) with the approach's slope.
+      const double s0 = 1.0 - sw.land_fraction, len = s1 - s0;
+      const double w = (s - s0) / len;
+      const double w2 = w * w, w3 = w2 * w;
+      z = (2 * w3 - 3 * w2 + 1) * h + (-2 * w3 + 3 * w2) * ha + (w3 - w2) * len * (-ha / fa);
+    }
+  }
+  return Vec2(x, c_lo.y() + z);
+}
+
 // Mid-stance pose: toe under the hip (plus foot_x) or a lower rim touching with the leg tilted.
 LegAngles MidStancePose(const RobotDescription& robot, const Gait& g, RimSegment seg, double rho) {
   const double z_c = -(g.stand_height_m - rho);
@@ -183,11 +224,14 @@ void PlanLegCycle(const RobotDescription& robot, GaitPlan* plan, int leg, int n)
     // Toe swing: cycloid of G from lift-off to touch-down, hip frame, by the model's toe IK.
     const Vec2 c_lo = ComputeSegmentPose(robot, seg, lift_off).p_HoC_H;
     const Vec2 c_td = ComputeSegmentPose(robot, seg, touch_down).p_HoC_H;
+    const ToeSwingProfile& sw = g.swing;
+    if (sw.approach_height_m >= 0.8 * g.swing_height_m) {
+      PlanFail(g, "swing.approach_height_m", "must be below 0.8 x motion.swing_height_m");
+    }
     a = lift_off;
     for (int k = num_stance; k < n; ++k) {
       const double s = swing_s(k);
-      const double u = s - std::sin(2.0 * M_PI * s) / (2.0 * M_PI);
-      const Vec2 target(Lerp(c_lo.x(), c_td.x(), u), z_c + g.swing_height_m * SwingLift(s));
+      const Vec2 target = ToeSwingPoint(g, c_lo, c_td, t_swing, s);
       a = SolveCentre(robot, g, seg, target, a);
       CheckTheta(robot, g, a, "swing");
       LegSample& out = cycle[k];

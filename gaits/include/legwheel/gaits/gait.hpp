@@ -46,6 +46,26 @@ struct ClimbParams {
   double com_margin_m = 0.04;     ///< ... by this margin along the body centre line
 };
 
+/// Shape of a toe swing (legged gaits with toe stance; file section `swing:`), as fractions of
+/// the swing duration. The defaults are the original profile: a cycloid fore-aft, smooth-step up
+/// over the first 30 % and down over the last 30 %.
+struct ToeSwingProfile {
+  double lift_fraction = 0.3;  ///< toe rises (smooth step) to the apex over this fraction
+  double land_fraction = 0.3;  ///< toe descends from the apex over this last fraction
+  /// Touch-down approach: the last approach_fraction of the swing lowers the toe at constant,
+  /// low vertical speed from approach_height_m to the ground, so a touch-down that comes early
+  /// (body sag / pitch) is soft. 0: no approach phase.
+  double approach_height_m = 0.0;
+  double approach_fraction = 0.0;
+  /// Fraction at the start (end) of the swing in which the toe keeps the stance's fore-aft
+  /// velocity in the hip frame (world-stationary: it lifts / lands vertically).
+  double lift_hold_fraction = 0.0;
+  double land_hold_fraction = 0.0;
+  /// Superpose the stance's backward motion (body speed) on the whole swing, so the fore-aft
+  /// velocity is continuous at lift-off and touch-down (no forward scuff, vertical landing).
+  bool match_ground_speed = false;
+};
+
 /// One gait, as read from a gait file (plus options). All lengths m, angles rad, times s.
 struct Gait {
   std::string name;    ///< scenario name, e.g. "walk"
@@ -62,6 +82,7 @@ struct Gait {
   double stand_height_m = 0.25;  ///< hip height above the ground in stance
   double swing_height_m = 0.04;  ///< clearance of the stance point in swing
   double body_sway_m = 0.0;      ///< four-beat walks: fore-aft body sway amplitude
+  ToeSwingProfile swing;         ///< toe stance: shape of the swing trajectory
   // Stance (legged and climb).
   RimSegment stance_segment = RimSegment::kToe;       ///< front legs: toe, lower_L or lower_R
   RimSegment stance_segment_hind = RimSegment::kToe;  ///< hind legs (default: as the front)
