@@ -18,3 +18,6 @@ start:
   delay_s: 0.2
   ramp_s: 1.0
   stop_time_s: 0
+swing:                      # toe swing shape (fractions of the swing), see ToeSwingProfile
+  lift_fraction: 0.25       # faster lift: >= 12 mm within the first 10 % of the swing
+  match_ground_speed: true  # toe keeps the stance's ground speed at lift-off / touch-down

@@ -20,3 +20,8 @@ start:
   delay_s: 0.2
   ramp_s: 1.0
   stop_time_s: 0            # 0: run until the simulation ends
+swing:                      # toe swing shape (fractions of the swing), see ToeSwingProfile
+  lift_fraction: 0.25       # faster lift: >= 12 mm within the first 10 % of the swing
+  match_ground_speed: true  # toe keeps the stance's ground speed at lift-off / touch-down
+  touchdown_height_m: 0.005 # soft loading: in the simulator the hip of a landing leg is ~5.5 mm
+  load_fraction: 0.1        # low (3-leg sag); planned 5 mm high, lowered over 10 % of stance

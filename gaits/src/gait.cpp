@@ -46,6 +46,15 @@ double SmoothIntegral(double u) {
 
 }  // namespace
 
+double StanceLoadOffset(const ToeSwingProfile& swing, int leg, double u) {
+  const bool hind = leg == kRH || leg == kLH;
+  const double h = hind && !std::isnan(swing.touchdown_height_hind_m)
+                       ? swing.touchdown_height_hind_m
+                       : swing.touchdown_height_m;
+  if (h <= 0.0) return 0.0;
+  return h * (1.0 - Smooth(u / swing.load_fraction));
+}
+
 const char* ToString(GaitKind kind) {
   switch (kind) {
     case GaitKind::kLegged:
@@ -121,6 +130,10 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
       sw.lift_hold_fraction = cfg.Number("swing.lift_hold_fraction", 0.0, 0.3, 0.0);
       sw.land_hold_fraction = cfg.Number("swing.land_hold_fraction", 0.0, 0.3, 0.0);
       sw.match_ground_speed = cfg.Bool("swing.match_ground_speed", false);
+      sw.touchdown_height_m = cfg.Number("swing.touchdown_height_m", 0.0, 0.02, 0.0);
+      sw.touchdown_height_hind_m =
+          cfg.Number("swing.touchdown_height_hind_m", 0.0, 0.02, sw.touchdown_height_m);
+      sw.load_fraction = cfg.Number("swing.load_fraction", 0.02, 0.3, sw.load_fraction);
       if (sw.lift_fraction + sw.land_fraction > 1.0)
         Bad(g, "swing.lift_fraction + swing.land_fraction", "must not exceed 1");
       if (sw.approach_fraction >= sw.land_fraction - 0.02)
@@ -138,7 +151,9 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
                   "stance.segment", "stance.segment_hind", "stance.foot_x_m", "stance.theta_deg",
                   "swing.lift_fraction", "swing.land_fraction", "swing.approach_height_m",
                   "swing.approach_fraction", "swing.lift_hold_fraction",
-                  "swing.land_hold_fraction", "swing.match_ground_speed"});
+                  "swing.land_hold_fraction", "swing.match_ground_speed",
+                  "swing.touchdown_height_m", "swing.touchdown_height_hind_m",
+                  "swing.load_fraction"});
   }
   if (g.kind == GaitKind::kClimb) {
     if (g.stance_segment != RimSegment::kToe)

@@ -70,7 +70,8 @@ Vec2 ToeSwingPoint(const Gait& g, const Vec2& c_lo, const Vec2& c_td, double t_s
       z = (2 * w3 - 3 * w2 + 1) * h + (-2 * w3 + 3 * w2) * ha + (w3 - w2) * len * (-ha / fa);
     }
   }
-  return Vec2(x, c_lo.y() + z);
+  // Base level: from the lift-off height to the (possibly raised, soft-loading) touch-down one.
+  return Vec2(x, Lerp(c_lo.y(), c_td.y(), smooth(s)) + z);
 }
 
 // Mid-stance pose: toe under the hip (plus foot_x) or a lower rim touching with the leg tilted.
@@ -198,22 +199,29 @@ void PlanLegCycle(const RobotDescription& robot, GaitPlan* plan, int leg, int n)
     s.p_HoC_H = p.p_HoC_H;
     CheckTheta(robot, g, a, "stance");
   };
-  LegAngles a = SolveStance(robot, g, seg, rho, z_c, x_mid - sway(phase_of(k_mid)), phi_mid,
-                            tau_of(k_mid), mid);
+  // Toe stance: soft loading / unloading near the stance ends (0 in between and for rims).
+  auto z_at = [&](double tau) {
+    if (seg != RimSegment::kToe) return z_c;
+    return z_c + StanceLoadOffset(g.swing, leg, std::clamp(tau / t_stance + 0.5, 0.0, 1.0));
+  };
+  LegAngles a = SolveStance(robot, g, seg, rho, z_at(tau_of(k_mid)), x_mid - sway(phase_of(k_mid)),
+                            phi_mid, tau_of(k_mid), mid);
   fill_stance(k_mid, a);
   for (int k = k_mid + 1; k < num_stance; ++k) {
-    a = SolveStance(robot, g, seg, rho, z_c, x_mid - sway(phase_of(k)), phi_mid, tau_of(k), a);
+    a = SolveStance(robot, g, seg, rho, z_at(tau_of(k)), x_mid - sway(phase_of(k)), phi_mid, tau_of(k), a);
     fill_stance(k, a);
   }
   const LegAngles lift_off =
-      SolveStance(robot, g, seg, rho, z_c, x_mid - sway(g.duty_factor), phi_mid, 0.5 * t_stance, a);
+      SolveStance(robot, g, seg, rho, z_at(0.5 * t_stance), x_mid - sway(g.duty_factor), phi_mid,
+                  0.5 * t_stance, a);
   a = cycle[k_mid].angles;
   for (int k = k_mid - 1; k >= 0; --k) {
-    a = SolveStance(robot, g, seg, rho, z_c, x_mid - sway(phase_of(k)), phi_mid, tau_of(k), a);
+    a = SolveStance(robot, g, seg, rho, z_at(tau_of(k)), x_mid - sway(phase_of(k)), phi_mid, tau_of(k), a);
     fill_stance(k, a);
   }
   const LegAngles touch_down =
-      SolveStance(robot, g, seg, rho, z_c, x_mid - sway(0.0), phi_mid, -0.5 * t_stance, a);
+      SolveStance(robot, g, seg, rho, z_at(-0.5 * t_stance), x_mid - sway(0.0), phi_mid,
+                  -0.5 * t_stance, a);
 
   const double t_swing = g.period_s - t_stance;
   auto swing_s = [&](int k) {

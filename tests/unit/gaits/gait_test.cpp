@@ -225,8 +225,13 @@ void ExpectStanceSpeed(const std::string& name, double speed_scale) {
           ComputeRimPoint(lk, seg, a.contact_alpha_rad, a.angles.theta_rad, a.angles.beta_rad);
       const RimPoint pb =
           ComputeRimPoint(lk, seg, b.contact_alpha_rad, b.angles.theta_rad, b.angles.beta_rad);
-      // Contact point at the stand height, normal straight down.
-      ASSERT_NEAR(pa.p_H.y(), -g.stand_height_m, 1e-6);
+      // Contact point at the stand height (toe: plus the soft-loading offset after touch-down),
+      // normal straight down.
+      const double load = g.stance_segment == RimSegment::kToe
+                              ? StanceLoadOffset(g.swing, leg, static_cast<double>(k) / cycle.size() /
+                                                              g.duty_factor)
+                              : 0.0;
+      ASSERT_NEAR(pa.p_H.y(), -g.stand_height_m + load, 1e-6);
       ASSERT_NEAR(pa.n_H.y(), -1.0, 1e-6);
       const double v_hip =
           (rho * (b.contact_alpha_rad - a.contact_alpha_rad) - (pb.p_H.x() - pa.p_H.x())) / dt;
@@ -265,6 +270,48 @@ TEST(GaitPlanTest, SwingClearsTheGround) {
       for (size_t k = 0; k < n; ++k) {
         if (!cycle[k].stance) continue;
         ASSERT_GT(LowestLegPointZ(Robot(), cycle[k].angles), -g.stand_height_m - 1e-3);
+      }
+    }
+  }
+}
+
+// Clean lift-off of the toe gaits: within the first 10 % of the swing the toe centre rises at
+// least 12 mm above its lift-off height (the original smooth step over 30 % gave 10.4 mm) and
+// moves less than 4 mm forward over the ground (world frame: hip-frame motion plus the body's
+// travel; the original cycloid started at zero hip-frame speed, i.e. dragged the toe forward at
+// the body speed, ~8 mm in the trot). The touch-down is also vertical and slow: over the last 5 %
+// of the swing the toe moves less than 4 mm over the ground and descends at most 6 mm.
+TEST(GaitPlanTest, ToeSwingLiftsCleanlyAndLandsVertically) {
+  for (const char* name : {"walk", "trot"}) {
+    for (double scale : {0.75, 1.0, 1.25}) {
+      SCOPED_TRACE(std::string(name) + " x" + std::to_string(scale));
+      GaitOptions opt;
+      opt.speed_mps = LoadGait(GaitFilePath(name)).speed_mps * scale;
+      const GaitPlan plan = Plan(name, opt);
+      const Gait& g = plan.gait;
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        const auto& cycle = plan.cycles[leg];
+        const size_t n = cycle.size();
+        const double dt = g.period_s / n;
+        size_t k_lo = 0;  // first swing sample
+        while (k_lo < n && cycle[k_lo].stance) ++k_lo;
+        ASSERT_GT(k_lo, 0u);
+        ASSERT_LT(k_lo, n);
+        const size_t n_swing = n - k_lo;
+        const Vec2 c0 = cycle[k_lo - 1].p_HoC_H;  // last stance sample: lift-off
+        const size_t k10 = k_lo + static_cast<size_t>(0.1 * n_swing);
+        const Vec2 c10 = cycle[k10].p_HoC_H;
+        const double t10 = (k10 - (k_lo - 1)) * dt;
+        EXPECT_GE(c10.y() - c0.y(), 0.012) << kLegNames[leg];
+        EXPECT_LT(std::abs(c10.x() - c0.x() + g.speed_mps * t10), 0.004) << kLegNames[leg];
+        // Touch-down: last 5 % of the swing up to the first stance sample.
+        const size_t k95 = k_lo + static_cast<size_t>(0.95 * n_swing);
+        const Vec2 c95 = cycle[k95].p_HoC_H;
+        const Vec2 c_td = cycle[0].p_HoC_H;
+        const double t95 = (n - k95) * dt;
+        EXPECT_LT(std::abs(c_td.x() - c95.x() + g.speed_mps * t95), 0.004) << kLegNames[leg];
+        EXPECT_LE(c95.y() - c_td.y(), 0.006) << kLegNames[leg];
+        EXPECT_GE(c95.y() - c_td.y(), -1e-9) << kLegNames[leg];
       }
     }
   }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string>
 
 #include "legwheel/gaits/command_source.hpp"
@@ -64,7 +65,19 @@ struct ToeSwingProfile {
   /// Superpose the stance's backward motion (body speed) on the whole swing, so the fore-aft
   /// velocity is continuous at lift-off and touch-down (no forward scuff, vertical landing).
   bool match_ground_speed = false;
+  /// Soft loading: the swing ends this far above the stance level and the toe is lowered onto
+  /// the stance level over the first load_fraction of the stance, so a position-controlled leg
+  /// that meets a sagging body early does not ram the ground (impact, bounce). Lift-off stays at
+  /// the stance level.
+  double touchdown_height_m = 0.0;
+  /// Hind legs (RH, LH): the body pitches and sags more at the rear; NaN: touchdown_height_m.
+  double touchdown_height_hind_m = std::numeric_limits<double>::quiet_NaN();
+  double load_fraction = 0.1;  ///< of the stance duration
 };
+
+/// Height of the toe target of `leg` above the stance level at stance fraction u in [0, 1] (soft
+/// loading of ToeSwingProfile; 0 when the leg's touch-down height is 0).
+double StanceLoadOffset(const ToeSwingProfile& swing, int leg, double u);
 
 /// One gait, as read from a gait file (plus options). All lengths m, angles rad, times s.
 struct Gait {
