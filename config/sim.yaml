@@ -15,13 +15,17 @@ physics:
   residual_threshold_ns: 0.0 # stop PGS early when no row impulse changes more than this, N s
   friction_warmstart: 0.0    # friction rows also start from this fraction of last impulse
   warmstart: 0.85           # articulated warm starting factor of all multibody rows (0: off)
+  wheel_warmstart: 0.0       # the same while a leg rests on its theta_min stop (wheel mode):
+                             # warm-started closures pump the rolling linkage (contact chatter)
   hip_mount_mass: 0.5        # part of the 19 kg body carried by each leg's hip mount, kg
 motor:
   kp: 200.0                  # N m / rad
   ki: 0.0                    # N m / (rad s)
   kd: 2.0                    # N m s / rad
   integral_limit_nm: 5.0     # |ki * integral| clamp
-  mechanical_stop: false     # hard stop row at theta_min (off: unstable at theta0, see README)
+  mechanical_stop: true      # hard stop row at theta_min (wheel mode rests on it)
+  theta_stop_preload_deg: 0.0  # a command at theta_min: PID target this far below the stop
+                             # (preloads of 0.5-2 deg measured: rolling ripple 12 -> 14 %)
   theta_stop_margin_deg: 0.0 # commands are clamped to theta >= theta_min + margin (wheel
                              # mode is held by the PID); a hard stop at theta_max is simulated
 sensors:

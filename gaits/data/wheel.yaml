@@ -5,7 +5,7 @@ kind: wheel
 motion:
   speed_mps: 0.3
 wheel:
-  theta_deg: 18.0           # 1 deg above the mechanical stop (sim.yaml theta_stop_margin_deg)
+  theta_deg: 17.0           # on the mechanical stop (sim.yaml motor.mechanical_stop): one circle
 start:
   delay_s: 0.2
   ramp_s: 1.0

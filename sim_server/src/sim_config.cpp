@@ -13,9 +13,9 @@ SimConfig Load(const ConfigReader& c) {
   c.RejectUnknownKeys({"physics.control_rate_hz", "physics.substeps", "physics.solver_iterations", "physics.min_solver_iterations",
                        "physics.adaptive_closure_threshold_m", "physics.adaptive_hold_steps",
                        "physics.erp_closure", "physics.erp_contact", "physics.erp_friction",
-                       "physics.two_friction_directions", "physics.closure_max_impulse_ns", "physics.warmstart", "physics.friction_warmstart", "physics.residual_threshold_ns",
+                       "physics.two_friction_directions", "physics.closure_max_impulse_ns", "physics.warmstart", "physics.friction_warmstart", "physics.residual_threshold_ns", "physics.wheel_warmstart",
                        "physics.hip_mount_mass", "motor.kp", "motor.ki", "motor.kd",
-                       "motor.integral_limit_nm", "motor.theta_stop_margin_deg", "motor.mechanical_stop", "sensors.seed",
+                       "motor.integral_limit_nm", "motor.theta_stop_margin_deg", "motor.mechanical_stop", "motor.theta_stop_preload_deg", "sensors.seed",
                        "sensors.gyro_sigma", "sensors.accel_sigma", "sensors.attitude_sigma",
                        "sensors.encoder_sigma", "sensors.torque_sigma", "terrain.type",
                        "terrain.friction", "terrain.restitution", "terrain.stairs.count",
@@ -42,6 +42,7 @@ SimConfig Load(const ConfigReader& c) {
   p.closure_max_impulse_ns =
       c.Number("physics.closure_max_impulse_ns", 1e-3, 1e3, p.closure_max_impulse_ns);
   p.warmstart = c.Number("physics.warmstart", 0.0, 1.0, p.warmstart);
+  p.wheel_warmstart = c.Number("physics.wheel_warmstart", 0.0, 1.0, p.wheel_warmstart);
   p.friction_warmstart =
       c.Number("physics.friction_warmstart", 0.0, 1.0, p.friction_warmstart);
   p.residual_threshold_ns =
@@ -55,6 +56,8 @@ SimConfig Load(const ConfigReader& c) {
   m.theta_stop_margin_rad =
       kDeg * c.Number("motor.theta_stop_margin_deg", 0.0, 10.0, m.theta_stop_margin_rad / kDeg);
   m.mechanical_stop = c.Bool("motor.mechanical_stop", m.mechanical_stop);
+  m.theta_stop_preload_rad =
+      kDeg * c.Number("motor.theta_stop_preload_deg", 0.0, 5.0, m.theta_stop_preload_rad / kDeg);
   NoiseConfig& n = s.noise;
   n.seed = static_cast<uint64_t>(c.Integer("sensors.seed", 0, 2147483647L, 1));
   n.gyro_sigma = c.Number("sensors.gyro_sigma", 0.0, 1.0, n.gyro_sigma);

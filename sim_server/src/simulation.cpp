@@ -496,11 +496,16 @@ void Simulation::Impl::BuildLeg(int leg, const LegAngles& angles) {
 
 void Simulation::Impl::AdaptIterations(double closure_error_m) {
   const PhysicsConfig& p = config.physics;
-  if (p.min_solver_iterations >= p.solver_iterations) return;
   bool on_stop = false;  // a leg resting on a stop: the stop rows need the full count
+  bool wheel = false;    // a leg on its theta_min stop (wheel mode)
   for (const LegParts& lp : legs) {
     for (const ThetaStopConstraint* st : lp.stops) on_stop = on_stop || (st && st->Engaged());
+    wheel = wheel || (lp.stops[0] && lp.stops[0]->Engaged());
   }
+  if (p.warmstart > 0.0) {
+    world->getSolverInfo().m_articulatedWarmstartingFactor = wheel ? p.wheel_warmstart : p.warmstart;
+  }
+  if (p.min_solver_iterations >= p.solver_iterations) return;
   if (on_stop || closure_error_m > p.adaptive_closure_threshold_m) {
     hold_steps_left = p.adaptive_hold_steps;
   } else if (hold_steps_left > 0) {
@@ -626,6 +631,27 @@ void Simulation::Impl::FillTruth(GroundTruth* t) const {
       }
     }
   }
+  // The segment and alpha come from the centre of pressure when all points form one patch
+  // (within kPatch of it: e.g. two rims sharing the contact at a junction in wheel mode), else
+  // from the strongest point (separate contacts, the centre would lie between them).
+  constexpr double kPatch = 0.005;  // m
+  std::array<bool, kNumLegs> one_patch;
+  one_patch.fill(true);
+  for (int m = 0; m < nm; ++m) {
+    const btPersistentManifold* man = d->getManifoldByIndexInternal(m);
+    const auto* r0 = static_cast<const RimInfo*>(man->getBody0()->getUserPointer());
+    const auto* r1 = static_cast<const RimInfo*>(man->getBody1()->getUserPointer());
+    const RimInfo* rim = r0 ? r0 : r1;
+    const btCollisionObject* other = r0 ? man->getBody1() : man->getBody0();
+    if (!rim || other->getUserIndex() != kTagTerrain || fn_sum[rim->leg] <= 0.0) continue;
+    const btVector3 cop = p_sum_W[rim->leg] / fn_sum[rim->leg];
+    for (int i = 0; i < man->getNumContacts(); ++i) {
+      const btManifoldPoint& pt = man->getContactPoint(i);
+      if (pt.m_appliedImpulse <= 0.0) continue;
+      const btVector3 p = r0 ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
+      if ((p - cop).length2() > kPatch * kPatch) one_patch[rim->leg] = false;
+    }
+  }
   for (int leg = 0; leg < kNumLegs; ++leg) {
     LegTruth& lt = t->legs[leg];
     lt.normal_force_n = fn_sum[leg];
@@ -637,7 +663,7 @@ void Simulation::Impl::FillTruth(GroundTruth* t) const {
     const btTransform X_WH = legs[leg].mb->getBaseWorldTransform();
     const btVector3 p_H = X_WH.inverse() * p;
     lt.p_contact_H = {p_H.x(), p_H.z()};
-    const btVector3 pm_H = X_WH.inverse() * p_max_W[leg];
+    const btVector3 pm_H = X_WH.inverse() * (one_patch[leg] ? p : p_max_W[leg]);
     const double theta = std::clamp(t->theta_rad[leg], robot.linkage.theta0, robot.theta_max + 0.1);
     const RimGeometry geom = ComputeRimGeometry(robot.linkage, theta);
     const RimProjection pr = ProjectOntoRim(geom, t->beta_rad[leg], Vec2(pm_H.x(), pm_H.z()));
@@ -684,6 +710,12 @@ void Simulation::Step(const MotorCommand& command, SensorSample* sensors, Ground
                               g.theta0);
     a.theta_rad = std::clamp(a.theta_rad, s.robot.theta_min + s.config.motor.theta_stop_margin_rad,
                              s.robot.theta_max);
+    // Wheel mode against the hard stop: the motors press the cranks together with a preload
+    // (the PID target lies below the stop), so the opening loads of rolling cannot lift the
+    // linkage off it and the four rims stay on one circle.
+    if (s.config.motor.mechanical_stop && a.theta_rad <= s.robot.theta_min + 1e-9) {
+      a.theta_rad = s.robot.theta_min - s.config.motor.theta_stop_preload_rad;
+    }
     const MotorAngles m = ToMotorAngles(a, g.theta0);
     s.target_rad[2 * leg] = m.phi_R_rad;
     s.target_rad[2 * leg + 1] = m.phi_L_rad;

@@ -41,7 +41,12 @@ void ThetaStopConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
                                                btMultiBodyJacobianData& data,
                                                const btContactSolverInfo& info) {
   const double gap = Gap();
-  if (gap > kEngageRad) return;
+  if (gap > kEngageRad) {
+    // No row this step: forget the impulse, or Bullet's articulated warm start re-applies a
+    // stale one the next time the stop engages.
+    internalSetAppliedImpulse(0, 0.0);
+    return;
+  }
   btMultiBodySolverConstraint& row = rows.expandNonInitializing();
   row.m_orgConstraint = this;
   row.m_orgDofIndex = 0;

@@ -26,6 +26,10 @@ struct PhysicsConfig {
   bool two_friction_directions = true;
   double closure_max_impulse_ns = 1.0;  ///< per-row impulse guard, N s
   double warmstart = 0.85;  ///< Bullet articulated warm-starting factor (0: off)
+  /// Articulated warm-starting factor while a leg rests on its theta_min stop (wheel mode).
+  /// Re-applying last step's closure impulses while the load path turns through the rolling
+  /// linkage pumps energy into it (contact chatter at 25-80 Hz); 0 turns it off there.
+  double wheel_warmstart = 0.85;
   double friction_warmstart = 0.0;  ///< friction rows start from this x last impulse (0: off)
   /// PGS stops early once no row's impulse changed by more than this in an iteration, N s
   /// (0: always run solver_iterations).
@@ -48,6 +52,9 @@ struct MotorConfig {
   /// wheel mode is then held by the position PID at theta >= theta_min + margin instead.
   /// The stop at theta_max is always simulated.
   bool mechanical_stop = false;
+  /// With the stop simulated, a command at theta_min holds the cranks against the stop with
+  /// the PID target this far below it (preload torque ~ 2 kp x preload on theta).
+  double theta_stop_preload_rad = 0.0;
 };
 
 struct NoiseConfig {
