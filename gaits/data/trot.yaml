@@ -21,3 +21,8 @@ start:
 swing:                      # toe swing shape (fractions of the swing), see ToeSwingProfile
   lift_fraction: 0.25       # faster lift: >= 12 mm within the first 10 % of the swing
   match_ground_speed: true  # toe keeps the stance's ground speed at lift-off / touch-down
+  touchdown_height_hind_m: 0.006  # soft loading of the hind legs: the body pitches nose-up and
+  load_fraction: 0.3        # sags, a hind hip is ~6 mm low at touch-down; the hind swing ends
+                            # 6 mm high and the toe is lowered over 30 % of the stance (fronts:
+                            # no offset). Without it the hind toes rammed the ground (~265 N) and
+                            # bounced (2 touch-downs per cycle).
