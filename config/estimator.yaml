@@ -3,7 +3,7 @@
 sample_period_s: 0.001
 observer:
   cutoff_hz: 30.0              # GMO cut-off, lambda = 2 pi f
-  detector_cutoff_hz: 0.0      # faster channel for the detectors; 0 = cutoff_hz
+  detector_cutoff_hz: 55.0     # faster channel for the final detector; 0 = cutoff_hz
   warmup_time_constants: 5.0   # status kEstimateWarmUp for this many 1/lambda after a reset
 velocity:                      # steady-state Kalman filter per encoder coordinate
   encoder_noise_rad: 0.0015
@@ -12,17 +12,24 @@ attitude:
   time_constant_s: 0.05        # complementary filter gyro/attitude; 0 = raw attitude
 detector:
   mode: final                  # paper | final
-  eps_tau_beta_nm: 1.5
+  eps_tau_beta_nm: 1.5         # paper detector (eq. 12) on the cutoff_hz channel
   eps_force_n: 15.0
   min_drm_dtheta_m: 0.02
-  score_slope: 8.0
-  exit_score: 0.85              # final: stance kept until the score falls below this
-  p_touchdown: 0.3
-  p_liftoff: 0.3
-  p_enter: 0.7
+  # Final detector: HMM on the Euclidean norm of (tau_beta / 2.1 N m, F_Rm / 10 N) from the
+  # 55 Hz channel; tuned on the seed-1 recordings of walk/hybrid/trot/climb (README.md).
+  final_eps_tau_beta_nm: 2.1   # 0 = eps_tau_beta_nm
+  final_eps_force_n: 10.0      # 0 = eps_force_n
+  score_euclidean: true        # sqrt(a^2 + b^2) instead of max(a, b)
+  score_slope: 5.5
+  exit_score: 1.4              # stance kept until the score falls below this (> 1: early lift-off)
+  p_touchdown: 0.05
+  p_liftoff: 0.05
+  p_enter: 0.9
   p_exit: 0.3
   min_stance_s: 0.0
   min_swing_s: 0.0
+  lead_gain: 0.0               # lag compensation in stance (measured: no gain, off)
+  lead_gain_swing: 0.0         # lag compensation in swing (measured: more false touchdowns)
 localisation:
   enabled: true
   search: fast                 # fast | brute

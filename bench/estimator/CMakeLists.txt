@@ -6,3 +6,9 @@ if(TARGET benchmark::benchmark)
   target_include_directories(estimator_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/unit/estimator)
   target_compile_definitions(estimator_bench PRIVATE LEGWHEEL_TEST_CONFIG_DIR="${LEGWHEEL_CONFIG_DIR}")
 endif()
+
+# detector_tune: offline tuning of the contact-state detectors over recordings (no Benchmark).
+if(TARGET legwheel_evaluation)
+  add_executable(detector_tune detector_tune.cpp)
+  target_link_libraries(detector_tune PRIVATE legwheel_estimator legwheel_evaluation)
+endif()

@@ -35,7 +35,10 @@ struct Estimator::Impl {
     // theta and beta are half-sums of two encoders: their noise is sigma / sqrt(2).
     gains = MakeVelocityFilterGains(c.velocity.encoder_noise_rad / std::sqrt(2.0),
                                     c.velocity.accel_noise_radps2, c.sample_period_s);
-    for (auto& d : detectors) d = LegContactDetector(c.detector, c.sample_period_s);
+    const double lambda_det = 2.0 * M_PI *
+                              (c.observer.detector_cutoff_hz > 0.0 ? c.observer.detector_cutoff_hz
+                                                                   : c.observer.cutoff_hz);
+    for (auto& d : detectors) d = LegContactDetector(c.detector, c.sample_period_s, lambda_det);
     const double lambda = 2.0 * M_PI * c.observer.cutoff_hz;
     warmup_samples = static_cast<long>(
         std::ceil(c.observer.warmup_time_constants / lambda / c.sample_period_s));
@@ -176,14 +179,16 @@ struct Estimator::Impl {
       const double F = DetectorForce(le.f_theta_nm, drm, config.detector.min_drm_dtheta_m, &valid);
       le.f_rm_valid = valid;
       le.f_rm_n = valid ? F : 0.0;
-      // Detection on the detector channel (the same observer when detector_cutoff_hz = 0).
+      // Paper detector (eq. 12): the paper's observer channel (cutoff_hz) and thresholds.
+      // Final detector: the detector channel (detector_cutoff_hz, the same observer when 0),
+      // lag-compensated and normalised by its own thresholds (LegContactDetector::FinalScore).
       bool valid_det = false;
       const double F_det = DetectorForce(tau_det[ThetaIndex(leg)], drm,
                                          config.detector.min_drm_dtheta_m, &valid_det);
+      const double s_paper = DetectorScore(config.detector, le.tau_beta_nm, F);
+      const double s_final = detectors[leg].FinalScore(tau_det[BetaIndex(leg)], F_det);
       double prob = 0.0;
-      const bool st = detectors[leg].Update(
-          DetectorScore(config.detector, tau_det[BetaIndex(leg)], F_det), config.detector.mode,
-          &prob);
+      const bool st = detectors[leg].Update(s_paper, s_final, config.detector.mode, &prob);
       le.state = st ? ContactState::kStance : ContactState::kSwing;
       le.stance_probability = prob;
       le.segment = RimSegment::kNone;
@@ -191,7 +196,14 @@ struct Estimator::Impl {
       le.p_contact_H = {0.0, 0.0};
       le.p_contact_B = {0.0, 0.0, 0.0};
       le.f_contact_H = {0.0, 0.0};
-      if (st) {
+      // Legs localised: the detected stance legs plus every leg whose wrench on the
+      // localisation channel still passes the paper thresholds (s_paper > 1). The final
+      // detector ends a stance early (exit_score > 1, faster channel) while the 30 Hz wrench
+      // still carries load; leaving such a leg out of the localisation makes the body rows
+      // inconsistent and biases the other legs' points (trot RMS 8 -> 14 mm without this).
+      // Points are output only for detected stance legs.
+      loc_output[leg] = st;
+      if (st || s_paper > 1.0) {
         StanceLegInput& in = stance[num_stance++];
         in.leg = leg;
         in.theta_rad = th;
@@ -212,6 +224,7 @@ struct Estimator::Impl {
                           config.localisation.search, &loc)) {
         for (int k = 0; k < num_stance; ++k) {
           const int leg = stance[k].leg;
+          if (!loc_output[leg]) continue;
           const LegContactPoint& cp = loc.legs[leg];
           LegEstimate& le = out->legs[leg];
           le.segment = cp.segment;
@@ -245,6 +258,7 @@ struct Estimator::Impl {
   std::array<AngleRateFilter, 2 * kNumLegs> leg_filters;
   std::array<LegContactDetector, kNumLegs> detectors;
   std::array<StanceLegInput, kNumLegs> stance;
+  std::array<bool, kNumLegs> loc_output{};
   LocalisationResult loc;
   MatQ M;
   VecQ dT, g, tau, p, h;

@@ -29,6 +29,11 @@ EstimatorConfig FromReader(const ConfigReader& r) {
                        "detector.p_exit",
                        "detector.min_stance_s",
                        "detector.min_swing_s",
+                       "detector.final_eps_tau_beta_nm",
+                       "detector.final_eps_force_n",
+                       "detector.lead_gain",
+                       "detector.lead_gain_swing",
+                       "detector.score_euclidean",
                        "localisation.enabled",
                        "localisation.search",
                        "localisation.grid_step_deg",
@@ -66,13 +71,19 @@ EstimatorConfig FromReader(const ConfigReader& r) {
   d.eps_force_n = r.Number("detector.eps_force_n", 1e-6, 1e4, d.eps_force_n);
   d.min_drm_dtheta_m = r.Number("detector.min_drm_dtheta_m", 1e-6, 1.0, d.min_drm_dtheta_m);
   d.score_slope = r.Number("detector.score_slope", 1e-3, 1e3, d.score_slope);
-  d.exit_score = r.Number("detector.exit_score", 0.01, 1.0, d.exit_score);
+  d.exit_score = r.Number("detector.exit_score", 0.01, 3.0, d.exit_score);
   d.p_touchdown = r.Number("detector.p_touchdown", 1e-9, 0.5, d.p_touchdown);
   d.p_liftoff = r.Number("detector.p_liftoff", 1e-9, 0.5, d.p_liftoff);
   d.p_enter = r.Number("detector.p_enter", 0.01, 0.99, d.p_enter);
   d.p_exit = r.Number("detector.p_exit", 0.01, 0.99, d.p_exit);
   d.min_stance_s = r.Number("detector.min_stance_s", 0.0, 1.0, d.min_stance_s);
   d.min_swing_s = r.Number("detector.min_swing_s", 0.0, 1.0, d.min_swing_s);
+  d.final_eps_tau_beta_nm =
+      r.Number("detector.final_eps_tau_beta_nm", 0.0, 1e3, d.final_eps_tau_beta_nm);
+  d.final_eps_force_n = r.Number("detector.final_eps_force_n", 0.0, 1e4, d.final_eps_force_n);
+  d.lead_gain = r.Number("detector.lead_gain", 0.0, 2.0, d.lead_gain);
+  d.lead_gain_swing = r.Number("detector.lead_gain_swing", 0.0, 2.0, d.lead_gain_swing);
+  d.score_euclidean = r.Bool("detector.score_euclidean", d.score_euclidean);
   auto& l = c.localisation;
   l.enabled = r.Bool("localisation.enabled", l.enabled);
   const std::string search = r.String("localisation.search", {"fast", "brute"}, "fast");
@@ -126,6 +137,11 @@ void ValidateEstimatorConfig(const EstimatorConfig& c) {
   Require(d.p_touchdown > 0.0 && d.p_touchdown < 1.0 && d.p_liftoff > 0.0 && d.p_liftoff < 1.0,
           "detector transition probabilities must be in (0, 1)");
   Require(d.min_stance_s >= 0.0 && d.min_swing_s >= 0.0, "detector dwell times must be >= 0");
+  Require(d.final_eps_tau_beta_nm >= 0.0 && d.final_eps_force_n >= 0.0,
+          "detector.final_eps_* must be >= 0 (0 = the paper thresholds)");
+  Require(d.lead_gain >= 0.0 && d.lead_gain <= 2.0 && d.lead_gain_swing >= 0.0 &&
+              d.lead_gain_swing <= 2.0,
+          "detector.lead_gain and lead_gain_swing must be in [0, 2]");
   const auto& l = c.localisation;
   Require(l.grid_step_deg >= 1.5 && l.grid_step_deg <= 45.0,
           "localisation.grid_step_deg must be in [1.5, 45]");

@@ -76,6 +76,8 @@ void RunSteps(SearchMode mode, DetectorMode det) {
   cfg.detector.mode = det;
   cfg.detector.eps_force_n = 1e-3;  // every leg in stance: the 4-leg localisation path
   cfg.detector.eps_tau_beta_nm = 1e-4;
+  cfg.detector.final_eps_force_n = 1e-3;  // the final detector has its own thresholds
+  cfg.detector.final_eps_tau_beta_nm = 1e-4;
   const DynamicsModel model = MakeDynamicsModel(robot);
   test::ModelSim sim(robot, model);
   sim.q = test::NominalPose();

@@ -192,5 +192,95 @@ TEST(Detector, FinalSuppressesSingleSpikeAndHasHysteresis) {
   EXPECT_LT(p, 0.4);
 }
 
+// The final detector's Euclidean score: a wrench whose two normalised components are each
+// below 1 but whose norm is above 1 is stance; with the max norm (the paper's) it is not.
+TEST(Detector, FinalEuclideanScoreCombinesBothComponents) {
+  DetectorConfig c;
+  c.final_eps_tau_beta_nm = 2.0;
+  c.final_eps_force_n = 10.0;
+  c.score_euclidean = true;
+  LegContactDetector d(c, 1e-3, 2.0 * M_PI * 40.0);
+  EXPECT_NEAR(d.FinalScore(1.6, -8.0), std::sqrt(0.8 * 0.8 + 0.8 * 0.8), 1e-12);
+  c.score_euclidean = false;
+  LegContactDetector m(c, 1e-3, 2.0 * M_PI * 40.0);
+  EXPECT_NEAR(m.FinalScore(1.6, -8.0), 0.8, 1e-12);
+  // final_eps_* = 0 falls back to the paper thresholds.
+  DetectorConfig p;
+  p.eps_tau_beta_nm = 4.0;
+  p.eps_force_n = 20.0;
+  LegContactDetector q(p, 1e-3, 2.0 * M_PI * 40.0);
+  EXPECT_NEAR(q.FinalScore(0.0, 10.0), 0.5, 1e-12);
+}
+
+// The HMM integrates evidence (shipped-like parameters: slope 5.5, p_liftoff 0.05, exit 1.4):
+// a short dip of the score below the exit level (a few samples, e.g. a load oscillation in
+// stance) does not end a stance, a sustained one does, and exit_score > 1 ends it while the
+// score is still above the touchdown level 1. The paper detector follows every sample.
+TEST(Detector, FinalHoldsStanceThroughShortDip) {
+  DetectorConfig c;
+  c.score_slope = 5.5;
+  c.p_touchdown = c.p_liftoff = 0.05;
+  c.p_enter = 0.9;
+  c.p_exit = 0.3;
+  c.exit_score = 1.4;
+  c.min_stance_s = c.min_swing_s = 0.0;
+  LegContactDetector d(c, 1e-3);
+  double p = 0;
+  for (int k = 0; k < 30; ++k) d.Update(8.0, DetectorMode::kFinal, &p);
+  ASSERT_GT(p, 0.99);
+  // Dip to 1.2 (below the exit level) for 2 samples: the final detector holds.
+  for (int k = 0; k < 2; ++k) EXPECT_TRUE(d.Update(1.2, DetectorMode::kFinal, &p));
+  EXPECT_GT(p, 0.3);
+  // The paper detector has no memory: one sample below 1 is swing.
+  double pp = 0;
+  LegContactDetector paper(c, 1e-3);
+  EXPECT_TRUE(paper.Update(8.0, DetectorMode::kPaper, &pp));
+  EXPECT_FALSE(paper.Update(0.9, DetectorMode::kPaper, &pp));
+  for (int k = 0; k < 10; ++k) EXPECT_TRUE(d.Update(8.0, DetectorMode::kFinal, &p));
+  // Sustained fall to 1.2 (> 1, < exit_score): lift-off within a few samples.
+  int k = 0;
+  while (d.Update(1.2, DetectorMode::kFinal, &p) && k < 50) ++k;
+  EXPECT_GT(k, 2);
+  EXPECT_LT(k, 20);
+}
+
+// Lag compensation: on a falling ramp of the wrench, lead_gain > 0 (applied in stance) makes
+// the score fall below the exit level earlier than without it; in swing lead_gain_swing = 0
+// leaves the score unchanged.
+TEST(Detector, FinalLeadCompensationExitsEarlierOnFallingRamp) {
+  auto samples_to_liftoff = [](double lead) {
+    DetectorConfig c;
+    c.final_eps_tau_beta_nm = 1.0;
+    c.final_eps_force_n = 10.0;
+    c.score_slope = 20.0;
+    c.p_touchdown = c.p_liftoff = 0.3;
+    c.p_enter = 0.7;
+    c.p_exit = 0.3;
+    c.exit_score = 1.0;
+    c.min_stance_s = c.min_swing_s = 0.0;
+    c.lead_gain = lead;
+    LegContactDetector d(c, 1e-3, 2.0 * M_PI * 30.0);
+    double p = 0;
+    for (int k = 0; k < 30; ++k) d.Update(0.0, d.FinalScore(0.0, -100.0), DetectorMode::kFinal, &p);
+    EXPECT_GT(p, 0.99);
+    for (int k = 0; k < 200; ++k) {
+      const double f = -100.0 + 1.0 * k;  // unloading at 1 N per sample
+      if (!d.Update(0.0, d.FinalScore(0.0, f), DetectorMode::kFinal, &p)) return k;
+    }
+    return 1000;
+  };
+  const int plain = samples_to_liftoff(0.0), lead = samples_to_liftoff(1.0);
+  EXPECT_LT(plain, 200);
+  // lead 1: score of f + 1/(lambda dt) df/dt = f + 5.3 N, i.e. ~5 samples earlier.
+  EXPECT_LE(lead, plain - 4);
+  DetectorConfig c;
+  c.final_eps_force_n = 10.0;
+  c.lead_gain_swing = 0.0;
+  c.lead_gain = 1.0;
+  LegContactDetector d(c, 1e-3, 2.0 * M_PI * 30.0);
+  d.FinalScore(0.0, 1.0);
+  EXPECT_NEAR(d.FinalScore(0.0, 5.0), 0.5, 1e-12);  // swing: no lead
+}
+
 }  // namespace
 }  // namespace legwheel

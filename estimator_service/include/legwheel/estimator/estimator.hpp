@@ -61,13 +61,22 @@ struct DetectorConfig {
                                     ///< is scaled with this value instead, m/rad
   // Final detector (HMM on the score s = max(|tau_beta|/eps_tau, |F_Rm|/eps_F)).
   double score_slope = 3.0;         ///< log-likelihood ratio = slope * (s - s_ref)
-  double exit_score = 0.5;          ///< s_ref while in stance (1 while in swing), in (0, 1]
+  double exit_score = 0.5;          ///< s_ref while in stance (1 while in swing), in (0, 3]
   double p_touchdown = 0.02;        ///< P(swing -> stance) per sample
   double p_liftoff = 0.02;          ///< P(stance -> swing) per sample
   double p_enter = 0.6;             ///< enter stance when P(stance) > p_enter
   double p_exit = 0.4;              ///< leave stance when P(stance) < p_exit
   double min_stance_s = 0.02;       ///< minimum dwell in stance before lift-off, s
   double min_swing_s = 0.02;        ///< minimum dwell in swing before touchdown, s
+  /// Final detector's own thresholds (score normalisation); 0 = eps_tau_beta_nm / eps_force_n.
+  double final_eps_tau_beta_nm = 0.0;
+  double final_eps_force_n = 0.0;
+  /// Final detector: lag compensation w + lead_gain / lambda_det dw/dt of the detector
+  /// channel's wrench (1 = inverts the observer's first-order low-pass), 0 = off.
+  double lead_gain = 0.0;         ///< applied while the decided state is stance (lift-off)
+  double lead_gain_swing = 0.0;   ///< applied while the decided state is swing (touchdown)
+  /// Final detector: Euclidean norm of the normalised (tau_beta, F_Rm) instead of the max.
+  bool score_euclidean = false;
 };
 
 /// Contact point localisation (paper eqs. 13-18).
