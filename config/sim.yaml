@@ -15,8 +15,9 @@ physics:
   residual_threshold_ns: 0.0 # stop PGS early when no row impulse changes more than this, N s
   friction_warmstart: 0.0    # friction rows also start from this fraction of last impulse
   warmstart: 0.85           # articulated warm starting factor of all multibody rows (0: off)
-  wheel_warmstart: 0.0       # the same while a leg rests on its theta_min stop (wheel mode):
+  wheel_warmstart: 0.2       # the same while a leg rests on its theta_min stop (wheel mode):
                              # warm-started closures pump the rolling linkage (contact chatter)
+  wheel_solver_iterations: 80  # PGS iterations then (rim junction G needs converged closures)
   hip_mount_mass: 0.5        # part of the 19 kg body carried by each leg's hip mount, kg
 motor:
   kp: 200.0                  # N m / rad

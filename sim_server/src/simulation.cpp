@@ -505,7 +505,15 @@ void Simulation::Impl::AdaptIterations(double closure_error_m) {
   if (p.warmstart > 0.0) {
     world->getSolverInfo().m_articulatedWarmstartingFactor = wheel ? p.wheel_warmstart : p.warmstart;
   }
-  if (p.min_solver_iterations >= p.solver_iterations) return;
+  if (wheel && p.wheel_solver_iterations > 0) {
+    world->getSolverInfo().m_numIterations = p.wheel_solver_iterations;
+    hold_steps_left = p.adaptive_hold_steps;
+    return;
+  }
+  if (p.min_solver_iterations >= p.solver_iterations) {
+    world->getSolverInfo().m_numIterations = p.solver_iterations;
+    return;
+  }
   if (on_stop || closure_error_m > p.adaptive_closure_threshold_m) {
     hold_steps_left = p.adaptive_hold_steps;
   } else if (hold_steps_left > 0) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "legwheel/rim.hpp"
@@ -161,13 +162,11 @@ TEST(SimStanding, NormalForcesCarryTheWeightAndBodyStaysPut) {
   EXPECT_LT(runner.MaxClosureErrorM(), 1e-4);
 }
 
-// Wheel mode (theta held at theta0 by the PID), all four legs rolling at a constant rate:
-// smooth normal force and a contact point that walks smoothly along the rim.
-// KNOWN FAILING, disabled: the robot rolls without slip and the contact walks along the rim,
-// but the normal force rings (ripple 1.5-2 x the mean, brief lift-offs): theta held by the PID
-// sags ~0.5 deg below theta0 under load, so the rims no longer form one circle; a hard stop
-// at theta0 (motor.mechanical_stop) makes the near-singular linkage unstable in Bullet.
-TEST(SimRolling, DISABLED_WheelModeRollsWithSmoothForceAndContact) {
+// Wheel mode (theta commanded to theta0: the linkage rests on its mechanical stop, the rims
+// form one circle), all four legs rolling at a constant rate: smooth normal force and a
+// contact point that walks smoothly along the rim. Needs sim.yaml's wheel-mode solver settings
+// (physics.wheel_warmstart, wheel_solver_iterations): with the normal ones the contact chatters.
+TEST(SimRolling, WheelModeRollsWithSmoothForceAndContact) {
   const RobotDescription& robot = Robot();
   const double rho = robot.linkage.R + robot.linkage.r;
   const double omega = 2.0;  // rad/s -> 0.24 m/s
@@ -220,6 +219,7 @@ TEST(SimRolling, DISABLED_WheelModeRollsWithSmoothForceAndContact) {
     double ripple = 0.0;
     for (double f : fn[leg]) ripple = std::max(ripple, std::abs(f - mean));
     EXPECT_LT(ripple / mean, 0.10) << "leg " << leg << " mean " << mean << " N";
+    RecordProperty("ripple_permille_leg" + std::to_string(leg), static_cast<int>(1000 * ripple / mean));
   }
   EXPECT_LT(worst_alpha_step, 4.0 * omega * 1e-3 + 1e-3) << "contact point jumps along the rim";
   EXPECT_LT(worst_alpha_offset, 2.0 * kDeg) << "contact is not at the bottom of the wheel";

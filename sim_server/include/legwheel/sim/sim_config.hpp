@@ -30,6 +30,10 @@ struct PhysicsConfig {
   /// Re-applying last step's closure impulses while the load path turns through the rolling
   /// linkage pumps energy into it (contact chatter at 25-80 Hz); 0 turns it off there.
   double wheel_warmstart = 0.85;
+  /// PGS iterations while a leg rests on its theta_min stop (0: the normal count). The rim
+  /// junctions in wheel mode (G: two lower rims pinned, both at the ground) need well
+  /// converged closures or the unloaded rim's end protrudes by the closure error (~0.1 mm).
+  int wheel_solver_iterations = 0;
   double friction_warmstart = 0.0;  ///< friction rows start from this x last impulse (0: off)
   /// PGS stops early once no row's impulse changed by more than this in an iteration, N s
   /// (0: always run solver_iterations).
@@ -47,9 +51,10 @@ struct MotorConfig {
   double integral_limit_nm = 5.0;
   double theta_stop_margin_rad = 0.0;  ///< commanded theta >= theta_min + margin
   bool enabled = true;                 ///< false: motors apply no torque (tests)
-  /// Simulate a hard stop at theta_min as a constraint row. Off by default: resting on it at
-  /// theta0 (all rim centres at O) the linkage rows fight it and the solver injects energy;
-  /// wheel mode is then held by the position PID at theta >= theta_min + margin instead.
+  /// Simulate a hard stop at theta_min as a constraint row (config/sim.yaml: on). Resting on it
+  /// is stable only with the wheel-mode solver settings (PhysicsConfig::wheel_warmstart,
+  /// wheel_solver_iterations): with warm-started closures the rolling linkage chatters.
+  /// Off: wheel mode is held by the position PID alone and sags ~0.5 deg under load.
   /// The stop at theta_max is always simulated.
   bool mechanical_stop = false;
   /// With the stop simulated, a command at theta_min holds the cranks against the stop with

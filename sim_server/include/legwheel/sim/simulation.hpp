@@ -11,9 +11,10 @@
 // constraint; the ten bars are revolute links (axis (0, -1, 0): a positive joint angle is a
 // positive complex angle), the four loop closures (C on each side, E, G) are 2-row planar
 // pin constraints. Rims are implicit convex arc shapes with the tyre radius as margin; the toe
-// is the round end cap at G of the right lower rim. Wheel mode is held by the position PID at
-// theta >= theta_min + motor.theta_stop_margin (a hard stop row at theta_min is available but
-// off, see SimConfig); a hard stop at theta_max is always simulated.
+// is the round end cap at G of the right lower rim. Wheel mode (theta commanded to theta_min)
+// rests on a hard stop row at theta_min (motor.mechanical_stop, on in config/sim.yaml) so the
+// rims form one circle; while a leg is on it the solver runs physics.wheel_solver_iterations
+// with physics.wheel_warmstart. A hard stop at theta_max is always simulated.
 // Ground truth sums every rim-terrain manifold point (impulse / dt); contacts of the body box
 // with the terrain are simulated but not part of the legs' truth.
 #pragma once
