@@ -31,7 +31,8 @@ struct Estimator::Impl {
                          (c.observer.detector_cutoff_hz > 0.0 ? c.observer.detector_cutoff_hz
                                                               : c.observer.cutoff_hz),
                      c.sample_period_s),
-        localiser(r, model, c.localisation) {
+        localiser(r, model, c.localisation),
+        localiser_light(r, model, c.localisation) {
     // theta and beta are half-sums of two encoders: their noise is sigma / sqrt(2).
     gains = MakeVelocityFilterGains(c.velocity.encoder_noise_rad / std::sqrt(2.0),
                                     c.velocity.accel_noise_radps2, c.sample_period_s);
@@ -168,7 +169,7 @@ struct Estimator::Impl {
     if (samples <= warmup_samples) status |= kEstimateWarmUp;
 
     // 6. Detection.
-    int num_stance = 0;
+    int num_stance = 0, num_light = 0;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       LegEstimate& le = out->legs[leg];
       const double th = q[ThetaIndex(leg)];
@@ -196,14 +197,24 @@ struct Estimator::Impl {
       le.p_contact_H = {0.0, 0.0};
       le.p_contact_B = {0.0, 0.0, 0.0};
       le.f_contact_H = {0.0, 0.0};
-      // Legs localised: the detected stance legs plus every leg whose wrench on the
-      // localisation channel still passes the paper thresholds (s_paper > 1). The final
-      // detector ends a stance early (exit_score > 1, faster channel) while the 30 Hz wrench
-      // still carries load; leaving such a leg out of the localisation makes the body rows
-      // inconsistent and biases the other legs' points (trot RMS 8 -> 14 mm without this).
-      // Points are output only for detected stance legs.
+      // Localisation sets. `loaded`: the legs whose wrench on the localisation channel passes
+      // the paper thresholds (s_paper > 1); they are solved alone, because a detected stance
+      // leg with little load on the 30 Hz channel (just after a touchdown the 55 Hz channel saw
+      // first, or held by the HMM) adds freedom that absorbs the body rows and biases the
+      // loaded legs' points (trot RMS 8 -> 14 mm when localised together). Detected stance
+      // legs outside `loaded` get their points from a second solve over loaded + detected
+      // (own Localiser: its continuity state stays separate). Points are output only for
+      // detected stance legs.
       loc_output[leg] = st;
-      if (st || s_paper > 1.0) {
+      if (st && !(s_paper > 1.0)) {
+        StanceLegInput& in = light[num_light++];
+        in.leg = leg;
+        in.theta_rad = th;
+        in.beta_rad = q[BetaIndex(leg)];
+        in.tau_theta = le.f_theta_nm;
+        in.tau_beta = le.tau_beta_nm;
+      }
+      if (s_paper > 1.0) {
         StanceLegInput& in = stance[num_stance++];
         in.leg = leg;
         in.theta_rad = th;
@@ -216,27 +227,32 @@ struct Estimator::Impl {
 
     // 7. Localisation.
     out->residual = 0.0;
-    if (!config.localisation.enabled || num_stance == 0) {
+    if (!config.localisation.enabled || num_stance + num_light == 0) {
       status |= kEstimateNotLocalised;
     } else {
       const Vec4 w_body = tau_hat.head<4>();
-      if (localiser.Solve(stance.data(), num_stance, w_body, roll, pitch,
-                          config.localisation.search, &loc)) {
-        for (int k = 0; k < num_stance; ++k) {
-          const int leg = stance[k].leg;
-          if (!loc_output[leg]) continue;
-          const LegContactPoint& cp = loc.legs[leg];
-          LegEstimate& le = out->legs[leg];
-          le.segment = cp.segment;
-          le.alpha_rad = cp.alpha_rad;
-          le.p_contact_H = {cp.p_HoC_H.x(), cp.p_HoC_H.y()};
-          le.p_contact_B = {cp.p_BoC_B.x(), cp.p_BoC_B.y(), cp.p_BoC_B.z()};
-          le.f_contact_H = {cp.f_contact_H.x(), cp.f_contact_H.y()};
+      bool ok = true;
+      if (num_stance > 0) {
+        ok = localiser.Solve(stance.data(), num_stance, w_body, roll, pitch,
+                             config.localisation.search, &loc);
+        if (ok) {
+          for (int k = 0; k < num_stance; ++k) Output(loc, stance[k].leg, out);
+          out->residual = loc.cost;
         }
-        out->residual = loc.cost;
-      } else {
-        status |= kEstimateNotLocalised;
       }
+      if (num_light > 0) {
+        // Loaded + detected legs together; only the detected, lightly loaded legs are output.
+        const int n = num_stance + num_light;
+        for (int k = 0; k < num_light; ++k) stance[num_stance + k] = light[k];
+        const bool ok2 = localiser_light.Solve(stance.data(), n, w_body, roll, pitch,
+                                               config.localisation.search, &loc_light);
+        if (ok2) {
+          for (int k = num_stance; k < n; ++k) Output(loc_light, stance[k].leg, out);
+          if (num_stance == 0) out->residual = loc_light.cost;
+        }
+        ok = ok && ok2;
+      }
+      if (!ok) status |= kEstimateNotLocalised;
     }
     out->seq = s.seq;
     out->stamp_s = s.stamp_s;
@@ -248,18 +264,30 @@ struct Estimator::Impl {
     return status;
   }
 
+  void Output(const LocalisationResult& r, int leg, ContactEstimate* out) const {
+    if (!loc_output[leg]) return;
+    const LegContactPoint& cp = r.legs[leg];
+    LegEstimate& le = out->legs[leg];
+    le.segment = cp.segment;
+    le.alpha_rad = cp.alpha_rad;
+    le.p_contact_H = {cp.p_HoC_H.x(), cp.p_HoC_H.y()};
+    le.p_contact_B = {cp.p_BoC_B.x(), cp.p_BoC_B.y(), cp.p_BoC_B.z()};
+    le.f_contact_H = {cp.f_contact_H.x(), cp.f_contact_H.y()};
+  }
+
   RobotDescription robot;
   EstimatorConfig config;
   DynamicsModel model;
   MomentumObserver observer;
   MomentumObserver det_observer;
   Localiser localiser;
+  Localiser localiser_light;
   VelocityFilterGains gains;
   std::array<AngleRateFilter, 2 * kNumLegs> leg_filters;
   std::array<LegContactDetector, kNumLegs> detectors;
-  std::array<StanceLegInput, kNumLegs> stance;
+  std::array<StanceLegInput, kNumLegs> stance, light;
   std::array<bool, kNumLegs> loc_output{};
-  LocalisationResult loc;
+  LocalisationResult loc, loc_light;
   MatQ M;
   VecQ dT, g, tau, p, h;
   double roll = 0.0, pitch = 0.0;
