@@ -150,6 +150,34 @@ TEST_F(EstimatorTest, LoadedLegInStanceAndLocalised) {
   }
 }
 
+// Final detector with every leg detected in stance (tiny final thresholds) while only LF is
+// loaded on the 30 Hz channel: LF is localised alone (same point and force as the paper
+// detector, which has only LF in stance); the unloaded legs go to the second solve.
+TEST_F(EstimatorTest, LightlyLoadedDetectedLegsDoNotBiasTheLoadedLeg) {
+  const auto samples = Samples(80);
+  EstimatorConfig cp = config, cf = config;
+  cp.detector.mode = DetectorMode::kPaper;
+  cf.detector.mode = DetectorMode::kFinal;
+  cf.detector.final_eps_force_n = 1e-3;
+  cf.detector.final_eps_tau_beta_nm = 1e-4;
+  Estimator ep(robot, cp), ef(robot, cf);
+  ContactEstimate a, b;
+  for (const auto& s : samples) {
+    ep.Step(s, &a);
+    ef.Step(s, &b);
+  }
+  for (int l = 0; l < kNumLegs; ++l) EXPECT_EQ(b.legs[l].state, ContactState::kStance) << l;
+  EXPECT_EQ(a.legs[kLF].state, ContactState::kStance);
+  EXPECT_EQ(b.legs[kLF].segment, a.legs[kLF].segment);
+  EXPECT_DOUBLE_EQ(b.legs[kLF].alpha_rad, a.legs[kLF].alpha_rad);
+  EXPECT_DOUBLE_EQ(b.legs[kLF].f_contact_H[1], a.legs[kLF].f_contact_H[1]);
+  // The unloaded legs have no candidate inside the friction cone: their (second) solve fails
+  // and is flagged, but the loaded leg keeps its point (one joint solve would lose it too).
+  EXPECT_EQ(b.legs[kLF].segment, RimSegment::kToe);
+  for (int l = 1; l < kNumLegs; ++l) EXPECT_EQ(b.legs[l].segment, RimSegment::kNone) << l;
+  EXPECT_TRUE(b.status & kEstimateNotLocalised);
+}
+
 TEST(Detector, PaperThresholdsExactly) {
   DetectorConfig c;
   c.eps_tau_beta_nm = 2.0;
