@@ -4,6 +4,8 @@
 #   - walk, hybrid, trot, wheel: 20 s without falling, mean forward speed within 15 % of the
 #     commanded speed;
 #   - walk: at least three legs in true stance at every sample after start-up;
+#   - walk, trot: clean contacts, at most 1.1 true touch-downs per leg per gait cycle (no
+#     scuffs after lift-off, no bounce after touch-down, no unloading blips in stance);
 #   - trot: a diagonal pair (LF+RH or RF+LH) fully in true stance at >= 90 % of the samples
 #     after start-up, and the two legs of each diagonal agree at >= 75 %;
 #   - hybrid: >= 80 % of the true stance samples on a lower rim;
@@ -47,8 +49,8 @@ run() {
 
 # check <tag> <scenario> <full|fall>: all checks of the scenario, or only "did not fall".
 check() {
-  python3 - "$OUT/$1" "$2" "$3" <<'EOF' || FAILS=$((FAILS + 1))
-import csv, json, math, sys
+  python3 - "$OUT/$1" "$2" "$3" "$GAIT_SRC" <<'EOF' || FAILS=$((FAILS + 1))
+import csv, json, math, re, sys
 d, scenario, full = sys.argv[1], sys.argv[2], sys.argv[3] == "full"
 s = json.load(open(d + "/summary.json"))
 misses = []
@@ -64,17 +66,27 @@ if full and scenario in ("walk", "trot", "wheel"):
     rows = list(csv.DictReader(open(d + "/truth.csv")))
     rows = [r for r in rows if float(r["stamp_s"]) >= 1.5]  # after the start-up blend
     c = lambda r, l: r[l + "_contact"] == "1"
+    if scenario in ("walk", "trot"):
+        text = open(sys.argv[4] + "/" + scenario + ".yaml").read()
+        period = float(re.search(r"\n\s*period_s:\s*([0-9.]+)", text).group(1))
+        cycles = (float(rows[-1]["stamp_s"]) - float(rows[0]["stamp_s"])) / period
+        tds = {l: sum(c(b, l) and not c(a, l) for a, b in zip(rows, rows[1:])) / cycles for l in legs}
+        extra = "touchdowns/cycle " + " ".join("%s %.2f" % (l, tds[l]) for l in legs) + "  "
+        for l in legs:
+            if tds[l] > 1.1:
+                misses.append("%s: %s has %.2f true touch-downs per cycle (contact chatter)" % (scenario, l, tds[l]))
     if scenario == "walk":
         n_min = min(sum(c(r, l) for l in legs) for r in rows)
-        extra = "min legs in stance %d" % n_min
+        extra += "min legs in stance %d" % n_min
         if n_min < 3:
             misses.append("walk: only %d legs in stance at some sample" % n_min)
     if scenario == "trot":
         pair = sum((c(r, "LF") and c(r, "RH")) or (c(r, "RF") and c(r, "LH")) for r in rows) / len(rows)
         agree = sum(c(r, "LF") == c(r, "RH") and c(r, "RF") == c(r, "LH") for r in rows) / len(rows)
-        extra = "diagonal pair in stance %.2f, diagonals agree %.2f" % (pair, agree)
+        diag = "diagonal pair in stance %.2f, diagonals agree %.2f" % (pair, agree)
+        extra += diag
         if pair < 0.9 or agree < 0.75:
-            misses.append("trot: " + extra)
+            misses.append("trot: " + diag)
     if scenario == "wheel":
         for l in legs:
             sectors, segs = set(), set()
