@@ -92,9 +92,14 @@ def plot_contact_error(truth, est, out_png, title):
 
 
 def leg_outline(model_info, robot_yaml, theta, beta):
-    """Joint points and segment outlines of one leg from the C++ model (model_info --json)."""
-    out = subprocess.run([model_info, "--robot", robot_yaml, "--theta", str(np.degrees(theta)),
-                          "--beta", str(np.degrees(beta)), "--json"],
+    """Joint points and segment outlines of one leg from the C++ model (model_info --json).
+    The true theta can sag a few thousandths of a degree below the wheel-mode stop (17 deg) and
+    beta winds up in wheel mode: for drawing, theta is clamped to the linkage range and beta
+    wrapped to (-180, 180] deg."""
+    theta_deg = float(np.clip(np.degrees(theta), 17.0, 160.0))
+    beta_deg = float((np.degrees(beta) + 180.0) % 360.0 - 180.0)
+    out = subprocess.run([model_info, "--robot", robot_yaml, "--theta", str(theta_deg),
+                          "--beta", str(beta_deg), "--json"],
                          check=True, capture_output=True, text=True).stdout
     return json.loads(out)
 
