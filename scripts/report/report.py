@@ -75,7 +75,7 @@ def scenario_figures(name, folder, out_dir, model_info, robot_yaml, thresholds, 
     window = (t0, t0 + max(2.0, 3.0 * period_hint))
     files = {}
     files["fig6_final"] = f"fig6_{name}_final.png"
-    plots.plot_detection(truth, dds, thresholds, os.path.join(out_dir, files["fig6_final"]),
+    plots.plot_detection(truth, dds, thresholds["final"], os.path.join(out_dir, files["fig6_final"]),
                          f"{name}: final detector (over DDS), {window[0]:.1f}-{window[1]:.1f} s",
                          t_window=window)
     files["fig6_paper"] = f"fig6_{name}_paper.png"
@@ -102,6 +102,13 @@ def write_report(out_dir, folders, model_info, robot_yaml, estimator_yaml, seed)
     det = ecfg.get("detector", {})
     thresholds = {"tau_beta_nm": float(det.get("eps_tau_beta_nm", 0.0)),
                   "f_rm_n": float(det.get("eps_force_n", 0.0))}
+    # The final detector may have its own thresholds (0 = the paper's) on a faster channel.
+    thresholds["final"] = {
+        "tau_beta_nm": float(det.get("final_eps_tau_beta_nm", 0.0)) or thresholds["tau_beta_nm"],
+        "f_rm_n": float(det.get("final_eps_force_n", 0.0)) or thresholds["f_rm_n"]}
+    thresholds["final_cutoff_hz"] = float(ecfg.get("observer", {}).get("detector_cutoff_hz", 0.0)
+                                          or ecfg.get("observer", {}).get("cutoff_hz", 0.0))
+    thresholds["cutoff_hz"] = float(ecfg.get("observer", {}).get("cutoff_hz", 0.0))
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     summary = {"generated": datetime.datetime.now().isoformat(timespec="seconds"),
                "commit": _git_commit(root), "seed": seed, "scenarios": {}}
@@ -182,8 +189,13 @@ def _markdown(summary, rows, figures, folders, thresholds, out_dir):
                 missed.append(f"{name}: overall accuracy {_pct(r['final']['overall_accuracy'])} "
                               f"is not above the paper's {_pct(po)}")
     L.append("")
-    L.append(f"Thresholds (one set for every gait): eps_tau = {thresholds['tau_beta_nm']} N m, "
-             f"eps_F = {thresholds['f_rm_n']} N. Precision / recall of stance (final): " +
+    L.append(f"Thresholds (one set for every gait): paper detector eps_tau = "
+             f"{thresholds['tau_beta_nm']} N m, eps_F = {thresholds['f_rm_n']} N on the "
+             f"{thresholds['cutoff_hz']:g} Hz observer; final detector "
+             f"{thresholds['final']['tau_beta_nm']} N m / {thresholds['final']['f_rm_n']} N "
+             f"(Euclidean score, HMM with hysteresis) on a {thresholds['final_cutoff_hz']:g} Hz "
+             f"observer channel. The plots show the {thresholds['cutoff_hz']:g} Hz wrench. "
+             "Precision / recall of stance (final): " +
              ", ".join(f"{n} {r['final']['precision']:.3f} / {r['final']['recall']:.3f}"
                        for n, r in rows.items()) + ".\n")
     # Contact point
