@@ -30,6 +30,12 @@ detector:
   min_swing_s: 0.0
   lead_gain: 0.0               # lag compensation in stance (measured: no gain, off)
   lead_gain_swing: 0.0         # lag compensation in swing (measured: more false touchdowns)
+  # Final detector only: wheel-mode fallback for legs at the theta0 stop (their motor torques
+  # carry almost no load). Stance when w_body F_z > fraction * m g, theta <= theta0 + tol and
+  # the leg's lowest tyre point is within the band of the lowest of all legs. 0 = off.
+  stop_weight_fraction: 0.5
+  stop_theta_tol_deg: 1.0
+  stop_height_band_m: 0.025
 localisation:
   enabled: true
   search: fast                 # fast | brute

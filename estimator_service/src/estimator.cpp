@@ -18,6 +18,7 @@
 #include "legwheel/estimator/localisation.hpp"
 #include "legwheel/estimator/observer.hpp"
 #include "legwheel/linkage.hpp"
+#include "legwheel/rim.hpp"
 
 namespace legwheel {
 
@@ -169,6 +170,31 @@ struct Estimator::Impl {
     if (samples <= warmup_samples) status |= kEstimateWarmUp;
 
     // 6. Detection.
+    // Wheel-mode fallback of the final detector (DetectorConfig::stop_weight_fraction): legs
+    // at the theta0 stop, held in stance when the body carries the weight and their lowest
+    // tyre point is on the common ground plane (within the band of the lowest of all legs).
+    std::array<bool, kNumLegs> stop_stance{};
+    if (config.detector.mode == DetectorMode::kFinal && config.detector.stop_weight_fraction > 0.0 &&
+        tau_hat[kIdxZ] > config.detector.stop_weight_fraction * model.m_total * model.gravity) {
+      const double tol = config.detector.stop_theta_tol_deg * M_PI / 180.0;
+      bool any_stop = false;
+      std::array<bool, kNumLegs> at_stop{};
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        at_stop[leg] = q[ThetaIndex(leg)] <= model.theta0 + tol;
+        any_stop = any_stop || at_stop[leg];
+      }
+      if (any_stop) {
+        std::array<double, kNumLegs> z_low{};
+        double z_min = 1e300;
+        for (int leg = 0; leg < kNumLegs; ++leg) {
+          z_low[leg] = LowestTyreHeight(leg, q[ThetaIndex(leg)], q[BetaIndex(leg)], roll, pitch);
+          z_min = std::min(z_min, z_low[leg]);
+        }
+        for (int leg = 0; leg < kNumLegs; ++leg)
+          stop_stance[leg] =
+              at_stop[leg] && z_low[leg] - z_min <= config.detector.stop_height_band_m;
+      }
+    }
     int num_stance = 0, num_light = 0;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       LegEstimate& le = out->legs[leg];
@@ -189,7 +215,11 @@ struct Estimator::Impl {
       const double s_paper = DetectorScore(config.detector, le.tau_beta_nm, F);
       const double s_final = detectors[leg].FinalScore(tau_det[BetaIndex(leg)], F_det);
       double prob = 0.0;
-      const bool st = detectors[leg].Update(s_paper, s_final, config.detector.mode, &prob);
+      bool st = detectors[leg].Update(s_paper, s_final, config.detector.mode, &prob);
+      if (stop_stance[leg] && !st) {
+        st = true;
+        prob = 1.0;  // held by the wheel-mode fallback, not by the HMM
+      }
       le.state = st ? ContactState::kStance : ContactState::kSwing;
       le.stance_probability = prob;
       le.segment = RimSegment::kNone;
@@ -262,6 +292,24 @@ struct Estimator::Impl {
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
     last = *out;
     return status;
+  }
+
+  /// Height in {W'} (world-aligned, from the estimated roll/pitch) of leg `leg`'s lowest tyre
+  /// point relative to the body COM: the rim point nearest a far point straight below the hip
+  /// (ProjectOntoRim), m. No allocation.
+  double LowestTyreHeight(int leg, double theta, double beta, double r, double p) const {
+    const double sr = std::sin(r), cr = std::cos(r), sp = std::sin(p), cp = std::cos(p);
+    // World down (0, 0, -1) in {B} is -(third row of R_W'B) = (sp, -cp sr, -cp cr); the hip
+    // frame's (x, z) are the body's x and z.
+    Vec2 down(sp, -cp * cr);
+    const double n = down.norm();
+    down = n > 1e-9 ? Vec2(down / n) : Vec2(0.0, -1.0);
+    const RimGeometry geom = ComputeRimGeometry(robot.linkage, theta);
+    const RimProjection pr = ProjectOntoRim(geom, beta, Vec2(10.0 * down));
+    const RimPoint rp = EvaluateRimPoint(geom, pr.segment, pr.alpha_rad, beta);
+    const Eigen::Vector3d& h = model.p_BoH_B[leg];
+    const double cx = h.x() + rp.p_H.x(), cy = h.y(), cz = h.z() + rp.p_H.y();
+    return -sp * cx + cp * (sr * cy + cr * cz);
   }
 
   void Output(const LocalisationResult& r, int leg, ContactEstimate* out) const {

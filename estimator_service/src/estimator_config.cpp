@@ -34,6 +34,9 @@ EstimatorConfig FromReader(const ConfigReader& r) {
                        "detector.lead_gain",
                        "detector.lead_gain_swing",
                        "detector.score_euclidean",
+                       "detector.stop_weight_fraction",
+                       "detector.stop_theta_tol_deg",
+                       "detector.stop_height_band_m",
                        "localisation.enabled",
                        "localisation.search",
                        "localisation.grid_step_deg",
@@ -84,6 +87,10 @@ EstimatorConfig FromReader(const ConfigReader& r) {
   d.lead_gain = r.Number("detector.lead_gain", 0.0, 2.0, d.lead_gain);
   d.lead_gain_swing = r.Number("detector.lead_gain_swing", 0.0, 2.0, d.lead_gain_swing);
   d.score_euclidean = r.Bool("detector.score_euclidean", d.score_euclidean);
+  d.stop_weight_fraction =
+      r.Number("detector.stop_weight_fraction", 0.0, 2.0, d.stop_weight_fraction);
+  d.stop_theta_tol_deg = r.Number("detector.stop_theta_tol_deg", 0.0, 10.0, d.stop_theta_tol_deg);
+  d.stop_height_band_m = r.Number("detector.stop_height_band_m", 0.0, 0.2, d.stop_height_band_m);
   auto& l = c.localisation;
   l.enabled = r.Bool("localisation.enabled", l.enabled);
   const std::string search = r.String("localisation.search", {"fast", "brute"}, "fast");
@@ -142,6 +149,12 @@ void ValidateEstimatorConfig(const EstimatorConfig& c) {
   Require(d.lead_gain >= 0.0 && d.lead_gain <= 2.0 && d.lead_gain_swing >= 0.0 &&
               d.lead_gain_swing <= 2.0,
           "detector.lead_gain and lead_gain_swing must be in [0, 2]");
+  Require(d.stop_weight_fraction >= 0.0 && d.stop_weight_fraction <= 2.0,
+          "detector.stop_weight_fraction must be in [0, 2] (0 = off)");
+  Require(d.stop_theta_tol_deg >= 0.0 && d.stop_theta_tol_deg <= 10.0,
+          "detector.stop_theta_tol_deg must be in [0, 10]");
+  Require(d.stop_height_band_m >= 0.0 && d.stop_height_band_m <= 0.2,
+          "detector.stop_height_band_m must be in [0, 0.2]");
   const auto& l = c.localisation;
   Require(l.grid_step_deg >= 1.5 && l.grid_step_deg <= 45.0,
           "localisation.grid_step_deg must be in [1.5, 45]");

@@ -115,5 +115,31 @@ TEST(EstimatorAlloc, StepDoesNotAllocatePaper) {
   RunSteps(SearchMode::kFast, DetectorMode::kPaper);
 }
 
+// Wheel-mode fallback path (every linkage at the theta0 stop, body carrying the weight).
+TEST(EstimatorAlloc, StepDoesNotAllocateWheelStopFallback) {
+  const RobotDescription robot = test::TestRobot();
+  EstimatorConfig cfg = test::TestConfig();
+  cfg.detector.mode = DetectorMode::kFinal;
+  cfg.detector.stop_weight_fraction = 0.5;
+  Estimator est(robot, cfg);
+  ContactEstimate out;
+  SensorSample s{};
+  s.q_WB = {1.0, 0.0, 0.0, 0.0};
+  s.accel_B = {0.0, 0.0, 9.81};
+  est.Step(s, &out);
+  g_allocs = 0;
+  g_counting = true;
+  for (int k = 1; k < 100; ++k) {
+    s.seq = k;
+    s.stamp_s = k * 1e-3;
+    est.Step(s, &out);
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocs.load(), 0);
+  int n = 0;
+  for (const auto& l : out.legs) n += l.state == ContactState::kStance;
+  EXPECT_EQ(n, 4);  // the fallback path ran
+}
+
 }  // namespace
 }  // namespace legwheel

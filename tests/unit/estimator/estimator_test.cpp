@@ -27,6 +27,13 @@ TEST(EstimatorConfig, RejectsUnknownAndOutOfRange) {
   EXPECT_THROW(LoadEstimatorConfigFromString("detector:\n  p_enter: 0.3\n  p_exit: 0.6\n", "hyst"),
                ConfigError);
   EXPECT_NO_THROW(LoadEstimatorConfigFromString("detector:\n  mode: paper\n", "ok"));
+  EXPECT_THROW(LoadEstimatorConfigFromString("detector:\n  stop_weight_fraction: -0.1\n", "f"),
+               ConfigError);
+  EXPECT_THROW(LoadEstimatorConfigFromString("detector:\n  stop_height_band_m: 0.5\n", "b"),
+               ConfigError);
+  EXPECT_THROW(LoadEstimatorConfigFromString("detector:\n  stop_theta_tol_deg: 20\n", "t"),
+               ConfigError);
+  EXPECT_NO_THROW(LoadEstimatorConfigFromString("detector:\n  stop_weight_fraction: 0\n", "0"));
   EstimatorConfig c;
   c.localisation.torque_weight = 0.0;
   EXPECT_THROW(ValidateEstimatorConfig(c), ConfigError);
@@ -308,6 +315,71 @@ TEST(Detector, FinalLeadCompensationExitsEarlierOnFallingRamp) {
   LegContactDetector d(c, 1e-3, 2.0 * M_PI * 30.0);
   d.FinalScore(0.0, 1.0);
   EXPECT_NEAR(d.FinalScore(0.0, 5.0), 0.5, 1e-12);  // swing: no lead
+}
+
+// Wheel-mode fallback of the final detector (DetectorConfig::stop_weight_fraction): every
+// linkage at the theta0 stop, motor torques zero (no contact signature on tau_beta / F_Rm),
+// the body at rest. accel_g: the accelerometer's specific force along world up (g: the body
+// wrench carries the weight; 0: free fall, w_body ~ 0).
+class WheelStopTest : public EstimatorTest {
+ protected:
+  ContactEstimate Run(const EstimatorConfig& c, double accel_g, double pitch_rad) {
+    Estimator est(robot, c);
+    ContactEstimate e;
+    for (int k = 0; k < 200; ++k) {
+      SensorSample s{};
+      s.seq = k;
+      s.stamp_s = k * 1e-3;
+      for (double& a : s.motor_angle_rad) a = 0.0;  // theta = theta0, beta = 0
+      for (double& t : s.motor_torque_nm) t = 0.0;
+      s.q_WB = {std::cos(0.5 * pitch_rad), 0.0, std::sin(0.5 * pitch_rad), 0.0};
+      s.gyro_B = {0.0, 0.0, 0.0};
+      // f_B = R^T (0, 0, accel_g), R = Ry(pitch).
+      s.accel_B = {-std::sin(pitch_rad) * accel_g, 0.0, std::cos(pitch_rad) * accel_g};
+      est.Step(s, &e);
+    }
+    return e;
+  }
+  EstimatorConfig On() const {
+    EstimatorConfig c = config;
+    c.detector.mode = DetectorMode::kFinal;
+    c.detector.stop_weight_fraction = 0.5;
+    c.detector.stop_theta_tol_deg = 1.0;
+    c.detector.stop_height_band_m = 0.025;
+    return c;
+  }
+};
+
+TEST_F(WheelStopTest, FinalHoldsLegsAtTheStopInStanceWhenTheBodyCarriesTheWeight) {
+  EstimatorConfig off = On();
+  off.detector.stop_weight_fraction = 0.0;
+  const ContactEstimate e_off = Run(off, model.gravity, 0.0);
+  for (int l = 0; l < kNumLegs; ++l) EXPECT_EQ(e_off.legs[l].state, ContactState::kSwing) << l;
+  EXPECT_GT(e_off.w_body[1], 0.5 * model.m_total * model.gravity);  // the body sees the weight
+  const ContactEstimate e_on = Run(On(), model.gravity, 0.0);
+  for (int l = 0; l < kNumLegs; ++l) EXPECT_EQ(e_on.legs[l].state, ContactState::kStance) << l;
+  // The paper detector (eq. 12) is never changed by the fallback.
+  EstimatorConfig paper = On();
+  paper.detector.mode = DetectorMode::kPaper;
+  const ContactEstimate e_p = Run(paper, model.gravity, 0.0);
+  for (int l = 0; l < kNumLegs; ++l) EXPECT_EQ(e_p.legs[l].state, ContactState::kSwing) << l;
+}
+
+TEST_F(WheelStopTest, FinalFallbackStaysOffWhenTheBodyWrenchIsZero) {
+  const ContactEstimate e = Run(On(), 0.0, 0.0);  // free fall: nothing supports the body
+  EXPECT_LT(std::abs(e.w_body[1]), 0.1 * model.m_total * model.gravity);
+  for (int l = 0; l < kNumLegs; ++l) EXPECT_EQ(e.legs[l].state, ContactState::kSwing) << l;
+}
+
+TEST_F(WheelStopTest, FinalFallbackMarksOnlyTheLowestLegs) {
+  // Pitched 10 deg nose-down (positive pitch: front hips lower by ~L sin 10 deg >> 2.5 cm):
+  // only the front legs' tyres touch the common ground plane.
+  const double pitch = 10.0 * M_PI / 180.0;
+  const ContactEstimate e = Run(On(), model.gravity, pitch);
+  for (int l = 0; l < kNumLegs; ++l) {
+    const bool front = model.p_BoH_B[l].x() > 0.0;
+    EXPECT_EQ(e.legs[l].state, front ? ContactState::kStance : ContactState::kSwing) << l;
+  }
 }
 
 }  // namespace

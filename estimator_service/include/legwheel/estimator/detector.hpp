@@ -22,6 +22,16 @@
 //    above the swing noise: lift-off delay 4 -> 2 ms. The small transition probabilities
 //    (0.05) give the filter memory: a 1-2 sample dip in stance or spike in swing is held.
 //    Measured figures (seed 1 and 2, all gaits): estimator_service/README.md.
+//  - Final, wheel-mode fallback (stop_weight_fraction > 0; applied in Estimator::Step, not in
+//    this class, because it needs the body wrench and the kinematics of all legs): at the
+//    theta0 mechanical stop the stop reacts the theta row of the ground force and the rim's
+//    normal force passes through the hip, so tau_beta and F_Rm carry almost no contact
+//    signature. A leg whose estimated theta is <= theta0 + stop_theta_tol_deg is output as
+//    stance (probability 1) when the body rows' vertical force w_body F_z (30 Hz channel)
+//    exceeds stop_weight_fraction * m_total g and its lowest tyre point (ProjectOntoRim of a
+//    far point straight below the hip, world-aligned frame from the estimated roll/pitch) is
+//    within stop_height_band_m of the lowest tyre point of all legs. The HMM keeps running
+//    underneath; the paper detector is never changed. No leg near the stop: no effect.
 // No ground truth and no gait timing is used; one config for every gait.
 #pragma once
 

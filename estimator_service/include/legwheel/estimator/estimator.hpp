@@ -77,6 +77,16 @@ struct DetectorConfig {
   double lead_gain_swing = 0.0;   ///< applied while the decided state is swing (touchdown)
   /// Final detector: Euclidean norm of the normalised (tau_beta, F_Rm) instead of the max.
   bool score_euclidean = false;
+  /// Final detector only: wheel-mode fallback for legs at the theta0 mechanical stop (the stop
+  /// reacts the theta row and the rim's normal force passes through the hip, so tau_beta and
+  /// F_Rm see almost no load). A leg whose estimated theta is within stop_theta_tol_deg of
+  /// theta0 is held in stance when the body rows' vertical force (w_body F_z, 30 Hz channel)
+  /// exceeds stop_weight_fraction * m_total g and its lowest tyre point (world-aligned frame
+  /// from the estimated roll/pitch) is within stop_height_band_m of the lowest tyre point of
+  /// all legs. stop_weight_fraction = 0 turns the fallback off.
+  double stop_weight_fraction = 0.0;
+  double stop_theta_tol_deg = 1.0;
+  double stop_height_band_m = 0.025;
 };
 
 /// Contact point localisation (paper eqs. 13-18).
