@@ -1,5 +1,7 @@
 #include "planar_point_constraint.hpp"
 
+#include "constraint_rows.hpp"
+
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <algorithm>
@@ -27,10 +29,7 @@ void PlanarPointConstraint::finalizeMultiDof() {
   m_numDofsFinalized = m_jacSizeBoth;
 }
 
-int PlanarPointConstraint::getIslandIdA() const {
-  const btMultiBodyLinkCollider* c = m_bodyA->getLink(m_linkA).m_collider;
-  return c ? c->getIslandTag() : -1;
-}
+int PlanarPointConstraint::getIslandIdA() const { return detail::LinkIslandId(m_bodyA, m_linkA); }
 
 int PlanarPointConstraint::getIslandIdB() const { return getIslandIdA(); }
 
@@ -42,17 +41,7 @@ void PlanarPointConstraint::createConstraintRows(btMultiBodyConstraintArray& row
   const btMatrix3x3 R_WBase(m_bodyA->getWorldToBaseRot().inverse());
   const btVector3 zero(0, 0, 0);
   for (int i = 0; i < 2; ++i) {
-    btMultiBodySolverConstraint& row = rows.expandNonInitializing();
-    row.m_orgConstraint = this;
-    row.m_orgDofIndex = i;
-    row.m_relpos1CrossNormal.setZero();
-    row.m_contactNormal1.setZero();
-    row.m_relpos2CrossNormal.setZero();
-    row.m_contactNormal2.setZero();
-    row.m_angularComponentA.setZero();
-    row.m_angularComponentB.setZero();
-    row.m_solverBodyIdA = data.m_fixedBodyId;
-    row.m_solverBodyIdB = data.m_fixedBodyId;
+    btMultiBodySolverConstraint& row = detail::AddMultiBodyRow(rows, data, this, i);
     const btVector3 n_W = -R_WBase.getColumn(i == 0 ? 0 : 2);
     const double pos_error = (p_A_W - p_B_W).dot(n_W);
     // d/dt (p_A - p_B) . n: base angular part (p_A - p_B) x n (the base linear parts cancel),

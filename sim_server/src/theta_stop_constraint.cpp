@@ -1,5 +1,7 @@
 #include "theta_stop_constraint.hpp"
 
+#include "constraint_rows.hpp"
+
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 namespace legwheel::sim {
@@ -26,10 +28,7 @@ void ThetaStopConstraint::finalizeMultiDof() {
   m_numDofsFinalized = m_jacSizeBoth;
 }
 
-int ThetaStopConstraint::getIslandIdA() const {
-  const btMultiBodyLinkCollider* c = m_bodyA->getLink(m_linkA).m_collider;
-  return c ? c->getIslandTag() : -1;
-}
+int ThetaStopConstraint::getIslandIdA() const { return detail::LinkIslandId(m_bodyA, m_linkA); }
 
 double ThetaStopConstraint::Gap() const {
   return sign_ * (m_bodyA->getJointPos(m_linkA) - m_bodyA->getJointPos(link_l_)) + gap_offset_;
@@ -47,17 +46,7 @@ void ThetaStopConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
     internalSetAppliedImpulse(0, 0.0);
     return;
   }
-  btMultiBodySolverConstraint& row = rows.expandNonInitializing();
-  row.m_orgConstraint = this;
-  row.m_orgDofIndex = 0;
-  row.m_relpos1CrossNormal.setZero();
-  row.m_contactNormal1.setZero();
-  row.m_relpos2CrossNormal.setZero();
-  row.m_contactNormal2.setZero();
-  row.m_angularComponentA.setZero();
-  row.m_angularComponentB.setZero();
-  row.m_solverBodyIdA = data.m_fixedBodyId;
-  row.m_solverBodyIdB = data.m_fixedBodyId;
+  btMultiBodySolverConstraint& row = detail::AddMultiBodyRow(rows, data, this, 0);
   const btVector3 zero(0, 0, 0);
   // Penetration convention of Bullet: negative when violated; impulse >= 0 opens the gap.
   // Bullet applies the non-contact ERP (m_erp, stiff for the loop closures) to every

@@ -1,5 +1,7 @@
 #include "weld_constraint.hpp"
 
+#include "constraint_rows.hpp"
+
 #include <BulletDynamics/ConstraintSolver/btGeneric6DofSpring2Constraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
@@ -19,15 +21,9 @@ void WeldConstraint::finalizeMultiDof() {
   m_numDofsFinalized = m_jacSizeBoth;
 }
 
-int WeldConstraint::getIslandIdA() const {
-  const btMultiBodyLinkCollider* c = m_bodyA->getBaseCollider();
-  return c ? c->getIslandTag() : -1;
-}
+int WeldConstraint::getIslandIdA() const { return detail::LinkIslandId(m_bodyA, -1); }
 
-int WeldConstraint::getIslandIdB() const {
-  const btMultiBodyLinkCollider* c = m_bodyB->getBaseCollider();
-  return c ? c->getIslandTag() : -1;
-}
+int WeldConstraint::getIslandIdB() const { return detail::LinkIslandId(m_bodyB, -1); }
 
 void WeldConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
                                           btMultiBodyJacobianData& data,
@@ -40,17 +36,7 @@ void WeldConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
   btGeneric6DofSpring2Constraint::matrixToEulerXYZ(R_WA.transpose() * R_WB, angle_diff);
   const btVector3 zero(0, 0, 0);
   for (int i = 0; i < 6; ++i) {
-    btMultiBodySolverConstraint& row = rows.expandNonInitializing();
-    row.m_orgConstraint = this;
-    row.m_orgDofIndex = i;
-    row.m_relpos1CrossNormal.setZero();
-    row.m_contactNormal1.setZero();
-    row.m_relpos2CrossNormal.setZero();
-    row.m_contactNormal2.setZero();
-    row.m_angularComponentA.setZero();
-    row.m_angularComponentB.setZero();
-    row.m_solverBodyIdA = data.m_fixedBodyId;
-    row.m_solverBodyIdB = data.m_fixedBodyId;
+    btMultiBodySolverConstraint& row = detail::AddMultiBodyRow(rows, data, this, i);
     if (i < 3) {
       btVector3 n(0, 0, 0);
       n[i] = 1.0;
