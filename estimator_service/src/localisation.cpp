@@ -138,8 +138,19 @@ double BruteForceSearch(const CandidateSet* const* sets, int n, const Vec4& t,
 }
 
 double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, SearchScratch* sc,
-                  std::array<int, kNumLegs>* best, double upper_bound) {
-  double U = upper_bound;
+                  std::array<int, kNumLegs>* best, const std::array<int, kNumLegs>* incumbent) {
+  // The incumbent's cost in the canonical summation order (the same as `consider` and the
+  // brute force), so that the incumbent itself is reproduced exactly if it is the optimum.
+  double U = kInf;
+  if (incumbent != nullptr) {
+    Vec4 s = Vec4::Zero();
+    double q = 0.0;
+    for (int i = 0; i < n; ++i) {
+      s = s + sets_in[i]->w[(*incumbent)[i]];
+      q = q + sets_in[i]->penalty[(*incumbent)[i]];
+    }
+    U = SearchCost(t, s) + q;
+  }
   auto prune = [&](double lb) { return lb > U * (1.0 + 1e-9) + 1e-12; };
   // Pre-pass (only with a finite incumbent): drop candidates that cannot reach U.
   const CandidateSet* sets[kNumLegs];
@@ -205,6 +216,18 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
   bool have_best = false;
   std::array<int, kNumLegs> best_local{-1, -1, -1, -1};
   best->fill(-1);
+  if (incumbent != nullptr && std::isfinite(U)) {
+    // The incumbent survives the pre-pass (its own bound is its cost); find its positions.
+    have_best = true;
+    for (int i = 0; i < n && have_best; ++i) {
+      const auto& orig = sc->original[i];
+      const auto* end = orig.data() + sets[i]->size;
+      const auto* it = std::lower_bound(orig.data(), end, static_cast<int16_t>((*incumbent)[i]));
+      have_best = it != end && *it == (*incumbent)[i];
+      best_local[i] = static_cast<int>(it - orig.data());
+    }
+    if (!have_best) U = kInf;  // not expected; the survivors still hold the optimum
+  }
   auto consider = [&](const std::array<int, kNumLegs>& idx) {
     Vec4 s = Vec4::Zero();
     double q = 0.0;
@@ -449,6 +472,70 @@ double Localiser::Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
   return cost;
 }
 
+bool Localiser::SeedIncumbent(int num, const Vec4& t, bool warm_ok) {
+  // A feasible combination bounds the optimum from above (only speeds the search up): per
+  // leg the grid candidate nearest its previous contact point (same segment) if it was in
+  // stance at the last Solve, else its lowest candidate (where a touchdown happens).
+  Vec4 sum = Vec4::Zero();
+  double pen = 0.0;
+  bool ok = true;
+  for (int k = 0; k < num && ok; ++k) {
+    const int leg = in_[k].leg;
+    const bool warm = warm_ok && prev_valid_[leg];
+    int pick = -1;
+    double best_key = kInf;
+    for (int c = 0; c < sets_[k].size; ++c) {
+      const int gi = sets_[k].grid_index[c];
+      const RimCandidate& g = grids_[k].c[gi];
+      double key;
+      if (warm) {
+        if (g.segment != prev_seg_leg_[leg]) continue;
+        key = std::abs(g.alpha_rad - prev_alpha_leg_[leg]);
+      } else {
+        key = HeightW(k, points_[k][gi].p_H);
+      }
+      if (key < best_key) {
+        best_key = key;
+        pick = c;
+      }
+    }
+    ok = pick >= 0;
+    pick_[k] = pick;
+    if (ok) {
+      sum += sets_[k].w[pick];
+      pen += sets_[k].penalty[pick];
+    }
+  }
+  if (!ok) return false;
+  // Coordinate descent from the seed: each leg in turn takes its best candidate given the
+  // others, until no leg changes (a few sweeps). A tight incumbent lets the pre-pass drop
+  // most candidates, which bounds the tail of the search time on cold starts.
+  for (int sweep = 0; sweep < 4; ++sweep) {
+    bool changed = false;
+    for (int k = 0; k < num; ++k) {
+      const Vec4 rest = sum - sets_[k].w[pick_[k]];
+      const double rest_pen = pen - sets_[k].penalty[pick_[k]];
+      int arg = pick_[k];
+      double best_c = SearchCost(t, rest + sets_[k].w[arg]) + sets_[k].penalty[arg];
+      for (int c = 0; c < sets_[k].size; ++c) {
+        const double v = SearchCost(t, rest + sets_[k].w[c]) + sets_[k].penalty[c];
+        if (v < best_c) {
+          best_c = v;
+          arg = c;
+        }
+      }
+      if (arg != pick_[k]) {
+        changed = true;
+        pick_[k] = arg;
+        sum = rest + sets_[k].w[arg];
+        pen = rest_pen + sets_[k].penalty[arg];
+      }
+    }
+    if (!changed) break;
+  }
+  return true;
+}
+
 bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, double roll,
                       double pitch, SearchMode mode, LocalisationResult* result) {
   for (auto& l : result->legs) l.valid = false;
@@ -489,45 +576,11 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
     sets[k] = &s;
   }
   std::array<int, kNumLegs> best;
-  double incumbent = kInf;
-  if (mode == SearchMode::kFast) {
-    // A feasible combination bounds the optimum from above (only speeds the search up): per
-    // leg the grid candidate nearest its previous contact point (same segment) if it was in
-    // stance at the last Solve, else its lowest candidate (where a touchdown happens).
-    Vec4 sum = Vec4::Zero();
-    double pen = 0.0;
-    bool ok = true;
-    for (int k = 0; k < num && ok; ++k) {
-      const int leg = legs[k].leg;
-      const bool warm = prev_num > 0 && prev_valid_[leg];
-      int pick = -1;
-      double best_key = kInf;
-      for (int c = 0; c < sets_[k].size; ++c) {
-        const int gi = sets_[k].grid_index[c];
-        const RimCandidate& g = grids_[k].c[gi];
-        double key;
-        if (warm) {
-          if (g.segment != prev_seg_leg_[leg]) continue;
-          key = std::abs(g.alpha_rad - prev_alpha_leg_[leg]);
-        } else {
-          key = HeightW(k, points_[k][gi].p_H);
-        }
-        if (key < best_key) {
-          best_key = key;
-          pick = c;
-        }
-      }
-      ok = pick >= 0;
-      if (ok) {
-        sum += sets_[k].w[pick];
-        pen += sets_[k].penalty[pick];
-      }
-    }
-    if (ok) incumbent = SearchCost(t, sum) + pen;
-  }
+  const bool have_incumbent = mode == SearchMode::kFast && SeedIncumbent(num, t, prev_num > 0);
   const double grid_cost = mode == SearchMode::kBruteForce
                                ? BruteForceSearch(sets, num, t, &best)
-                               : FastSearch(sets, num, t, &scratch_, &best, incumbent);
+                               : FastSearch(sets, num, t, &scratch_, &best,
+                                            have_incumbent ? &pick_ : nullptr);
   if (!std::isfinite(grid_cost)) return false;
   std::array<Vec4, kNumLegs> w;
   std::array<Vec4, kNumLegs> ft;

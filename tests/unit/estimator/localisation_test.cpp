@@ -351,12 +351,12 @@ class SearchEquivalenceTest : public LocalisationTest {
       target[3] *= std::sqrt(lc.torque_weight);
       std::array<int, kNumLegs> a, b;
       const double ca = BruteForceSearch(sets, n, target, &a);
-      const double cb = FastSearch(sets, n, target, &scratch, &b,
-                                   std::numeric_limits<double>::infinity());
+      const double cb = FastSearch(sets, n, target, &scratch, &b, nullptr);
       visits += scratch.visits;
       std::array<int, kNumLegs> c3;
-      FastSearch(sets, n, target, &scratch, &c3, ca);  // with the optimum as incumbent
+      const double c3_cost = FastSearch(sets, n, target, &scratch, &c3, &a);  // optimum as incumbent
       ASSERT_EQ(a, c3);
+      ASSERT_EQ(ca, c3_cost);
       visits_opt += scratch.visits;
       ASSERT_EQ(a, b) << "n=" << n << " case " << i;
       ASSERT_EQ(ca, cb);
@@ -376,6 +376,29 @@ TEST_F(SearchEquivalenceTest, ThreeLegs) { Compare(3, 5.0, 1000, 22); }
 // 5 deg grid of the estimator (~55^4 each), to keep the test time small.
 TEST_F(SearchEquivalenceTest, FourLegsCoarse) { Compare(4, 10.0, 1000, 23); }
 TEST_F(SearchEquivalenceTest, FourLegsFullGrid) { Compare(4, 5.0, 20, 24); }
+
+// A repeated solve of the same case starts from the optimum (warm seed + coordinate descent);
+// the fast search must then still return it (regression: an incumbent cost summed in another
+// order than the search's own made the optimum look worse than itself and Solve failed).
+TEST_F(SearchEquivalenceTest, FastSolveSucceedsWhenTheIncumbentIsTheOptimum) {
+  std::mt19937 rng(26);
+  LocalisationConfig lc = config.localisation;
+  lc.refine = false;
+  Localiser fast(robot, model, lc), brute(robot, model, lc);
+  std::normal_distribution<double> noise(0.0, 3.0);
+  for (int i = 0; i < 200; ++i) {
+    const int n = 1 + i % 4;
+    Case cs = MakeCase(rng, n, false, lc);
+    for (int d = 0; d < 4; ++d) cs.w_body[d] += noise(rng);
+    LocalisationResult a, b;
+    for (int rep = 0; rep < 2; ++rep) {
+      ASSERT_TRUE(fast.Solve(cs.in.data(), n, cs.w_body, 0, 0, SearchMode::kFast, &a))
+          << "case " << i << " repeat " << rep;
+      ASSERT_TRUE(brute.Solve(cs.in.data(), n, cs.w_body, 0, 0, SearchMode::kBruteForce, &b));
+      ASSERT_EQ(a.grid_cost, b.grid_cost);
+    }
+  }
+}
 
 // The Localiser's two modes give identical outputs (refinement included).
 TEST_F(SearchEquivalenceTest, SolveModesAgree) {

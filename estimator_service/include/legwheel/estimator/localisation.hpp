@@ -31,7 +31,8 @@
 //    node visits instead of 9.2 million evaluations with four legs. The incumbent is seeded
 //    with, per leg, the grid point nearest its previous contact point (if it was in stance at
 //    the last sample) or its lowest grid point (this only speeds the search up; the result
-//    is the same). With an incumbent
+//    is the same), then improved by coordinate descent (each leg in turn takes its best candidate
+//    given the others, a few sweeps). With an incumbent
 //    cost U, a pre-pass drops every candidate c of leg i with
 //    dist^2(t - W_i(c), sum_{j != i} box_j) > U (no combination through it can reach U),
 //    repeated while boxes shrink; the tree search runs on the survivors (original indices
@@ -101,9 +102,10 @@ inline double SearchCost(const Vec4& t, const Vec4& s) {
 double BruteForceSearch(const CandidateSet* const* sets, int n, const Vec4& t,
                         std::array<int, kNumLegs>* best);
 /// Exact branch and bound: same contract and same result as BruteForceSearch.
-/// upper_bound: a known cost of some combination (or +inf); only speeds the search up.
+/// incumbent: candidate indices of a known combination (or nullptr); it bounds the optimum
+/// from above and only speeds the search up (the closer to the optimum, the fewer visits).
 double FastSearch(const CandidateSet* const* sets, int n, const Vec4& t, SearchScratch* scratch,
-                  std::array<int, kNumLegs>* best, double upper_bound);
+                  std::array<int, kNumLegs>* best, const std::array<int, kNumLegs>* incumbent);
 
 /// EvaluateRimPoint for every candidate of `grid` (same formulas, trigonometry shared along
 /// each segment's lattice by angle addition). out: grid.size points.
@@ -159,6 +161,10 @@ class Localiser {
   bool CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eigen::Vector2d* f_H,
                    Vec4* prior) const;
   double HeightW(int k, const Eigen::Vector2d& p_H) const;  // world z above the body COM
+  /// Incumbent of the fast search in pick_ (candidate per stance slot): a seed per leg (the
+  /// candidate nearest the previous contact point when warm_ok and the leg was in stance,
+  /// else the lowest), improved by coordinate descent. False if a leg has no seed.
+  bool SeedIncumbent(int num, const Vec4& t, bool warm_ok);
   double Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
                 std::array<Vec4, kNumLegs>* prior, double cost);
 
@@ -186,6 +192,7 @@ class Localiser {
   std::array<double, kNumLegs> alpha_;      // current alpha per stance slot
   std::array<RimSegment, kNumLegs> seg_;
   SearchScratch scratch_;
+  std::array<int, kNumLegs> pick_{};  // incumbent candidate per stance slot (fast search)
   // Warm start: the previous solution (legs, segments, refined alphas) gives the incumbent.
   int prev_num_ = 0;
   std::array<int, kNumLegs> prev_leg_{};
