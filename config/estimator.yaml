@@ -50,6 +50,8 @@ localisation:
   friction_cone_mu: 1.5         # unilateral contact + friction cone on candidates; 0 = off (paper)
   refine: true
   refine_iterations: 8
+  stop_point_from_geometry: true # legs at the theta0 stop (wheel mode): lowest tyre point and
+                                 # least-squares forces; false = eqs. 13-18 (the paper)
 limits:
   max_abs_torque_nm: 100.0
   max_abs_gyro_radps: 50.0

@@ -10,6 +10,7 @@
 //   6. per-leg wrench -> detector (paper eq. 12 or the HMM)
 //   7. stance legs -> localisation (eqs. 13-18), fast exact grid search + refinement
 #include <chrono>
+#include <Eigen/Cholesky>
 #include <cmath>
 
 #include "legwheel/estimator/detector.hpp"
@@ -173,27 +174,29 @@ struct Estimator::Impl {
     // Wheel-mode fallback of the final detector (DetectorConfig::stop_weight_fraction): legs
     // at the theta0 stop, held in stance when the body carries the weight and their lowest
     // tyre point is on the common ground plane (within the band of the lowest of all legs).
+    // Legs at the theta0 stop and their lowest tyre point (wheel mode: the stop carries the
+    // theta row, so the motor torques say little about the contact there).
+    const double stop_tol = config.detector.stop_theta_tol_deg * M_PI / 180.0;
+    std::array<bool, kNumLegs> at_stop{};
+    bool any_stop = false;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      at_stop[leg] = q[ThetaIndex(leg)] <= model.theta0 + stop_tol;
+      any_stop = any_stop || at_stop[leg];
+    }
+    std::array<TyrePoint, kNumLegs> lowest;
+    if (any_stop) {
+      for (int leg = 0; leg < kNumLegs; ++leg)
+        lowest[leg] = LowestTyrePoint(leg, q[ThetaIndex(leg)], q[BetaIndex(leg)], roll, pitch);
+    }
     std::array<bool, kNumLegs> stop_stance{};
-    if (config.detector.mode == DetectorMode::kFinal && config.detector.stop_weight_fraction > 0.0 &&
+    if (any_stop && config.detector.mode == DetectorMode::kFinal &&
+        config.detector.stop_weight_fraction > 0.0 &&
         tau_hat[kIdxZ] > config.detector.stop_weight_fraction * model.m_total * model.gravity) {
-      const double tol = config.detector.stop_theta_tol_deg * M_PI / 180.0;
-      bool any_stop = false;
-      std::array<bool, kNumLegs> at_stop{};
-      for (int leg = 0; leg < kNumLegs; ++leg) {
-        at_stop[leg] = q[ThetaIndex(leg)] <= model.theta0 + tol;
-        any_stop = any_stop || at_stop[leg];
-      }
-      if (any_stop) {
-        std::array<double, kNumLegs> z_low{};
-        double z_min = 1e300;
-        for (int leg = 0; leg < kNumLegs; ++leg) {
-          z_low[leg] = LowestTyreHeight(leg, q[ThetaIndex(leg)], q[BetaIndex(leg)], roll, pitch);
-          z_min = std::min(z_min, z_low[leg]);
-        }
-        for (int leg = 0; leg < kNumLegs; ++leg)
-          stop_stance[leg] =
-              at_stop[leg] && z_low[leg] - z_min <= config.detector.stop_height_band_m;
-      }
+      double z_min = 1e300;
+      for (int leg = 0; leg < kNumLegs; ++leg) z_min = std::min(z_min, lowest[leg].z_W);
+      for (int leg = 0; leg < kNumLegs; ++leg)
+        stop_stance[leg] =
+            at_stop[leg] && lowest[leg].z_W - z_min <= config.detector.stop_height_band_m;
     }
     int num_stance = 0, num_light = 0;
     for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -282,6 +285,8 @@ struct Estimator::Impl {
         }
         ok = ok && ok2;
       }
+      if (any_stop && config.localisation.stop_point_from_geometry)
+        ok = AssignStopContacts(at_stop, lowest, w_body, out) || ok;
       if (!ok) status |= kEstimateNotLocalised;
     }
     out->seq = s.seq;
@@ -294,10 +299,16 @@ struct Estimator::Impl {
     return status;
   }
 
-  /// Height in {W'} (world-aligned, from the estimated roll/pitch) of leg `leg`'s lowest tyre
-  /// point relative to the body COM: the rim point nearest a far point straight below the hip
-  /// (ProjectOntoRim), m. No allocation.
-  double LowestTyreHeight(int leg, double theta, double beta, double r, double p) const {
+  /// A leg's tyre point lowest in {W'} (world-aligned, from the estimated roll/pitch): the rim
+  /// point nearest a far point straight below the hip (ProjectOntoRim). z_W: its height
+  /// relative to the body COM, m. No allocation.
+  struct TyrePoint {
+    RimSegment segment = RimSegment::kNone;
+    double alpha_rad = 0.0;
+    RimPoint rp;
+    double z_W = 0.0;
+  };
+  TyrePoint LowestTyrePoint(int leg, double theta, double beta, double r, double p) const {
     const double sr = std::sin(r), cr = std::cos(r), sp = std::sin(p), cp = std::cos(p);
     // World down (0, 0, -1) in {B} is -(third row of R_W'B) = (sp, -cp sr, -cp cr); the hip
     // frame's (x, z) are the body's x and z.
@@ -306,10 +317,78 @@ struct Estimator::Impl {
     down = n > 1e-9 ? Vec2(down / n) : Vec2(0.0, -1.0);
     const RimGeometry geom = ComputeRimGeometry(robot.linkage, theta);
     const RimProjection pr = ProjectOntoRim(geom, beta, Vec2(10.0 * down));
-    const RimPoint rp = EvaluateRimPoint(geom, pr.segment, pr.alpha_rad, beta);
+    TyrePoint tp;
+    tp.segment = pr.segment;
+    tp.alpha_rad = pr.alpha_rad;
+    tp.rp = EvaluateRimPoint(geom, pr.segment, pr.alpha_rad, beta);
     const Eigen::Vector3d& h = model.p_BoH_B[leg];
-    const double cx = h.x() + rp.p_H.x(), cy = h.y(), cz = h.z() + rp.p_H.y();
-    return -sp * cx + cp * (sr * cy + cr * cz);
+    const double cx = h.x() + tp.rp.p_H.x(), cy = h.y(), cz = h.z() + tp.rp.p_H.y();
+    tp.z_W = -sp * cx + cp * (sr * cy + cr * cz);
+    return tp;
+  }
+
+  /// Contacts of the stance legs at the theta0 stop (LocalisationConfig::
+  /// stop_point_from_geometry): point = the lowest tyre point; forces = least squares of the
+  /// body rows left by the other stance legs' localised forces, weighted diag(1, 1, w, w), plus
+  /// each stop leg's beta row (tau_beta = -z F_x + x F_z in the hip frame, weight w; the stop
+  /// does not act on beta). Writes the legs' outputs; returns true if any leg was assigned.
+  bool AssignStopContacts(const std::array<bool, kNumLegs>& at_stop,
+                          const std::array<TyrePoint, kNumLegs>& lowest, const Vec4& w_body,
+                          ContactEstimate* out) const {
+    const double sr = std::sin(roll), cr = std::cos(roll), sp = std::sin(pitch),
+                 cp = std::cos(pitch);
+    // Unscaled base rows of a unit force along hip-frame x (col 0) and z (col 1) at p_H.
+    auto wrench_map = [&](int leg, const Vec2& p_H) {
+      const Eigen::Vector3d& h = model.p_BoH_B[leg];
+      const double x = h.x() + p_H.x(), y = h.y(), z = h.z() + p_H.y();
+      Eigen::Matrix<double, 4, 2> A;
+      A << cp, sp * cr, -sp, cp * cr, 0.0, y, cr * z + sr * y, -cr * x;
+      return A;
+    };
+    std::array<int, kNumLegs> legs{};
+    int m = 0;
+    Vec4 target = w_body;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const LegEstimate& le = out->legs[leg];
+      if (le.state != ContactState::kStance) continue;
+      if (at_stop[leg]) {
+        legs[m++] = leg;
+      } else if (le.segment != RimSegment::kNone) {
+        target -= wrench_map(leg, Vec2(le.p_contact_H[0], le.p_contact_H[1])) *
+                  Vec2(le.f_contact_H[0], le.f_contact_H[1]);
+      }
+    }
+    if (m == 0) return false;
+    const double sw = std::sqrt(config.localisation.torque_weight);
+    const Vec4 row_scale(1.0, 1.0, sw, sw);
+    // Rows: 4 base rows, then one beta row per stop leg; unknowns (F_x, F_z) per stop leg.
+    Eigen::Matrix<double, 4 + kNumLegs, 2 * kNumLegs> A =
+        Eigen::Matrix<double, 4 + kNumLegs, 2 * kNumLegs>::Zero();
+    Eigen::Matrix<double, 4 + kNumLegs, 1> b = Eigen::Matrix<double, 4 + kNumLegs, 1>::Zero();
+    b.head<4>() = row_scale.cwiseProduct(target);
+    for (int k = 0; k < m; ++k) {
+      const Vec2& p = lowest[legs[k]].rp.p_H;
+      A.block<4, 2>(0, 2 * k) = row_scale.asDiagonal() * wrench_map(legs[k], p);
+      A(4 + k, 2 * k) = -sw * p.y();
+      A(4 + k, 2 * k + 1) = sw * p.x();
+      b[4 + k] = sw * out->legs[legs[k]].tau_beta_nm;
+    }
+    Eigen::Matrix<double, 2 * kNumLegs, 2 * kNumLegs> N = A.transpose() * A;
+    for (int i = 0; i < 2 * kNumLegs; ++i) N(i, i) += i < 2 * m ? 1e-9 * (1.0 + N(i, i)) : 1.0;
+    const Eigen::Matrix<double, 2 * kNumLegs, 1> f = N.ldlt().solve(A.transpose() * b);
+    for (int k = 0; k < m; ++k) {
+      const int leg = legs[k];
+      const TyrePoint& tp = lowest[leg];
+      LegEstimate& le = out->legs[leg];
+      le.segment = tp.segment;
+      le.alpha_rad = tp.alpha_rad;
+      le.p_contact_H = {tp.rp.p_H.x(), tp.rp.p_H.y()};
+      const Eigen::Vector3d p_B =
+          model.p_BoH_B[leg] + Eigen::Vector3d(tp.rp.p_H.x(), 0.0, tp.rp.p_H.y());
+      le.p_contact_B = {p_B.x(), p_B.y(), p_B.z()};
+      le.f_contact_H = {f[2 * k], f[2 * k + 1]};
+    }
+    return true;
   }
 
   void Output(const LocalisationResult& r, int leg, ContactEstimate* out) const {

@@ -50,6 +50,7 @@ EstimatorConfig FromReader(const ConfigReader& r) {
                        "localisation.continuity_cap_m",
                        "localisation.refine",
                        "localisation.refine_iterations",
+                       "localisation.stop_point_from_geometry",
                        "limits.max_abs_torque_nm",
                        "limits.max_abs_gyro_radps",
                        "limits.max_abs_accel_mps2",
@@ -106,6 +107,8 @@ EstimatorConfig FromReader(const ConfigReader& r) {
   l.continuity_weight = r.Number("localisation.continuity_weight", 0.0, 1e9, l.continuity_weight);
   l.continuity_cap_m = r.Number("localisation.continuity_cap_m", 1e-4, 1.0, l.continuity_cap_m);
   l.refine = r.Bool("localisation.refine", l.refine);
+  l.stop_point_from_geometry =
+      r.Bool("localisation.stop_point_from_geometry", l.stop_point_from_geometry);
   l.refine_iterations =
       static_cast<int>(r.Integer("localisation.refine_iterations", 0, 50, l.refine_iterations));
   auto& m = c.limits;

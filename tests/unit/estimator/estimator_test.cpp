@@ -365,6 +365,33 @@ TEST_F(WheelStopTest, FinalHoldsLegsAtTheStopInStanceWhenTheBodyCarriesTheWeight
   for (int l = 0; l < kNumLegs; ++l) EXPECT_EQ(e_p.legs[l].state, ContactState::kSwing) << l;
 }
 
+// LocalisationConfig::stop_point_from_geometry: a stance leg at the stop gets the tyre point
+// lowest in the world-aligned frame, and the forces split the body wrench (min-norm where the
+// four legs are statically indeterminate: equal shares by symmetry here).
+TEST_F(WheelStopTest, StopLegContactIsTheLowestTyrePointAndForcesCarryTheWeight) {
+  const ContactEstimate e = Run(On(), model.gravity, 0.0);
+  const RimGeometry g = ComputeRimGeometry(robot.linkage, model.theta0);
+  double z_low = 1e9;  // lowest rim point at beta = 0, by dense sampling
+  for (int seg = 0; seg < kNumSegments; ++seg)
+    for (int i = 0; i <= 2000; ++i) {
+      const SegmentFrame& f = g[static_cast<RimSegment>(seg)];
+      const double a = f.alpha_min + (f.alpha_max - f.alpha_min) * i / 2000.0;
+      z_low = std::min(z_low, EvaluateRimPoint(g, static_cast<RimSegment>(seg), a, 0.0).p_H.y());
+    }
+  double fz_sum = 0.0;
+  for (int l = 0; l < kNumLegs; ++l) {
+    const LegEstimate& le = e.legs[l];
+    ASSERT_EQ(le.state, ContactState::kStance) << l;
+    EXPECT_NE(le.segment, RimSegment::kNone) << l;
+    EXPECT_NEAR(le.p_contact_H[0], 0.0, 1e-6) << l;
+    EXPECT_NEAR(le.p_contact_H[1], z_low, 1e-5) << l;
+    EXPECT_NEAR(le.f_contact_H[0], 0.0, 0.5) << l;
+    EXPECT_NEAR(le.f_contact_H[1], 0.25 * e.w_body[1], 0.02 * e.w_body[1]) << l;
+    fz_sum += le.f_contact_H[1];
+  }
+  EXPECT_NEAR(fz_sum, e.w_body[1], 0.01 * e.w_body[1]);
+}
+
 TEST_F(WheelStopTest, FinalFallbackStaysOffWhenTheBodyWrenchIsZero) {
   const ContactEstimate e = Run(On(), 0.0, 0.0);  // free fall: nothing supports the body
   EXPECT_LT(std::abs(e.w_body[1]), 0.1 * model.m_total * model.gravity);

@@ -112,6 +112,12 @@ struct LocalisationConfig {
   double continuity_cap_m = 0.02;
   bool refine = true;                 ///< continuous refinement of alpha after the grid search
   int refine_iterations = 8;          ///< Levenberg-Marquardt iterations (max)
+  /// Stance legs at the theta0 stop (wheel mode): the stop carries the theta row, so the motor
+  /// torques cannot place the contact. true: their point is the tyre point lowest in the
+  /// world-aligned frame (flat ground assumed) and their forces the least-squares split of
+  /// the body wrench left by the other legs, with their own beta rows. false: eqs. 13-18 as
+  /// for every leg (the paper).
+  bool stop_point_from_geometry = true;
 };
 
 /// Input sanity limits: beyond them the sample is rejected (kEstimateBadInput).
