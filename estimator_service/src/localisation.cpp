@@ -10,6 +10,8 @@ namespace legwheel {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The pre-pass's pairwise filter runs while the product of the candidate counts exceeds this.
+constexpr double kPairPassMinCombos = 1000.0;
 
 bool TupleLess(const std::array<int, kNumLegs>& a, const std::array<int, kNumLegs>& b, int n) {
   for (int i = 0; i < n; ++i) {
@@ -165,7 +167,8 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
     sets[i] = &f;
   }
   if (std::isfinite(U) && n > 1) {
-    for (int pass = 0; pass < 4; ++pass) {
+    bool pairs_done = n < 3;
+    for (int pass = 0; pass < 6; ++pass) {
       Vec4 lo[kNumLegs], hi[kNumLegs];
       double pmin[kNumLegs];
       for (int i = 0; i < n; ++i) {
@@ -202,6 +205,56 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
         if (m == 0) {  // nothing reaches U: only possible if U was not feasible
           best->fill(-1);
           return kInf;
+        }
+      }
+      if (!changed && !pairs_done) {
+        // Pairwise pass: a candidate c of leg i survives only if some candidate d of one
+        // partner leg j (the widest box) gives dist^2(t - W_i(c) - W_j(d), sum of the other
+        // boxes) + penalties <= U. Costs N_i N_j, so only run while the product is large.
+        double combos = 1.0;
+        for (int i = 0; i < n; ++i) combos *= sc->filtered[i].size;
+        pairs_done = true;
+        if (combos > kPairPassMinCombos) {
+          for (int i = 0; i < n; ++i) {
+            int j = -1;
+            double wj = -1.0;
+            for (int k = 0; k < n; ++k) {
+              const double wk = (hi[k] - lo[k]).maxCoeff();
+              if (k != i && wk > wj) {
+                wj = wk;
+                j = k;
+              }
+            }
+            Vec4 olo = Vec4::Zero(), ohi = Vec4::Zero();
+            double open = 0.0;
+            for (int k = 0; k < n; ++k)
+              if (k != i && k != j) {
+                olo += lo[k];
+                ohi += hi[k];
+                open += pmin[k];
+              }
+            CandidateSet& f = sc->filtered[i];
+            const CandidateSet& g = sc->filtered[j];
+            int m = 0;
+            for (int c = 0; c < f.size; ++c) {
+              const Vec4 r = t - f.w[c];
+              const double base = f.penalty[c] + open;
+              bool keep = false;
+              for (int d = 0; d < g.size && !keep; ++d)
+                keep = !prune(BoxGap(olo, ohi, r - g.w[d]) + g.penalty[d] + base);
+              if (!keep) continue;
+              f.w[m] = f.w[c];
+              f.penalty[m] = f.penalty[c];
+              sc->original[i][m] = sc->original[i][c];
+              ++m;
+            }
+            changed = changed || m != f.size;
+            f.size = m;
+            if (m == 0) {
+              best->fill(-1);
+              return kInf;
+            }
+          }
         }
       }
       if (!changed) break;
