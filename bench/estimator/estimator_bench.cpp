@@ -7,11 +7,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "legwheel/estimator/estimator.hpp"
 #include "legwheel/estimator/localisation.hpp"
+#include "legwheel/recording.hpp"
 #include "model_sim.hpp"
 #include "test_common.hpp"
 
@@ -22,8 +25,13 @@ struct Inputs {
   std::vector<SensorSample> samples;
 };
 
-// 400 samples (0.4 s) of a robot with legs held by PD and toe forces on n legs that carry its
-// weight.
+// 400 samples (0.4 s) of the simplified model standing on stiff spring-damper ground contacts
+// at the toes of its n stance legs (1: LF; 2: LF, RH; 3: LF, RH, RF; 4: all), the other legs
+// shortened by 15 deg so they swing free (with n < 4 a soft harness on the body keeps it from
+// toppling). The stance legs' theta follows +-4 deg at 2 Hz under
+// PD control: the body bobs and the load moves between the legs. Sensor noise of paper
+// Table III. The ground forces are computed from the state (penetration and velocity of each
+// toe point from where it touched at t = 0), so the robot is supported as on real ground.
 const Inputs& MakeInputs(int n) {
   static std::array<Inputs, 5> cache;
   Inputs& in = cache[n];
@@ -31,49 +39,75 @@ const Inputs& MakeInputs(int n) {
   static const RobotDescription robot = test::TestRobot();
   static const DynamicsModel model = MakeDynamicsModel(robot);
   test::ModelSim sim(robot, model);
-  const VecQ q0 = test::NominalPose();
-  sim.q = q0;
-  // One generalized external force: sum over the n legs, applied through a combined torque.
-  // Legs in stance and their share of the weight, chosen so the robot stays nearly balanced
-  // (free-floating model: no ground), n = 1: LF; 2: LF, RH; 3: LF, RH, RF; 4: all.
   static const std::array<std::array<int, 4>, 5> kLegs = {{{0, 0, 0, 0}, {kLF, 0, 0, 0},
                                                            {kLF, kRH, 0, 0}, {kLF, kRH, kRF, 0},
                                                            {kLF, kRH, kRF, kLH}}};
-  static const std::array<std::array<double, 4>, 5> kShare = {{{0, 0, 0, 0}, {0.25, 0, 0, 0},
-                                                            {0.5, 0.5, 0, 0}, {0.4, 0.4, 0.2, 0},
-                                                            {0.25, 0.25, 0.25, 0.25}}};
-  std::array<test::ExternalForce, kNumLegs> ext;
-  for (int k = 0; k < n; ++k) {
-    ext[k].leg = kLegs[n][k];
-    ext[k].segment = RimSegment::kToe;
-    ext[k].alpha_rad = 0.0;
-    ext[k].f_W = {2.0, 0.0, kShare[n][k] * robot.TotalMass() * robot.gravity_mps2};
+  std::array<bool, kNumLegs> stance{};
+  for (int k = 0; k < n; ++k) stance[kLegs[n][k]] = true;
+  VecQ q0 = test::NominalPose();
+  q0[kIdxRoll] = q0[kIdxPitch] = 0.0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    q0[ThetaIndex(leg)] = 90.0 * M_PI / 180.0 - (stance[leg] ? 0.0 : 15.0 * M_PI / 180.0);
+    q0[BetaIndex(leg)] = 0.0;
   }
-  auto tau_ext = [&, n](const VecQ& q) {
+  sim.q = q0;
+  auto toe = [&](const VecQ& q, int leg) {
+    return ComputeRimPoint(robot.linkage, RimSegment::kToe, 0.0, q[ThetaIndex(leg)],
+                           q[BetaIndex(leg)]);
+  };
+  std::array<Eigen::Vector3d, kNumLegs> anchor_W;
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    anchor_W[leg] = LegPointPositionW(model, q0, leg, toe(q0, leg).p_H);
+  const double K = 2.0e4, C = 300.0;  // N/m, N s/m per contact
+  auto tau_ext = [&](const VecQ& q, const VecQ& qd) {
     VecQ te = VecQ::Zero();
-    for (int k = 0; k < n; ++k) te += sim.ExternalGeneralized(q, ext[k]);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      if (!stance[leg]) continue;
+      const RimPoint rp = toe(q, leg);
+      const auto J = LegPointJacobianW(model, q, leg, rp.p_H, rp.J_eta);
+      const Eigen::Vector3d p = LegPointPositionW(model, q, leg, rp.p_H);
+      Eigen::Vector3d f = K * (anchor_W[leg] - p) - C * (J * qd);
+      f.y() = 0.0;
+      f.z() = std::max(0.0, f.z());  // the ground only pushes
+      te += J.transpose() * f;
+    }
+    if (n < 4) {
+      // Fewer than four legs cannot hold the body up by themselves: a soft harness (PD on the
+      // base coordinates about the start pose) keeps it from toppling within the 0.4 s. The
+      // estimator sees it as a body wrench the legs do not explain, as a real residual.
+      for (int i = 0; i < 4; ++i) {
+        const double kp = i < 2 ? 3000.0 : 300.0, kd = i < 2 ? 100.0 : 10.0;
+        te[i] += kp * (q0[i] - q[i]) - kd * qd[i];
+      }
+    }
     return te;
   };
-  // The simulation applies the forces as a generalized force (the helper takes one force, so
-  // the sum goes in through the torque function: tau_motor + tau_ext on all rows).
   const test::TorqueFn torques = [&](double t, const VecQ& q, const VecQ& qd) {
     VecQ tau = VecQ::Zero();
-    for (int j = 4; j < kNumDof; ++j) tau[j] = 20.0 * (q0[j] - q[j]) - 0.5 * qd[j];
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const double bob = stance[leg] ? 4.0 * M_PI / 180.0 * std::sin(2.0 * M_PI * 2.0 * t) : 0.0;
+      const int it = ThetaIndex(leg), ib = BetaIndex(leg);
+      tau[it] = 200.0 * (q0[it] + bob - q[it]) - 2.0 * qd[it];
+      tau[ib] = 200.0 * (q0[ib] - q[ib]) - 2.0 * qd[ib];
+    }
     return tau;
   };
   const test::TorqueFn with_ext = [&](double t, const VecQ& q, const VecQ& qd) {
-    return VecQ(torques(t, q, qd) + tau_ext(q));
+    return VecQ(torques(t, q, qd) + tau_ext(q, qd));
   };
   std::mt19937 rng(3);
   for (int k = 0; k < 400; ++k) {
     const double t = k * 1e-3;
-    // Sample with the motor torques only (the external part is not a motor torque).
-    SensorSample s = sim.Sample(k, t, torques(t, sim.q, sim.qd), nullptr, &rng, 1.0);
-    // The accelerometer must see the external forces: recompute from the full acceleration.
-    const VecQ qdd = sim.Acceleration(sim.q, sim.qd, torques(t, sim.q, sim.qd), tau_ext(sim.q));
+    // Sample with the motor torques only (the ground force is not a motor torque); the
+    // accelerometer must see the ground forces: recompute it from the full acceleration.
+    const VecQ tau = torques(t, sim.q, sim.qd);
+    SensorSample s = sim.Sample(k, t, tau, nullptr, &rng, 1.0);
+    const VecQ qdd = sim.Acceleration(sim.q, sim.qd, tau, tau_ext(sim.q, sim.qd));
     const Eigen::Matrix3d R = BaseRotation(sim.q[kIdxRoll], sim.q[kIdxPitch]);
-    const Eigen::Vector3d f_B = R.transpose() * Eigen::Vector3d(qdd[0], 0, qdd[1] + 9.81);
-    for (int i = 0; i < 3; ++i) s.accel_B[i] = f_B[i];
+    const Eigen::Vector3d f_B =
+        R.transpose() * Eigen::Vector3d(qdd[kIdxX], 0, qdd[kIdxZ] + model.gravity);
+    std::normal_distribution<double> accel_noise(0.0, 0.008);  // m/s^2 (Table III)
+    for (int i = 0; i < 3; ++i) s.accel_B[i] = f_B[i] + accel_noise(rng);
     in.samples.push_back(s);
     sim.Advance(t, 1e-3, 5, with_ext, nullptr);
   }
@@ -174,9 +208,81 @@ void StepArgs(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMicrosecond);
 }
 
+
+// Full Step() over a sim_server recording (sensors.csv of the Bullet co-simulation), with the
+// shipped estimator config: the per-sample time of every sample and of the samples whose
+// estimate has 4 (3) legs in stance, as p50/p99/max counters (us). The stream is replayed in a
+// loop; the estimator is reset (untimed) at each wrap.
+void BM_StepRecording(benchmark::State& state, const std::string& dir) {
+  const RobotDescription robot = test::TestRobot();
+  const std::vector<SensorSample> samples = ReadCsv<SensorSample>(dir + "/" + kSensorsCsv);
+  if (samples.empty()) {
+    state.SkipWithError(("no samples in " + dir).c_str());
+    return;
+  }
+  Estimator est(robot, test::TestConfig());
+  ContactEstimate out;
+  std::array<std::vector<double>, kNumLegs + 1> by_stance;
+  std::vector<double> all;
+  all.reserve(1 << 20);
+  size_t k = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    est.Step(samples[k], &out);
+    const auto t1 = std::chrono::steady_clock::now();
+    const double us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    int stance = 0;
+    for (const auto& l : out.legs) stance += l.state == ContactState::kStance;
+    all.push_back(us);
+    by_stance[stance].push_back(us);
+    benchmark::DoNotOptimize(out);
+    if (++k == samples.size()) {
+      state.PauseTiming();
+      est.Reset();
+      k = 0;
+      state.ResumeTiming();
+    }
+  }
+  auto put = [&](std::vector<double>& v, const std::string& tag) {
+    if (v.empty()) return;
+    std::sort(v.begin(), v.end());
+    auto pct = [&](double p) { return v[std::min(v.size() - 1, size_t(p * v.size()))]; };
+    state.counters["p50_us" + tag] = pct(0.5);
+    state.counters["p99_us" + tag] = pct(0.99);
+    state.counters["max_us" + tag] = v.back();
+    state.counters["share" + tag] = double(v.size()) / double(all.size());
+  };
+  put(by_stance[3], "_3st");
+  put(by_stance[4], "_4st");
+  put(all, "");
+}
+
 }  // namespace
 }  // namespace legwheel
 
 BENCHMARK(legwheel::BM_Step)->Apply(legwheel::StepArgs);
 BENCHMARK(legwheel::BM_Localise)->Apply(legwheel::StepArgs);
-BENCHMARK_MAIN();
+
+// Recording benchmarks are registered for each folder in $LEGWHEEL_BENCH_RECORDINGS
+// (colon-separated; scripts/bench.sh records walk, trot and wheel and sets it).
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (const char* env = std::getenv("LEGWHEEL_BENCH_RECORDINGS")) {
+    std::string list = env;
+    size_t start = 0;
+    while (start <= list.size()) {
+      const size_t end = std::min(list.find(':', start), list.size());
+      const std::string dir = list.substr(start, end - start);
+      if (!dir.empty()) {
+        const std::string name = dir.substr(dir.find_last_of('/') + 1);
+        benchmark::RegisterBenchmark(("legwheel::BM_StepRecording/" + name).c_str(),
+                                     legwheel::BM_StepRecording, dir)
+            ->Unit(benchmark::kMicrosecond);
+      }
+      start = end + 1;
+    }
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

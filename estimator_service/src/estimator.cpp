@@ -260,8 +260,16 @@ struct Estimator::Impl {
 
     // 7. Localisation.
     out->residual = 0.0;
+    // Every leg to localise at the theta0 stop (wheel mode): their torques cannot place the
+    // contacts; the geometric assignment gives all of them, no torque search.
+    bool geometric_only = config.localisation.stop_point_from_geometry && any_stop;
+    for (int k = 0; k < num_stance && geometric_only; ++k) geometric_only = at_stop[stance[k].leg];
+    for (int k = 0; k < num_light && geometric_only; ++k) geometric_only = at_stop[light[k].leg];
     if (!config.localisation.enabled || num_stance + num_light == 0) {
       status |= kEstimateNotLocalised;
+    } else if (geometric_only) {
+      if (!AssignStopContacts(at_stop, lowest, tau_hat.head<4>(), out))
+        status |= kEstimateNotLocalised;
     } else {
       const Vec4 w_body = tau_hat.head<4>();
       bool ok = true;
@@ -285,8 +293,10 @@ struct Estimator::Impl {
         }
         ok = ok && ok2;
       }
+      // Mixed case: the legs at the stop are re-assigned geometrically (their torque-search
+      // points are not informative), the others keep theirs.
       if (any_stop && config.localisation.stop_point_from_geometry)
-        ok = AssignStopContacts(at_stop, lowest, w_body, out) || ok;
+        AssignStopContacts(at_stop, lowest, w_body, out);
       if (!ok) status |= kEstimateNotLocalised;
     }
     out->seq = s.seq;
