@@ -17,7 +17,13 @@ physics:
   warmstart: 0.85           # articulated warm starting factor of all multibody rows (0: off)
   wheel_warmstart: 0.2       # the same while a leg rests on its theta_min stop (wheel mode):
                              # warm-started closures pump the rolling linkage (contact chatter)
-  wheel_solver_iterations: 80  # PGS iterations then (rim junction G needs converged closures)
+  solver: pgs                # pgs | adaptive (Dantzig instead of the full PGS count) | dantzig
+  stop_solver: dantzig       # while a leg rests on a mechanical stop (wheel mode, theta_max):
+                             # the direct Dantzig MLCP solver, exact closures (or pgs)
+  wheel_solver_iterations: 80  # PGS iterations on the theta_min stop (stop_solver pgs, or
+                             # Dantzig's fallback; the rim junction G needs converged closures)
+  dantzig_cfm: 1.0e-6        # CFM while Dantzig runs: the rows on the stop are nearly
+                             # dependent (1e-8: inaccurate impulses, rolling ripple 50-70 %)
   hip_mount_mass: 0.5        # part of the 19 kg body carried by each leg's hip mount, kg
 motor:
   kp: 200.0                  # N m / rad

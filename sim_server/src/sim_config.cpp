@@ -13,7 +13,7 @@ SimConfig Load(const ConfigReader& c) {
   c.RejectUnknownKeys({"physics.control_rate_hz", "physics.substeps", "physics.solver_iterations", "physics.min_solver_iterations",
                        "physics.adaptive_closure_threshold_m", "physics.adaptive_hold_steps",
                        "physics.erp_closure", "physics.erp_contact", "physics.erp_friction",
-                       "physics.two_friction_directions", "physics.closure_max_impulse_ns", "physics.warmstart", "physics.friction_warmstart", "physics.residual_threshold_ns", "physics.wheel_warmstart", "physics.wheel_solver_iterations",
+                       "physics.two_friction_directions", "physics.closure_max_impulse_ns", "physics.warmstart", "physics.friction_warmstart", "physics.residual_threshold_ns", "physics.wheel_warmstart", "physics.stop_solver", "physics.solver", "physics.dantzig_cfm", "physics.wheel_solver_iterations",
                        "physics.hip_mount_mass", "motor.kp", "motor.ki", "motor.kd",
                        "motor.integral_limit_nm", "motor.theta_stop_margin_deg", "motor.mechanical_stop", "motor.theta_stop_preload_deg", "sensors.seed",
                        "sensors.gyro_sigma", "sensors.accel_sigma", "sensors.attitude_sigma",
@@ -43,6 +43,14 @@ SimConfig Load(const ConfigReader& c) {
       c.Number("physics.closure_max_impulse_ns", 1e-3, 1e3, p.closure_max_impulse_ns);
   p.warmstart = c.Number("physics.warmstart", 0.0, 1.0, p.warmstart);
   p.wheel_warmstart = c.Number("physics.wheel_warmstart", 0.0, 1.0, p.wheel_warmstart);
+  p.stop_solver = c.String("physics.stop_solver", {"pgs", "dantzig"}, "pgs") == "dantzig"
+                       ? SolverKind::kDantzig
+                       : SolverKind::kPgs;
+  {
+    const std::string k = c.String("physics.solver", {"pgs", "dantzig", "adaptive"}, "pgs");
+    p.solver = k == "dantzig" ? SolverKind::kDantzig : k == "adaptive" ? SolverKind::kAdaptive : SolverKind::kPgs;
+  }
+  p.dantzig_cfm = c.Number("physics.dantzig_cfm", 0.0, 1e-3, p.dantzig_cfm);
   p.wheel_solver_iterations = static_cast<int>(
       c.Integer("physics.wheel_solver_iterations", 0, 500, p.wheel_solver_iterations));
   p.friction_warmstart =

@@ -12,6 +12,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "arc_shape.hpp"
+#include "dantzig_solver.hpp"
 #include "legwheel/mass_properties.hpp"
 #include "legwheel/rim.hpp"
 #include "planar_point_constraint.hpp"
@@ -170,6 +172,10 @@ struct Simulation::Impl {
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
   std::unique_ptr<WarmFrictionSolver> solver;
+  std::unique_ptr<detail::DantzigSolver> dantzig;
+  std::unique_ptr<btMultiBodyMLCPConstraintSolver> mlcp_solver;
+  bool using_mlcp = false;
+  void UseDirectSolver(bool direct);
   std::unique_ptr<LegwheelWorld> world;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCollisionObject>> objects;  // terrain
@@ -214,6 +220,9 @@ void Simulation::Impl::BuildWorld() {
   solver = std::make_unique<WarmFrictionSolver>(config.physics.friction_warmstart);
   world = std::make_unique<LegwheelWorld>(dispatcher.get(), broadphase.get(), solver.get(),
                                           collision_config.get());
+  // The direct (Dantzig MLCP) solver: physics.solver / stop_solver.
+  dantzig = std::make_unique<detail::DantzigSolver>();
+  mlcp_solver = std::make_unique<btMultiBodyMLCPConstraintSolver>(dantzig.get());
   world->setGravity(btVector3(0, 0, -robot.gravity_mps2));
   btContactSolverInfo& info = world->getSolverInfo();
   const PhysicsConfig& p = config.physics;
@@ -231,6 +240,7 @@ void Simulation::Impl::BuildWorld() {
   info.m_articulatedWarmstartingFactor = p.warmstart;
   info.m_leastSquaresResidualThreshold = p.residual_threshold_ns * p.residual_threshold_ns;
   if (p.two_friction_directions) info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+  if (p.solver == SolverKind::kDantzig) UseDirectSolver(true);
 }
 
 void Simulation::Impl::BuildTerrain() {
@@ -505,22 +515,40 @@ void Simulation::Impl::AdaptIterations(double closure_error_m) {
   if (p.warmstart > 0.0) {
     world->getSolverInfo().m_articulatedWarmstartingFactor = wheel ? p.wheel_warmstart : p.warmstart;
   }
-  if (wheel && p.wheel_solver_iterations > 0) {
-    world->getSolverInfo().m_numIterations = p.wheel_solver_iterations;
-    hold_steps_left = p.adaptive_hold_steps;
-    return;
-  }
-  if (p.min_solver_iterations >= p.solver_iterations) {
-    world->getSolverInfo().m_numIterations = p.solver_iterations;
-    return;
-  }
+  // PGS: min_solver_iterations while the closures are good and no leg is on a stop, else the
+  // full count for adaptive_hold_steps (wheel mode: wheel_solver_iterations).
   if (on_stop || closure_error_m > p.adaptive_closure_threshold_m) {
     hold_steps_left = p.adaptive_hold_steps;
   } else if (hold_steps_left > 0) {
     --hold_steps_left;
   }
+  const bool full = hold_steps_left > 0 || p.min_solver_iterations >= p.solver_iterations;
+  // The direct solver: always (solver dantzig), while a leg rests on a stop (stop_solver
+  // dantzig), or instead of the full PGS count (solver adaptive). PGS stays its fallback.
+  UseDirectSolver(p.solver == SolverKind::kDantzig ||
+                  (on_stop && p.stop_solver == SolverKind::kDantzig) ||
+                  (full && p.solver == SolverKind::kAdaptive));
   world->getSolverInfo().m_numIterations =
-      hold_steps_left > 0 ? p.solver_iterations : p.min_solver_iterations;
+      wheel && p.wheel_solver_iterations > 0 ? p.wheel_solver_iterations
+      : full                                 ? p.solver_iterations
+                                             : p.min_solver_iterations;
+}
+
+// Switches between the PGS solver and the direct Dantzig MLCP solver (exact impulses of every
+// row of the island; the closures then hold to rounding). Dantzig needs a small CFM: with the
+// linkage on its stop and two rims touching at a junction the rows are nearly dependent
+// (without it Dantzig returns inaccurate impulses and the rolling force ripple is 50-90 %).
+void Simulation::Impl::UseDirectSolver(bool direct) {
+  if (direct == using_mlcp) return;
+  using_mlcp = direct;
+  btContactSolverInfo& info = world->getSolverInfo();
+  if (direct) {
+    world->setMultiBodyConstraintSolver(mlcp_solver.get());
+    info.m_globalCfm = config.physics.dantzig_cfm;
+  } else {
+    world->setMultiBodyConstraintSolver(solver.get());
+    info.m_globalCfm = 0.0;
+  }
 }
 
 void Simulation::Impl::ReadMotor(int leg, int k, double* phi, double* phidot) const {

@@ -48,7 +48,7 @@ TEST(SimAllocation, CounterSeesAllocations) {
 
 TEST(SimAllocation, TickAllocatesNothingAfterWarmUp) {
   const RobotDescription& robot = test::Robot();
-  for (const char* scenario : {"stand", "trot"}) {
+  for (const char* scenario : {"stand", "trot", "wheel"}) {
     SimRunner runner(robot, test::Config(), gaits::CreateCommandSource(scenario, robot));
     for (int k = 0; k < 1000; ++k) runner.Tick();  // contacts made, arrays at full size
     g_allocs = 0;

@@ -14,6 +14,18 @@ TEST(SimConfigLoad, ShippedFileLoadsInSiUnits) {
   EXPECT_NEAR(c.truth.fall_tilt_rad, 30.0 * test::kDeg, 1e-12);
   EXPECT_DOUBLE_EQ(c.noise.gyro_sigma, 0.01);
   EXPECT_DOUBLE_EQ(c.noise.torque_sigma, 0.01);
+  EXPECT_EQ(c.physics.solver, SolverKind::kPgs);
+  EXPECT_EQ(c.physics.stop_solver, SolverKind::kDantzig);
+}
+
+TEST(SimConfigLoad, SolverNames) {
+  const SimConfig c = LoadSimConfigFromString("physics:\n  solver: adaptive\n  stop_solver: pgs\n", "inline");
+  EXPECT_EQ(c.physics.solver, SolverKind::kAdaptive);
+  EXPECT_EQ(c.physics.stop_solver, SolverKind::kPgs);
+  EXPECT_EQ(LoadSimConfigFromString("physics:\n  solver: dantzig\n", "inline").physics.solver, SolverKind::kDantzig);
+  EXPECT_THROW(LoadSimConfigFromString("physics:\n  solver: lemke\n", "inline"), ConfigError);
+  EXPECT_THROW(LoadSimConfigFromString("physics:\n  stop_solver: adaptive\n", "inline"), ConfigError);
+  EXPECT_THROW(LoadSimConfigFromString("physics:\n  dantzig_cfm: -1\n", "inline"), ConfigError);
 }
 
 TEST(SimConfigLoad, BadValueNamesKeyAndRange) {

@@ -310,35 +310,44 @@ TEST(SimContact, PressedLegReportsTheTouchingSegment) {
 
 // Motors off, no damping: a suspended leg swinging under gravity keeps its energy. With the
 // motors off gravity opens the linkage fully, so the leg starts on its stop at theta_max
-// (where gravity and the swing keep it) and swings like a pendulum from beta = 40 deg.
+// (where gravity and the swing keep it) and swings like a pendulum from beta = 40, 70 and
+// 90 deg. On the stop the direct solver runs (physics.stop_solver): with PGS the closures
+// opened to ~3.8 mm at 70 deg, the linkage left the stop and the energy band was 3.6x the
+// swing energy.
 TEST(SimEnergy, SuspendedLegSwingingUnderGravityKeepsEnergy) {
   SimConfig cfg = Config();
   cfg.physics.fixed_body = true;
   cfg.motor.enabled = false;
   const RobotDescription& robot = Robot();
-  gaits::InitialPose pose = UniformPose(robot.theta_max, 40 * kDeg, 1.0);
-  Simulation sim(robot, cfg, pose);
-  MotorCommand cmd;
-  SensorSample s;
-  GroundTruth t;
-  const double e0 = sim.LegEnergyJ(0);
-  double e_min = e0, e_max = e0, ke_peak = 0.0, theta_lo = 10, theta_hi = 0;
-  for (int k = 0; k < 2000; ++k) {
-    sim.Step(cmd, &s, &t);
-    const double e = sim.LegEnergyJ(0);
-    e_min = std::min(e_min, e);
-    e_max = std::max(e_max, e);
-    theta_lo = std::min(theta_lo, t.theta_rad[0]);
-    theta_hi = std::max(theta_hi, t.theta_rad[0]);
+  for (const double amplitude_deg : {40.0, 70.0, 90.0}) {
+    gaits::InitialPose pose = UniformPose(robot.theta_max, amplitude_deg * kDeg, 1.0);
+    Simulation sim(robot, cfg, pose);
+    MotorCommand cmd;
+    SensorSample s;
+    GroundTruth t;
+    const double e0 = sim.LegEnergyJ(0);
+    double e_min = e0, e_max = e0, theta_lo = 10, theta_hi = 0, closure = 0;
+    for (int k = 0; k < 2000; ++k) {
+      sim.Step(cmd, &s, &t);
+      const double e = sim.LegEnergyJ(0);
+      e_min = std::min(e_min, e);
+      e_max = std::max(e_max, e);
+      theta_lo = std::min(theta_lo, t.theta_rad[0]);
+      theta_hi = std::max(theta_hi, t.theta_rad[0]);
+      closure = std::max(closure, sim.ClosureErrorM());
+    }
+    // Scale: the potential energy the swing converts, m g R_m (1 - cos amplitude) with the leg
+    // COM about 0.18 m from the hip at theta_max.
+    const double swing_scale =
+        robot.LegMass() * robot.gravity_mps2 * 0.18 * (1 - std::cos(amplitude_deg * kDeg));
+    RecordProperty("energy_band_uJ_" + std::to_string(static_cast<int>(amplitude_deg)),
+                   static_cast<int>((e_max - e_min) * 1e6));
+    EXPECT_GT(theta_lo, robot.theta_max - 0.5 * kDeg) << "the leg left its stop, amplitude " << amplitude_deg;
+    EXPECT_LT(closure, 1e-4) << "amplitude " << amplitude_deg;
+    EXPECT_LT((e_max - e_min) / swing_scale, 0.01)
+        << "amplitude " << amplitude_deg << " deg: energy band " << (e_max - e_min) << " J, theta "
+        << theta_lo / kDeg << ".." << theta_hi / kDeg;
   }
-  // Scale: the potential energy the swing converts, m g R_m (1 - cos 40 deg) with the leg COM
-  // about 0.18 m from the hip at theta_max.
-  const double swing_scale = robot.LegMass() * robot.gravity_mps2 * 0.18 * (1 - std::cos(40 * kDeg));
-  RecordProperty("energy_band_mJ", static_cast<int>((e_max - e_min) * 1e3));
-  EXPECT_GT(theta_lo, robot.theta_max - 0.5 * kDeg) << "the leg left its stop";
-  EXPECT_LT((e_max - e_min) / swing_scale, 0.01)
-      << "energy band " << (e_max - e_min) << " J, theta " << theta_lo / kDeg << ".." << theta_hi / kDeg;
-  (void)ke_peak;
 }
 
 // Same seed, same run; a different seed changes only the noise.

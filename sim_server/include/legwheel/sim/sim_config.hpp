@@ -7,6 +7,10 @@
 
 namespace legwheel::sim {
 
+/// Constraint solver: Bullet's PGS (sequential impulses), its direct Dantzig MLCP solver, or
+/// PGS switching to Dantzig where PGS would raise its iteration count (adaptive).
+enum class SolverKind { kPgs, kDantzig, kAdaptive };
+
 enum class TerrainType : int { kFlat = 0, kStairs = 1 };
 
 struct PhysicsConfig {
@@ -30,6 +34,16 @@ struct PhysicsConfig {
   /// Re-applying last step's closure impulses while the load path turns through the rolling
   /// linkage pumps energy into it (contact chatter at 25-80 Hz); 0 turns it off there.
   double wheel_warmstart = 0.85;
+  /// Solver while a leg rests on a mechanical stop (theta_min: wheel mode, or theta_max): PGS
+  /// or the direct Dantzig MLCP solver (exact row impulses; PGS is its fallback when Dantzig
+  /// fails). PGS converges slowly through the unilateral stop rows and the closures.
+  SolverKind stop_solver = SolverKind::kPgs;
+  /// Solver otherwise (pgs: adaptive iteration count; adaptive: Dantzig instead of the full
+  /// count; dantzig: always).
+  SolverKind solver = SolverKind::kPgs;
+  /// Constraint force mixing (Bullet m_globalCfm) while the Dantzig solver runs: regularises
+  /// the nearly dependent rows of wheel mode (added to the MLCP diagonal as cfm / dt).
+  double dantzig_cfm = 1e-8;
   /// PGS iterations while a leg rests on its theta_min stop (0: the normal count). The rim
   /// junctions in wheel mode (G: two lower rims pinned, both at the ground) need well
   /// converged closures or the unloaded rim's end protrudes by the closure error (~0.1 mm).

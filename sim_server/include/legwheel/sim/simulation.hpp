@@ -13,8 +13,9 @@
 // pin constraints. Rims are implicit convex arc shapes with the tyre radius as margin; the toe
 // is the round end cap at G of the right lower rim. Wheel mode (theta commanded to theta_min)
 // rests on a hard stop row at theta_min (motor.mechanical_stop, on in config/sim.yaml) so the
-// rims form one circle; while a leg is on it the solver runs physics.wheel_solver_iterations
-// with physics.wheel_warmstart. A hard stop at theta_max is always simulated.
+// rims form one circle. A hard stop at theta_max is always simulated. While a leg rests on a
+// stop the direct Dantzig MLCP solver runs (physics.stop_solver; PGS with
+// physics.wheel_solver_iterations is its fallback), elsewhere PGS (physics.solver).
 // Ground truth sums every rim-terrain manifold point (impulse / dt); contacts of the body box
 // with the terrain are simulated but not part of the legs' truth.
 #pragma once
