@@ -235,9 +235,11 @@ struct Estimator::Impl {
       // leg with little load on the 30 Hz channel (just after a touchdown the 55 Hz channel saw
       // first, or held by the HMM) adds freedom that absorbs the body rows and biases the
       // loaded legs' points (trot RMS 8 -> 14 mm when localised together). Detected stance
-      // legs outside `loaded` get their points from a second solve over loaded + detected
-      // (own Localiser: its continuity state stays separate). Points are output only for
-      // detected stance legs.
+      // legs outside `loaded` get their points from a second solve of those legs alone
+      // against the body wrench the loaded legs' solution leaves (own Localiser: its
+      // continuity state stays separate; a joint solve of loaded + light legs gave the same
+      // RMS within 0.1 mm and cost up to 4x more). Points are output only for detected stance
+      // legs.
       loc_output[leg] = st;
       if (st && !(s_paper > 1.0)) {
         StanceLegInput& in = light[num_light++];
@@ -282,13 +284,19 @@ struct Estimator::Impl {
         }
       }
       if (num_light > 0) {
-        // Loaded + detected legs together; only the detected, lightly loaded legs are output.
-        const int n = num_stance + num_light;
-        for (int k = 0; k < num_light; ++k) stance[num_stance + k] = light[k];
-        const bool ok2 = localiser_light.Solve(stance.data(), n, w_body, roll, pitch,
+        // The detected, lightly loaded legs against what the loaded legs leave of the body
+        // wrench (their solution fixed).
+        Vec4 rest = w_body;
+        if (num_stance > 0 && ok) {
+          for (int k = 0; k < num_stance; ++k) {
+            const LegContactPoint& c = loc.legs[stance[k].leg];
+            rest -= localiser.LegWrench(stance[k].leg, c.p_HoC_H, c.f_contact_H);
+          }
+        }
+        const bool ok2 = localiser_light.Solve(light.data(), num_light, rest, roll, pitch,
                                                config.localisation.search, &loc_light);
         if (ok2) {
-          for (int k = num_stance; k < n; ++k) Output(loc_light, stance[k].leg, out);
+          for (int k = 0; k < num_light; ++k) Output(loc_light, light[k].leg, out);
           if (num_stance == 0) out->residual = loc_light.cost;
         }
         ok = ok && ok2;

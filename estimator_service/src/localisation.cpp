@@ -525,7 +525,8 @@ double Localiser::Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
   return cost;
 }
 
-bool Localiser::SeedIncumbent(int num, const Vec4& t, bool warm_ok) {
+bool Localiser::SeedIncumbent(int num, const Vec4& t, bool warm_ok,
+                              const LocalisationResult* seed) {
   // A feasible combination bounds the optimum from above (only speeds the search up): per
   // leg the grid candidate nearest its previous contact point (same segment) if it was in
   // stance at the last Solve, else its lowest candidate (where a touchdown happens).
@@ -534,7 +535,10 @@ bool Localiser::SeedIncumbent(int num, const Vec4& t, bool warm_ok) {
   bool ok = true;
   for (int k = 0; k < num && ok; ++k) {
     const int leg = in_[k].leg;
-    const bool warm = warm_ok && prev_valid_[leg];
+    const bool seeded = seed != nullptr && seed->legs[leg].valid;
+    const bool warm = seeded || (warm_ok && prev_valid_[leg]);
+    const RimSegment warm_seg = seeded ? seed->legs[leg].segment : prev_seg_leg_[leg];
+    const double warm_alpha = seeded ? seed->legs[leg].alpha_rad : prev_alpha_leg_[leg];
     int pick = -1;
     double best_key = kInf;
     for (int c = 0; c < sets_[k].size; ++c) {
@@ -542,8 +546,8 @@ bool Localiser::SeedIncumbent(int num, const Vec4& t, bool warm_ok) {
       const RimCandidate& g = grids_[k].c[gi];
       double key;
       if (warm) {
-        if (g.segment != prev_seg_leg_[leg]) continue;
-        key = std::abs(g.alpha_rad - prev_alpha_leg_[leg]);
+        if (g.segment != warm_seg) continue;
+        key = std::abs(g.alpha_rad - warm_alpha);
       } else {
         key = HeightW(k, points_[k][gi].p_H);
       }
@@ -590,7 +594,8 @@ bool Localiser::SeedIncumbent(int num, const Vec4& t, bool warm_ok) {
 }
 
 bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, double roll,
-                      double pitch, SearchMode mode, LocalisationResult* result) {
+                      double pitch, SearchMode mode, LocalisationResult* result,
+                      const LocalisationResult* seed) {
   for (auto& l : result->legs) l.valid = false;
   result->ok = false;
   const int prev_num = prev_num_;
@@ -629,7 +634,7 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
     sets[k] = &s;
   }
   std::array<int, kNumLegs> best;
-  const bool have_incumbent = mode == SearchMode::kFast && SeedIncumbent(num, t, prev_num > 0);
+  const bool have_incumbent = mode == SearchMode::kFast && SeedIncumbent(num, t, prev_num > 0, seed);
   const double grid_cost = mode == SearchMode::kBruteForce
                                ? BruteForceSearch(sets, num, t, &best)
                                : FastSearch(sets, num, t, &scratch_, &best,
