@@ -525,8 +525,7 @@ double Localiser::Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
   return cost;
 }
 
-bool Localiser::SeedIncumbent(int num, const Vec4& t, bool warm_ok,
-                              const LocalisationResult* seed) {
+bool Localiser::SeedIncumbent(int num, const Vec4& t, bool warm_ok) {
   // A feasible combination bounds the optimum from above (only speeds the search up): per
   // leg the grid candidate nearest its previous contact point (same segment) if it was in
   // stance at the last Solve, else its lowest candidate (where a touchdown happens).
@@ -535,10 +534,9 @@ bool Localiser::SeedIncumbent(int num, const Vec4& t, bool warm_ok,
   bool ok = true;
   for (int k = 0; k < num && ok; ++k) {
     const int leg = in_[k].leg;
-    const bool seeded = seed != nullptr && seed->legs[leg].valid;
-    const bool warm = seeded || (warm_ok && prev_valid_[leg]);
-    const RimSegment warm_seg = seeded ? seed->legs[leg].segment : prev_seg_leg_[leg];
-    const double warm_alpha = seeded ? seed->legs[leg].alpha_rad : prev_alpha_leg_[leg];
+    const bool warm = warm_ok && prev_valid_[leg];
+    const RimSegment warm_seg = prev_seg_leg_[leg];
+    const double warm_alpha = prev_alpha_leg_[leg];
     int pick = -1;
     double best_key = kInf;
     for (int c = 0; c < sets_[k].size; ++c) {
@@ -594,8 +592,7 @@ bool Localiser::SeedIncumbent(int num, const Vec4& t, bool warm_ok,
 }
 
 bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, double roll,
-                      double pitch, SearchMode mode, LocalisationResult* result,
-                      const LocalisationResult* seed) {
+                      double pitch, SearchMode mode, LocalisationResult* result) {
   for (auto& l : result->legs) l.valid = false;
   result->ok = false;
   const int prev_num = prev_num_;
@@ -634,7 +631,7 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
     sets[k] = &s;
   }
   std::array<int, kNumLegs> best;
-  const bool have_incumbent = mode == SearchMode::kFast && SeedIncumbent(num, t, prev_num > 0, seed);
+  const bool have_incumbent = mode == SearchMode::kFast && SeedIncumbent(num, t, prev_num > 0);
   const double grid_cost = mode == SearchMode::kBruteForce
                                ? BruteForceSearch(sets, num, t, &best)
                                : FastSearch(sets, num, t, &scratch_, &best,

@@ -143,12 +143,9 @@ class Localiser {
             const LocalisationConfig& config);
   /// Localises the stance legs (num in 0..4) against w_body (4: base rows of tau_hat) at the
   /// attitude (roll, pitch). Returns false (result->ok = false) when a leg has no valid
-  /// candidate. seed (optional): a result whose valid legs start the fast search there
-  /// (e.g. the same legs solved without an extra leg); it changes only the search time, never
-  /// the result. No allocation.
+  /// candidate. No allocation.
   bool Solve(const StanceLegInput* legs, int num, const Vec4& w_body, double roll_rad,
-             double pitch_rad, SearchMode mode, LocalisationResult* result,
-             const LocalisationResult* seed = nullptr);
+             double pitch_rad, SearchMode mode, LocalisationResult* result);
   /// Unscaled W_i of a force f_H at hip-frame point p_H of `leg` (eq. 17 with attitude).
   Vec4 LegWrench(int leg, const Eigen::Vector2d& p_H, const Eigen::Vector2d& f_H) const;
   const LocalisationConfig& config() const { return config_; }
@@ -165,10 +162,9 @@ class Localiser {
                    Vec4* prior) const;
   double HeightW(int k, const Eigen::Vector2d& p_H) const;  // world z above the body COM
   /// Incumbent of the fast search in pick_ (candidate per stance slot): a seed per leg (the
-  /// candidate nearest the leg's point in `seed` if valid there, else nearest the previous
-  /// contact point when warm_ok and the leg was in stance, else the lowest), improved by
-  /// coordinate descent. False if a leg has no seed.
-  bool SeedIncumbent(int num, const Vec4& t, bool warm_ok, const LocalisationResult* seed);
+  /// candidate nearest the previous contact point when warm_ok and the leg was in stance,
+  /// else the lowest), improved by coordinate descent. False if a leg has no seed.
+  bool SeedIncumbent(int num, const Vec4& t, bool warm_ok);
   double Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
                 std::array<Vec4, kNumLegs>* prior, double cost);
 
