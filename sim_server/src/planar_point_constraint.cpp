@@ -36,8 +36,10 @@ int PlanarPointConstraint::getIslandIdB() const { return getIslandIdA(); }
 void PlanarPointConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
                                                  btMultiBodyJacobianData& data,
                                                  const btContactSolverInfo& info) {
-  const btVector3 p_A_W = m_bodyA->localPosToWorld(m_linkA, pivot_A_);
-  const btVector3 p_B_W = m_bodyA->localPosToWorld(link_b_, pivot_B_);
+  // Bullet's forwardKinematics() refreshed the cached link transforms at the start of this
+  // step (the Jacobian below uses them too): cheaper than localPosToWorld's walk to the base.
+  const btVector3 p_A_W = m_bodyA->getLink(m_linkA).m_cachedWorldTransform * pivot_A_;
+  const btVector3 p_B_W = m_bodyA->getLink(link_b_).m_cachedWorldTransform * pivot_B_;
   const btMatrix3x3 R_WBase(m_bodyA->getWorldToBaseRot().inverse());
   const btVector3 zero(0, 0, 0);
   for (int i = 0; i < 2; ++i) {
@@ -69,9 +71,12 @@ void PlanarPointConstraint::createConstraintRows(btMultiBodyConstraintArray& row
 }
 
 double PlanarPointConstraint::ErrorM() const {
-  return (m_bodyA->localPosToWorld(m_linkA, pivot_A_) -
-          m_bodyA->localPosToWorld(link_b_, pivot_B_))
-      .length();
+  // The link colliders' transforms are the link frames, updated at the end of every step
+  // (integrateTransforms) and at construction; every link has a collider.
+  const btMultiBodyLinkCollider* a = m_bodyA->getLink(m_linkA).m_collider;
+  const btMultiBodyLinkCollider* b = m_bodyA->getLink(link_b_).m_collider;
+  if (a && b) return (a->getWorldTransform() * pivot_A_ - b->getWorldTransform() * pivot_B_).length();
+  return (m_bodyA->localPosToWorld(m_linkA, pivot_A_) - m_bodyA->localPosToWorld(link_b_, pivot_B_)).length();
 }
 
 }  // namespace legwheel::sim

@@ -194,6 +194,8 @@ struct Simulation::Impl {
 
   // Adaptive solver iterations.
   int hold_steps_left = 0;
+  double closure_error_m = 0.0;  // largest closure error after the last physics step
+  double ComputeClosureErrorM() const;
 
   // Sensors.
   std::mt19937_64 rng;
@@ -726,6 +728,7 @@ Simulation::Simulation(const RobotDescription& robot, const SimConfig& config,
     btAlignedObjectArray<btVector3> v;
     mb->updateCollisionObjectWorldTransforms(q, v);
   }
+  s.closure_error_m = s.ComputeClosureErrorM();
 }
 
 Simulation::~Simulation() {
@@ -762,7 +765,8 @@ void Simulation::Step(const MotorCommand& command, SensorSample* sensors, Ground
     if (s.config.physics.fixed_body) s.body->addBaseForce(-s.body_mass_kg * s.world->getGravity());
     s.world->stepSimulation(s.dt, 0, s.dt);
     s.time_s += s.dt;
-    s.AdaptIterations(ClosureErrorM());
+    s.closure_error_m = s.ComputeClosureErrorM();
+    s.AdaptIterations(s.closure_error_m);
   }
   if (sensors) {
     s.FillSensors(sensors);
@@ -776,9 +780,11 @@ void Simulation::Step(const MotorCommand& command, SensorSample* sensors, Ground
 
 double Simulation::TimeS() const { return impl_->time_s; }
 
-double Simulation::ClosureErrorM() const {
+double Simulation::ClosureErrorM() const { return impl_->closure_error_m; }
+
+double Simulation::Impl::ComputeClosureErrorM() const {
   double e = 0.0;
-  for (const LegParts& lp : impl_->legs) {
+  for (const LegParts& lp : legs) {
     for (const PlanarPointConstraint* c : lp.closures) e = std::max(e, c->ErrorM());
   }
   return e;

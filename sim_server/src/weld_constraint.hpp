@@ -1,9 +1,13 @@
 // Rigid weld of one multibody's base to another multibody's base (a leg's hip mount to the
 // robot body): 3 linear + 3 angular rows (Bullet's btMultiBodyFixedConstraint takes a
-// btRigidBody or links; this one is between two bases and keeps the rows minimal).
+// btRigidBody or links; this one is between two bases and keeps the rows minimal). The base
+// Jacobians are written directly (Bullet's generic fillConstraintJacobianMultiDof visits every
+// link of the leg even for a base point).
 #pragma once
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
+
+#include <vector>
 
 namespace legwheel::sim {
 
@@ -23,6 +27,7 @@ class WeldConstraint final : public btMultiBodyConstraint {
 
  private:
   btVector3 pivot_A_, pivot_B_;
+  std::vector<btScalar> jac_a_, jac_b_;  // scratch, sized once (no allocation per step)
 };
 
 }  // namespace legwheel::sim
