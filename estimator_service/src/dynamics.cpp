@@ -5,7 +5,7 @@
 
 #include <Eigen/Geometry>
 
-#include "legwheel/estimator/dual.hpp"
+#include "legwheel/dual.hpp"
 
 namespace legwheel {
 namespace {

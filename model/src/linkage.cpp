@@ -2,13 +2,14 @@
 
 #include <cmath>
 
-#include "dual.hpp"
+#include "complex.hpp"
+#include "legwheel/dual.hpp"
 
 namespace legwheel {
 namespace {
 
 using detail::Cx;
-using detail::Dual;
+using D1 = Dual<1>;  // d/dtheta
 
 template <class S>
 struct SideCx {
@@ -69,20 +70,20 @@ LegPoints ComputeLegPoints(const LinkageGeometry& g, double theta_rad, double be
 }
 
 LegPointsRate ComputeLegPointsRate(const LinkageGeometry& g, double theta_rad) {
-  SideCx<Dual> r = ConstructSideR<Dual>(g, Dual(theta_rad, 1.0));
+  SideCx<D1> r = ConstructSideR<D1>(g, D1::Var(theta_rad, 0));
   // Rotation by +pi/2 at beta = 0: (re, im) -> (-im, re).
   LegPointsRate out;
   for (int s = 0; s < 2; ++s) {
-    SideCx<Dual> side = r;
-    if (s == 1) ForEachPoint(side, [](Cx<Dual>& z) { z = detail::Conj(z); });
+    SideCx<D1> side = r;
+    if (s == 1) ForEachPoint(side, [](Cx<D1>& z) { z = detail::Conj(z); });
     SideCx<double> val, der;
-    const Cx<Dual>* src[] = {&side.A, &side.B, &side.C, &side.D, &side.E,
+    const Cx<D1>* src[] = {&side.A, &side.B, &side.C, &side.D, &side.E,
                              &side.F, &side.G, &side.H, &side.U, &side.L};
     Cx<double>* dv[] = {&val.A, &val.B, &val.C, &val.D, &val.E, &val.F, &val.G, &val.H, &val.U, &val.L};
     Cx<double>* dd[] = {&der.A, &der.B, &der.C, &der.D, &der.E, &der.F, &der.G, &der.H, &der.U, &der.L};
     for (int k = 0; k < 10; ++k) {
       *dv[k] = {-src[k]->im.v, src[k]->re.v};
-      *dd[k] = {-src[k]->im.d, src[k]->re.d};
+      *dd[k] = {-src[k]->im.d[0], src[k]->re.d[0]};
     }
     StoreSide(val, out.p.side[s]);
     StoreSide(der, out.dp_dtheta.side[s]);

@@ -1,6 +1,6 @@
-// Forward-mode dual numbers with N derivative directions, for exact gradients of the
-// simplified model's energies (dT/dq, g = dV/dq) and of the mass matrix (dM/dq). Header-only,
-// fixed size, no allocation.
+// Forward-mode dual numbers with N derivative directions: exact derivatives of closed-form
+// code templated on the scalar (the linkage construction d/dtheta, N = 1; the simplified
+// model's energies dT/dq, g = dV/dq and dM/dq, N = 4). Header-only, fixed size, no allocation.
 #pragma once
 
 #include <array>
@@ -95,6 +95,42 @@ inline Dual<N> cos(const Dual<N>& a) {
   const double s = -std::sin(a.v);
   for (int k = 0; k < N; ++k) r.d[k] = s * a.d[k];
   return r;
+}
+
+template <int N>
+inline Dual<N> operator/(const Dual<N>& a, const Dual<N>& b) {
+  Dual<N> r(a.v / b.v);
+  const double inv2 = 1.0 / (b.v * b.v);
+  for (int k = 0; k < N; ++k) r.d[k] = (a.d[k] * b.v - a.v * b.d[k]) * inv2;
+  return r;
+}
+template <int N>
+inline Dual<N> operator/(const Dual<N>& a, double b) {
+  return a * (1.0 / b);
+}
+/// f(a) with f(a.v) = fv and f'(a.v) = dfv (chain rule on every direction).
+template <int N>
+inline Dual<N> Chain(const Dual<N>& a, double fv, double dfv) {
+  Dual<N> r(fv);
+  for (int k = 0; k < N; ++k) r.d[k] = dfv * a.d[k];
+  return r;
+}
+template <int N>
+inline Dual<N> sqrt(const Dual<N>& a) {
+  const double s = std::sqrt(a.v);
+  return Chain(a, s, 0.5 / s);
+}
+template <int N>
+inline Dual<N> asin(const Dual<N>& a) {
+  return Chain(a, std::asin(a.v), 1.0 / std::sqrt(1.0 - a.v * a.v));
+}
+template <int N>
+inline Dual<N> acos(const Dual<N>& a) {
+  return Chain(a, std::acos(a.v), -1.0 / std::sqrt(1.0 - a.v * a.v));
+}
+template <int N>
+inline Dual<N> abs(const Dual<N>& a) {
+  return a.v < 0.0 ? -a : a;
 }
 
 /// Value of a double or a dual (for code templated on the scalar).
