@@ -10,6 +10,8 @@ namespace legwheel {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// After the pre-pass, at most this many combinations are scanned directly (no trees).
+constexpr long kDirectScanCombos = 64;
 // The pre-pass's pairwise filter runs while the product of the candidate counts exceeds this.
 constexpr double kPairPassMinCombos = 1000.0;
 
@@ -155,7 +157,7 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
   }
   auto prune = [&](double lb) { return lb > U * (1.0 + 1e-9) + 1e-12; };
   // Pre-pass (only with a finite incumbent): drop candidates that cannot reach U.
-  const CandidateSet* sets[kNumLegs];
+  const CandidateSet* sets[kNumLegs] = {};
   for (int i = 0; i < n; ++i) {
     CandidateSet& f = sc->filtered[i];
     f.size = sets_in[i]->size;
@@ -261,6 +263,17 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
     }
   }
   sc->kept = 0;
+  long combos = 1;
+  for (int i = 0; i < n; ++i) combos *= sets[i]->size;
+  if (combos <= kDirectScanCombos) {
+    // Few combinations left: scan them (same canonical sums and tie-break as the tree search).
+    for (int i = 0; i < n; ++i) sc->kept += sets[i]->size;
+    sc->visits = 0;
+    std::array<int, kNumLegs> local;
+    const double c = BruteForceSearch(sets, n, t, &local);
+    for (int i = 0; i < n; ++i) (*best)[i] = sc->original[i][local[i]];
+    return c;
+  }
   for (int i = 0; i < n; ++i) {
     sc->kept += sets[i]->size;
     sc->num_nodes[i] = 0;
@@ -486,7 +499,7 @@ double Localiser::Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
       J.col(k).segment<4>(4 + 4 * k) = (fk - (*ft)[k]) / hk;
     }
     // Linearised r(alpha + d) = r - J d; normal equations (J^T J + mu diag) d = J^T r.
-    const Eigen::Matrix<double, kNumLegs, kNumLegs> A = J.transpose() * J;
+    const Eigen::Matrix<double, kNumLegs, kNumLegs> A = J.transpose().lazyProduct(J);
     const Eigen::Matrix<double, kNumLegs, 1> g = J.transpose() * r;
     bool improved = false;
     for (int tries = 0; tries < 6 && !improved; ++tries) {
