@@ -55,6 +55,7 @@ struct Result {
   double us_per_tick = 0, rtf = 0, closure_max = 0, closure_mean = 0, force_ratio = 0, drift = 0;
   double ripple = 0;  // wheel/roll: worst leg max |Fn - mean| / mean after the start-up
   int lost = 0;       // wheel/roll: leg-ticks without contact after the start-up
+  double points = 0;  // mean contact points per leg in contact
   double energy_band = 0, theta_lo = 10, theta_hi = 0;  // energy: (max - min) / swing scale
   bool fell = false;
 };
@@ -116,7 +117,8 @@ Result Run(const RobotDescription& robot, sim::SimConfig cfg, const std::string&
   // Force statistics after the start-up (roll: the unit test's 1.5 s; gaits: 2 s).
   const long settle = c == "roll" ? 1500 : c == "stand" ? ticks / 5 : 2000;
   Result r;
-  double fn = 0, ce = 0, x0 = 0, z0 = 0, cpu = 0;
+  double fn = 0, ce = 0, x0 = 0, z0 = 0, cpu = 0, points_sum = 0;
+  long points_n = 0;
   std::array<std::vector<double>, kNumLegs> fn_leg;
   for (auto& v : fn_leg) v.reserve(ticks);
   const double e0 = runner.simulation().LegEnergyJ(0);
@@ -126,7 +128,13 @@ Result Run(const RobotDescription& robot, sim::SimConfig cfg, const std::string&
     const sim::TickOutput& out = runner.Tick();
     cpu += CpuSeconds() - a;
     double f = 0;
-    for (const auto& l : out.truth.legs) f += l.normal_force_n;
+    for (const auto& l : out.truth.legs) {
+      f += l.normal_force_n;
+      if (l.num_points > 0) {
+        points_sum += l.num_points;
+        ++points_n;
+      }
+    }
     fn += f;
     const double e = runner.simulation().ClosureErrorM();
     ce += e;
@@ -160,6 +168,7 @@ Result Run(const RobotDescription& robot, sim::SimConfig cfg, const std::string&
   // The unit test's scale: m g 0.18 m (1 - cos amplitude), the energy the swing converts.
   r.energy_band = (e_max - e_min) /
                   (robot.LegMass() * robot.gravity_mps2 * 0.18 * (1 - std::cos(g_energy_amplitude_rad)));
+  r.points = points_n ? points_sum / points_n : 0.0;
   r.us_per_tick = cpu / ticks * 1e6;
   r.rtf = duration_s / cpu;
   r.closure_mean = ce / ticks;
@@ -250,10 +259,10 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("sim_bench: %s, %.1f s per case (sweep <= 1.2 s, roll >= 5.5 s), fastest of %d; "
-              "us/tick and RTF from this thread's CPU time; closure errors in um\n",
+              "us/tick and RTF from this thread's CPU time; closure errors in um; pts: mean contact points per touching leg\n",
               sim_path.c_str(), duration, repeat);
-  std::printf("%-14s %-7s %8s %6s %9s %9s %s\n", "variant", "case", "us/tick", "RTF", "clos.max",
-              "clos.avg", "extra");
+  std::printf("%-14s %-7s %8s %6s %9s %9s %5s %s\n", "variant", "case", "us/tick", "RTF", "clos.max",
+              "clos.avg", "pts", "extra");
   for (const Variant* v : variants) {
     sim::SimConfig cfg = base;
     cfg.physics.solver_iterations = v->iterations;
@@ -293,8 +302,8 @@ int main(int argc, char** argv) {
       } else if (best.fell) {
         std::snprintf(extra, sizeof extra, "FELL");
       }
-      std::printf("%-14s %-7s %8.1f %6.2f %9.1f %9.1f %s\n", v->name.c_str(), c.c_str(), best.us_per_tick,
-                  best.rtf, best.closure_max * 1e6, best.closure_mean * 1e6, extra);
+      std::printf("%-14s %-7s %8.1f %6.2f %9.1f %9.1f %5.2f %s\n", v->name.c_str(), c.c_str(), best.us_per_tick,
+                  best.rtf, best.closure_max * 1e6, best.closure_mean * 1e6, best.points, extra);
       std::fflush(stdout);
     }
   }
