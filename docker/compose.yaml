@@ -1,35 +1,32 @@
 # sim_server and estimator_service as two containers on one bridge network, talking DDS with
-# unicast discovery (cyclonedds.xml). Build the image first (see Dockerfile), then:
-#   docker compose -f docker/compose.yaml up
-# Recordings and summary.json land in ./runs on the host.
-name: legwheel
+# unicast discovery (cyclonedds.xml). Works with docker-compose 1.29 (Debian bookworm) and the
+# compose plugin. Build the image first (see Dockerfile), then, from the repository root:
+#   docker-compose -p legwheel -f docker/compose.yaml up --abort-on-container-exit --exit-code-from sim-server
+# The run stops when sim-server is done; its exit code is the result. Recordings (sensors.csv,
+# truth.csv, commands.csv, estimates.csv) and summary.json land in $LEGWHEEL_RUNS/<scenario>
+# (default docker/runs/<scenario>). SCENARIO, DURATION and ROS_DOMAIN_ID come from the environment.
 services:
   estimator:
     image: legwheel:latest
     hostname: estimator
     command: >
-      estimator_service --robot /opt/legwheel/config/robot.yaml
-      --config /opt/legwheel/config/estimator.yaml
-      --domain ${ROS_DOMAIN_ID:-0} --namespace corgi --robot-id 0
-    environment:
-      CYCLONEDDS_URI: file:///etc/legwheel/cyclonedds.xml
+      estimator_service --domain ${ROS_DOMAIN_ID:-0} --namespace corgi --robot-id 0
+      --stats-period 5
     networks: [dds]
-    stop_signal: SIGTERM
-    restart: unless-stopped
+    stop_signal: SIGTERM    # clean shutdown: the service prints its counters
 
-  sim_server:
+  sim-server:               # no '_' in DDS peer host names (see cyclonedds.xml)
     image: legwheel:latest
-    hostname: sim_server
+    hostname: sim-server
     depends_on: [estimator]
-    # --mode/--domain/--namespace/--robot-id are the DDS options of sim_server (issue 6).
+    # lockstep: waits (--connect-timeout, 30 s) for the estimator, then every sample waits for
+    # its estimate, so a lost link fails the run instead of passing silently.
     command: >
-      sim_server --scenario trot --duration 20 --mode lockstep
+      sim_server --scenario ${SCENARIO:-trot} --duration ${DURATION:-20} --mode lockstep
       --domain ${ROS_DOMAIN_ID:-0} --namespace corgi --robot-id 0
-      --record /runs/trot
-    environment:
-      CYCLONEDDS_URI: file:///etc/legwheel/cyclonedds.xml
+      --record /runs/${SCENARIO:-trot} --progress 1
     volumes:
-      - ./runs:/runs
+      - ${LEGWHEEL_RUNS:-./runs}:/runs
     networks: [dds]
 
 networks:
