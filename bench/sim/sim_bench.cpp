@@ -1,8 +1,9 @@
 // sim_bench: real-time factor and loop-closure error of the full-robot simulation for a few
 // solver settings side by side. Cases: standing (theta = 100 deg, 4 legs on flat ground), a
 // fast theta sweep 17 -> 160 deg in 0.3 s on every leg with the body held in the air, the
-// gaits walk, hybrid, trot, climb (stairs) and wheel (on the theta0 stop, rolling), and "roll"
-// (the rolling unit test's scripted wheel-mode roll at 2 rad/s, with its normal-force ripple).
+// gaits walk, hybrid, trot, climb (stairs) and wheel (on the theta0 stop, rolling), "roll"
+// (the rolling unit test's scripted wheel-mode roll at 2 rad/s, with its normal-force ripple)
+// and "energy" (the energy test's suspended leg, motors off, released at --energy-amplitude).
 // Real-time factors come from this thread's CPU time (the machine is shared, wall time would
 // measure the neighbours); --repeat N keeps the fastest of N runs per case.
 #include <CLI/CLI.hpp>
@@ -194,7 +195,7 @@ int main(int argc, char** argv) {
   std::string sim_path = DefaultConfigPath("sim.yaml");
   std::string cases_arg = "stand,sweep,walk,hybrid,trot,climb,wheel,roll,energy";
   std::string variants_arg = "default";
-  app.add_option("--duration", duration, "sim seconds per case (sweep: at most 1.2 s; roll: at least 5.5 s)");
+  app.add_option("--duration", duration, "sim seconds per case (sweep: at most 1.2 s; roll: at least 5.5 s; climb: at least 30 s, the stairs start at ~10 s; energy: 2 s)");
   app.add_option("--sim-config", sim_path, "base simulation YAML");
   app.add_option("--cases", cases_arg, "comma list of stand,sweep,walk,hybrid,trot,climb,wheel,roll,energy");
   app.add_option("--variants", variants_arg, "comma list of variant names, 'default' or 'all'");
@@ -258,7 +259,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::printf("sim_bench: %s, %.1f s per case (sweep <= 1.2 s, roll >= 5.5 s), fastest of %d; "
+  std::printf("sim_bench: %s, %.1f s per case (sweep <= 1.2 s, roll >= 5.5 s, climb >= 30 s, energy 2 s), fastest of %d; "
               "us/tick and RTF from this thread's CPU time; closure errors in um; pts: mean contact points per touching leg\n",
               sim_path.c_str(), duration, repeat);
   std::printf("%-14s %-7s %8s %6s %9s %9s %5s %s\n", "variant", "case", "us/tick", "RTF", "clos.max",
@@ -284,7 +285,7 @@ int main(int argc, char** argv) {
     }
     if (v->stop_solver >= 0) cfg.physics.stop_solver = v->stop_solver ? sim::SolverKind::kDantzig : sim::SolverKind::kPgs;
     for (const std::string& c : cases) {
-      const double d = c == "sweep" ? std::min(duration, 1.2) : c == "energy" ? 2.0 : c == "roll" ? std::max(duration, 5.5) : duration;
+      const double d = c == "sweep" ? std::min(duration, 1.2) : c == "energy" ? 2.0 : c == "climb" ? std::max(duration, 30.0) : c == "roll" ? std::max(duration, 5.5) : duration;
       Result best;
       for (int k = 0; k < repeat; ++k) {
         const Result r = Run(robot, cfg, c, d);
