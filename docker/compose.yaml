@@ -4,7 +4,8 @@
 #   docker-compose -p legwheel -f docker/compose.yaml up --abort-on-container-exit --exit-code-from sim-server
 # The run stops when sim-server is done; its exit code is the result. Recordings (sensors.csv,
 # truth.csv, commands.csv, estimates.csv) and summary.json land in $LEGWHEEL_RUNS/<scenario>
-# (default docker/runs/<scenario>). SCENARIO, DURATION and ROS_DOMAIN_ID come from the environment.
+# (default docker/runs/<scenario>). LEGWHEEL_SCENARIO (trot), LEGWHEEL_DURATION (20 simulated s)
+# and ROS_DOMAIN_ID (0) come from the environment.
 services:
   estimator:
     image: legwheel:latest
@@ -22,9 +23,9 @@ services:
     # lockstep: waits (--connect-timeout, 30 s) for the estimator, then every sample waits for
     # its estimate, so a lost link fails the run instead of passing silently.
     command: >
-      sim_server --scenario ${SCENARIO:-trot} --duration ${DURATION:-20} --mode lockstep
+      sim_server --scenario ${LEGWHEEL_SCENARIO:-trot} --duration ${LEGWHEEL_DURATION:-20} --mode lockstep
       --domain ${ROS_DOMAIN_ID:-0} --namespace corgi --robot-id 0
-      --record /runs/${SCENARIO:-trot} --progress 1
+      --record /runs/${LEGWHEEL_SCENARIO:-trot} --progress 1
     volumes:
       - ${LEGWHEEL_RUNS:-./runs}:/runs
     networks: [dds]

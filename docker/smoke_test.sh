@@ -101,7 +101,7 @@ cleanup() {
   if [ "$KEEP" = 1 ]; then say "recording kept in $runs"; else rm -rf "$runs"; fi
 }
 trap cleanup EXIT
-export SCENARIO DURATION LEGWHEEL_RUNS="$runs"
+export LEGWHEEL_SCENARIO=$SCENARIO LEGWHEEL_DURATION=$DURATION LEGWHEEL_RUNS=$runs
 log=$runs/compose.log
 say "co-simulation: $SCENARIO, $DURATION s simulated, lockstep, two containers"
 t0=$(now)
