@@ -4,6 +4,7 @@ physics:
   control_rate_hz: 1000      # sensor / command / truth rate (one Step())
   substeps: 1                # physics steps per control tick (dt = 1 / (rate * substeps))
   solver_iterations: 20       # PGS iterations (warm-started; the maximum when adaptive)
+                              # (off the stops; on a stop see stop_solver)
   min_solver_iterations: 10   # < solver_iterations: adaptive (minimum while closures are good)
   adaptive_closure_threshold_m: 3.0e-5  # closure error that switches to the full count
   adaptive_hold_steps: 50     # steps the full count is kept after that

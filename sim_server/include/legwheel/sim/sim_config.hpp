@@ -42,11 +42,13 @@ struct PhysicsConfig {
   /// count; dantzig: always).
   SolverKind solver = SolverKind::kPgs;
   /// Constraint force mixing (Bullet m_globalCfm) while the Dantzig solver runs: regularises
-  /// the nearly dependent rows of wheel mode (added to the MLCP diagonal as cfm / dt).
-  double dantzig_cfm = 1e-8;
-  /// PGS iterations while a leg rests on its theta_min stop (0: the normal count). The rim
-  /// junctions in wheel mode (G: two lower rims pinned, both at the ground) need well
-  /// converged closures or the unloaded rim's end protrudes by the closure error (~0.1 mm).
+  /// the nearly dependent rows of wheel mode (added to the MLCP diagonal as cfm / dt; 1e-8
+  /// gives inaccurate impulses there, rolling ripple 50-70 %).
+  double dantzig_cfm = 1e-6;
+  /// PGS iterations while a leg rests on its theta_min stop (0: the normal count): with
+  /// stop_solver pgs, and as the Dantzig solver's fallback. The rim junctions in wheel mode
+  /// (G: two lower rims pinned, both at the ground) need well converged closures or the
+  /// unloaded rim's end protrudes by the closure error (~0.1 mm).
   int wheel_solver_iterations = 0;
   double friction_warmstart = 0.0;  ///< friction rows start from this x last impulse (0: off)
   /// PGS stops early once no row's impulse changed by more than this in an iteration, N s
