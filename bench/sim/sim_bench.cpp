@@ -58,6 +58,7 @@ struct Result {
   int lost = 0;       // wheel/roll: leg-ticks without contact after the start-up
   double points = 0;  // mean contact points per leg in contact
   double energy_band = 0, theta_lo = 10, theta_hi = 0;  // energy: (max - min) / swing scale
+  double energy_drift = 0;                              // energy: (E(end) - E(0)) / swing scale
   bool fell = false;
 };
 
@@ -123,7 +124,7 @@ Result Run(const RobotDescription& robot, sim::SimConfig cfg, const std::string&
   std::array<std::vector<double>, kNumLegs> fn_leg;
   for (auto& v : fn_leg) v.reserve(ticks);
   const double e0 = runner.simulation().LegEnergyJ(0);
-  double e_min = e0, e_max = e0;
+  double e_min = e0, e_max = e0, e_last = e0;
   for (long k = 0; k < ticks; ++k) {
     const double a = CpuSeconds();
     const sim::TickOutput& out = runner.Tick();
@@ -153,6 +154,7 @@ Result Run(const RobotDescription& robot, sim::SimConfig cfg, const std::string&
       const double e = runner.simulation().LegEnergyJ(0);
       e_min = std::min(e_min, e);
       e_max = std::max(e_max, e);
+      e_last = e;
       r.theta_lo = std::min(r.theta_lo, out.truth.theta_rad[0]);
       r.theta_hi = std::max(r.theta_hi, out.truth.theta_rad[0]);
     }
@@ -167,8 +169,9 @@ Result Run(const RobotDescription& robot, sim::SimConfig cfg, const std::string&
     r.ripple = std::max(r.ripple, dev / mean);
   }
   // The unit test's scale: m g 0.18 m (1 - cos amplitude), the energy the swing converts.
-  r.energy_band = (e_max - e_min) /
-                  (robot.LegMass() * robot.gravity_mps2 * 0.18 * (1 - std::cos(g_energy_amplitude_rad)));
+  const double swing = robot.LegMass() * robot.gravity_mps2 * 0.18 * (1 - std::cos(g_energy_amplitude_rad));
+  r.energy_band = (e_max - e_min) / swing;
+  r.energy_drift = (e_last - e0) / swing;
   r.points = points_n ? points_sum / points_n : 0.0;
   r.us_per_tick = cpu / ticks * 1e6;
   r.rtf = duration_s / cpu;
@@ -298,8 +301,9 @@ int main(int argc, char** argv) {
         std::snprintf(extra, sizeof extra, "ripple %.1f %% lost %d%s", best.ripple * 100, best.lost,
                       best.fell ? " FELL" : "");
       } else if (c == "energy") {
-        std::snprintf(extra, sizeof extra, "energy band %.2f %% of swing, theta %.1f..%.1f deg",
-                      best.energy_band * 100, best.theta_lo * 180 / M_PI, best.theta_hi * 180 / M_PI);
+        std::snprintf(extra, sizeof extra, "energy band %.2f %%, end-start %+.2f %% of swing, theta %.1f..%.1f deg",
+                      best.energy_band * 100, best.energy_drift * 100, best.theta_lo * 180 / M_PI,
+                      best.theta_hi * 180 / M_PI);
       } else if (best.fell) {
         std::snprintf(extra, sizeof extra, "FELL");
       }
