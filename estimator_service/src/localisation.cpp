@@ -55,6 +55,24 @@ inline double BoxGap(const Vec4& lo, const Vec4& hi, const Vec4& t) {
   return lb;
 }
 
+// Keeps, in order, the candidates c of *f (and their original indices) for which keep(c)
+// holds; keep may read f at c (entries below c are already compacted). Returns how many
+// were dropped.
+template <class Keep>
+int Compact(CandidateSet* f, std::array<int16_t, kMaxRimCandidates>* original, Keep&& keep) {
+  int m = 0;
+  for (int c = 0; c < f->size; ++c) {
+    if (!keep(c)) continue;
+    f->w[m] = f->w[c];
+    f->penalty[m] = f->penalty[c];
+    (*original)[m] = (*original)[c];
+    ++m;
+  }
+  const int dropped = f->size - m;
+  f->size = m;
+  return dropped;
+}
+
 }  // namespace
 
 void GridRimPoints(const RimGeometry& geom, const RimGrid& grid, double beta_rad, double step_rad,
@@ -194,17 +212,10 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
             open += pmin[j];
           }
         CandidateSet& f = sc->filtered[i];
-        int m = 0;
-        for (int c = 0; c < f.size; ++c) {
-          if (prune(BoxGap(olo, ohi, t - f.w[c]) + f.penalty[c] + open)) continue;
-          f.w[m] = f.w[c];
-          f.penalty[m] = f.penalty[c];
-          sc->original[i][m] = sc->original[i][c];
-          ++m;
-        }
-        changed = changed || m != f.size;
-        f.size = m;
-        if (m == 0) {  // nothing reaches U: only possible if U was not feasible
+        changed = Compact(&f, &sc->original[i], [&](int c) {
+                    return !prune(BoxGap(olo, ohi, t - f.w[c]) + f.penalty[c] + open);
+                  }) > 0 || changed;
+        if (f.size == 0) {  // nothing reaches U: only possible if U was not feasible
           best->fill(-1);
           return kInf;
         }
@@ -237,22 +248,15 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
               }
             CandidateSet& f = sc->filtered[i];
             const CandidateSet& g = sc->filtered[j];
-            int m = 0;
-            for (int c = 0; c < f.size; ++c) {
-              const Vec4 r = t - f.w[c];
-              const double base = f.penalty[c] + open;
-              bool keep = false;
-              for (int d = 0; d < g.size && !keep; ++d)
-                keep = !prune(BoxGap(olo, ohi, r - g.w[d]) + g.penalty[d] + base);
-              if (!keep) continue;
-              f.w[m] = f.w[c];
-              f.penalty[m] = f.penalty[c];
-              sc->original[i][m] = sc->original[i][c];
-              ++m;
-            }
-            changed = changed || m != f.size;
-            f.size = m;
-            if (m == 0) {
+            changed = Compact(&f, &sc->original[i], [&](int c) {
+                        const Vec4 r = t - f.w[c];
+                        const double base = f.penalty[c] + open;
+                        for (int d = 0; d < g.size; ++d)
+                          if (!prune(BoxGap(olo, ohi, r - g.w[d]) + g.penalty[d] + base))
+                            return true;
+                        return false;
+                      }) > 0 || changed;
+            if (f.size == 0) {
               best->fill(-1);
               return kInf;
             }
