@@ -5,7 +5,8 @@
 #      $BENCH_DIR (default build/bench_recordings; kept between runs, --fresh redoes them);
 #   2. estimator_bench: the synthetic streams (1-4 stance legs, fast and brute-force search)
 #      and BM_StepRecording over those recordings (p50/p99 of the 3- and 4-stance samples);
-#   3. sim_bench: real-time factor and closure error for the solver settings side by side.
+#   3. sim_bench: real-time factor and closure error of the shipped settings on every case,
+#      then every solver variant side by side on stand, trot and wheel.
 # Run it on a quiet machine; it pins each benchmark to one core (taskset -c 1).
 #   scripts/bench.sh [--fresh] [extra estimator_bench flags, e.g. --benchmark_filter=Step]
 set -euo pipefail
@@ -36,5 +37,7 @@ done
 echo "bench: estimator_bench"
 LEGWHEEL_BENCH_RECORDINGS=$(IFS=:; echo "${recordings[*]}") \
   $PIN "$BUILD_DIR/bench/estimator/estimator_bench" "$@"
-echo "bench: sim_bench"
+echo "bench: sim_bench (shipped settings)"
 $PIN "$BUILD_DIR/bench/sim/sim_bench"
+echo "bench: sim_bench (solver variants side by side)"
+$PIN "$BUILD_DIR/bench/sim/sim_bench" --variants all --cases stand,trot,wheel --duration 2
