@@ -49,6 +49,13 @@ foreach(dir ${LEGWHEEL_DIRS})
   endif()
 endforeach()
 
+# `cmake --install build --prefix P`: the executables in P/bin, the shipped config and gait
+# files in P/share/legwheel/{config,gaits}, where the installed executables look first
+# (after $LEGWHEEL_CONFIG_DIR / $LEGWHEEL_GAIT_DIR; common/include/legwheel/data_dirs.hpp).
+install(DIRECTORY config/ DESTINATION share/legwheel/config
+        FILES_MATCHING PATTERN "*.yaml" PATTERN "*.xml")
+install(DIRECTORY gaits/data/ DESTINATION share/legwheel/gaits FILES_MATCHING PATTERN "*.yaml")
+
 if(LEGWHEEL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

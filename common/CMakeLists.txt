@@ -1,6 +1,7 @@
 # legwheel_common: plain types, config loading, logging, CSV recordings. No Bullet, no DDS.
 add_library(legwheel_common
   src/config_reader.cpp
+  src/data_dirs.cpp
   src/logging.cpp
   src/recording.cpp)
 target_include_directories(legwheel_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

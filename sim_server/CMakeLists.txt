@@ -19,6 +19,7 @@ target_compile_options(legwheel_sim PRIVATE -O3)
 
 add_executable(sim_server main.cpp)
 target_link_libraries(sim_server PRIVATE legwheel_sim CLI11::CLI11)
+install(TARGETS sim_server RUNTIME DESTINATION bin)
 # DDS clock modes (issue 6): SimLoop/SimBridge from legwheel_transport. (transport/ is added after
 # sim_server/, so test LEGWHEEL_WITH_DDS, not TARGET legwheel_transport.)
 if(LEGWHEEL_WITH_DDS)

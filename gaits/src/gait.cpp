@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "legwheel/config_reader.hpp"
+#include "legwheel/data_dirs.hpp"
 
 #ifndef LEGWHEEL_GAIT_DIR
 #define LEGWHEEL_GAIT_DIR "gaits/data"
@@ -75,10 +76,8 @@ double StairGeometry::HeightAt(double x_W_m) const {
 }
 
 std::string GaitFilePath(const std::string& scenario, const std::string& gait_dir) {
-  const char* env = std::getenv("LEGWHEEL_GAIT_DIR");
-  const std::string dir = !gait_dir.empty() ? gait_dir
-                          : (env && *env)   ? std::string(env)
-                                            : std::string(LEGWHEEL_GAIT_DIR);
+  const std::string dir =
+      !gait_dir.empty() ? gait_dir : DataDir("LEGWHEEL_GAIT_DIR", "gaits", LEGWHEEL_GAIT_DIR);
   return dir + "/" + scenario + ".yaml";
 }
 

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "legwheel/config_reader.hpp"
+#include "legwheel/data_dirs.hpp"
 
 namespace legwheel {
 namespace {
@@ -106,9 +107,7 @@ RobotDescription LoadRobotDescriptionFromString(const std::string& yaml,
 }
 
 std::string DefaultConfigPath(const std::string& file_name) {
-  const char* env = std::getenv("LEGWHEEL_CONFIG_DIR");
-  const std::string dir = env && *env ? env : LEGWHEEL_DEFAULT_CONFIG_DIR;
-  return dir + "/" + file_name;
+  return DataDir("LEGWHEEL_CONFIG_DIR", "config", LEGWHEEL_DEFAULT_CONFIG_DIR) + "/" + file_name;
 }
 
 }  // namespace legwheel

@@ -76,3 +76,11 @@ if(HAVE_DDS AND TARGET sim_server AND TARGET estimator_service AND TARGET estima
             ${CMAKE_BINARY_DIR} ${LEGWHEEL_LOOPBACK_XML})
   set_tests_properties(evaluate_short_trot PROPERTIES LABELS "dds;integration" TIMEOUT 600)
 endif()
+
+# `cmake --install` into a temporary prefix: the installed executables run and read the
+# installed config and gait files.
+if(TARGET sim_server AND TARGET estimator_replay)
+  add_test(NAME install_uses_installed_data
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_check.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(install_uses_installed_data PROPERTIES LABELS integration TIMEOUT 120)
+endif()

@@ -71,8 +71,8 @@ RobotDescription LoadRobotDescription(const std::string& path);
 /// Same, from YAML text (tests); `source` names it in errors.
 RobotDescription LoadRobotDescriptionFromString(const std::string& yaml, const std::string& source);
 
-/// Path of the default robot description shipped in config/ (compile-time default, can be
-/// overridden by the LEGWHEEL_CONFIG_DIR environment variable).
+/// Path of a shipped config file: in $LEGWHEEL_CONFIG_DIR if set, else in the installed
+/// <prefix>/share/legwheel/config next to this executable, else in the source tree's config/.
 std::string DefaultConfigPath(const std::string& file_name);
 
 }  // namespace legwheel

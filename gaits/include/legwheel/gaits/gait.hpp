@@ -114,7 +114,8 @@ struct Gait {
 
 /// Path of the gait file of `scenario`: <gait_dir>/<scenario>.yaml when `gait_dir` is not
 /// empty, else <$LEGWHEEL_GAIT_DIR>/<scenario>.yaml when that environment variable is set, else
-/// the shipped gaits/data/<scenario>.yaml.
+/// the installed <prefix>/share/legwheel/gaits/ next to this executable, else the source
+/// tree's gaits/data/<scenario>.yaml.
 std::string GaitFilePath(const std::string& scenario, const std::string& gait_dir = "");
 
 /// Loads and validates a gait file, then applies the options that are not NaN and validates
