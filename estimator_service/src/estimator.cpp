@@ -171,9 +171,6 @@ struct Estimator::Impl {
     if (samples <= warmup_samples) status |= kEstimateWarmUp;
 
     // 6. Detection.
-    // Wheel-mode fallback of the final detector (DetectorConfig::stop_weight_fraction): legs
-    // at the theta0 stop, held in stance when the body carries the weight and their lowest
-    // tyre point is on the common ground plane (within the band of the lowest of all legs).
     // Legs at the theta0 stop and their lowest tyre point (wheel mode: the stop carries the
     // theta row, so the motor torques say little about the contact there).
     const double stop_tol = config.detector.stop_theta_tol_deg * M_PI / 180.0;
@@ -188,6 +185,9 @@ struct Estimator::Impl {
       for (int leg = 0; leg < kNumLegs; ++leg)
         lowest[leg] = LowestTyrePoint(leg, q[ThetaIndex(leg)], q[BetaIndex(leg)], roll, pitch);
     }
+    // Wheel-mode fallback of the final detector (DetectorConfig::stop_weight_fraction): legs
+    // at the theta0 stop, held in stance when the body carries the weight and their lowest
+    // tyre point is on the common ground plane (within the band of the lowest of all legs).
     std::array<bool, kNumLegs> stop_stance{};
     if (any_stop && config.detector.mode == DetectorMode::kFinal &&
         config.detector.stop_weight_fraction > 0.0 &&
