@@ -41,7 +41,8 @@ localisation:
   search: fast                 # fast | brute
   grid_step_deg: 5.0
   upper_rim_max_deg: 135.0
-  torque_weight: 0.3
+  roll_torque_weight: 0.3       # W = diag(1, 1, w_roll, w_pitch) of eq. 18 (paper: one w > 1);
+  pitch_torque_weight: 9.0      # the roll row is the noisier one here (replays: README.md)
   min_jacobian_cond: 0.001
   tangential_force_weight: 0.01 # + kappa F_t^2 per leg (prior: force along the normal); 0 = paper
   height_weight: 20000.0        # + kappa_h max(0, z - z_lowest)^2, N^2/m^2; 0 = off (paper)

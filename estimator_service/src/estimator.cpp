@@ -347,9 +347,9 @@ struct Estimator::Impl {
 
   /// Contacts of the stance legs at the theta0 stop (LocalisationConfig::
   /// stop_point_from_geometry): point = the lowest tyre point; forces = least squares of the
-  /// body rows left by the other stance legs' localised forces, weighted diag(1, 1, w, w), plus
-  /// each stop leg's beta row (tau_beta = -z F_x + x F_z in the hip frame, weight w; the stop
-  /// does not act on beta). Writes the legs' outputs; returns true if any leg was assigned.
+  /// body rows left by the other stance legs' localised forces, weighted diag(1, 1, w_roll,
+  /// w_pitch), plus each stop leg's beta row (tau_beta = -z F_x + x F_z in the hip frame, a
+  /// torque about y like pitch: weight w_pitch; the stop does not act on beta). Writes the legs' outputs; returns true if any leg was assigned.
   bool AssignStopContacts(const std::array<bool, kNumLegs>& at_stop,
                           const std::array<TyrePoint, kNumLegs>& lowest, const Vec4& w_body,
                           ContactEstimate* out) const {
@@ -377,8 +377,9 @@ struct Estimator::Impl {
       }
     }
     if (m == 0) return false;
-    const double sw = std::sqrt(config.localisation.torque_weight);
-    const Vec4 row_scale(1.0, 1.0, sw, sw);
+    const double s_roll = std::sqrt(config.localisation.roll_torque_weight);
+    const double sw = std::sqrt(config.localisation.pitch_torque_weight);  // beta: about y too
+    const Vec4 row_scale(1.0, 1.0, s_roll, sw);
     // Rows: 4 base rows, then one beta row per stop leg; unknowns (F_x, F_z) per stop leg.
     Eigen::Matrix<double, 4 + kNumLegs, 2 * kNumLegs> A =
         Eigen::Matrix<double, 4 + kNumLegs, 2 * kNumLegs>::Zero();

@@ -41,7 +41,8 @@ EstimatorConfig FromReader(const ConfigReader& r) {
                        "localisation.search",
                        "localisation.grid_step_deg",
                        "localisation.upper_rim_max_deg",
-                       "localisation.torque_weight",
+                       "localisation.roll_torque_weight",
+                       "localisation.pitch_torque_weight",
                        "localisation.min_jacobian_cond",
                        "localisation.friction_cone_mu",
                        "localisation.tangential_force_weight",
@@ -98,7 +99,10 @@ EstimatorConfig FromReader(const ConfigReader& r) {
   l.search = search == "brute" ? SearchMode::kBruteForce : SearchMode::kFast;
   l.grid_step_deg = r.Number("localisation.grid_step_deg", 1.5, 45.0, l.grid_step_deg);
   l.upper_rim_max_deg = r.Number("localisation.upper_rim_max_deg", 0.0, 180.0, l.upper_rim_max_deg);
-  l.torque_weight = r.Number("localisation.torque_weight", 1e-6, 1e6, l.torque_weight);
+  l.roll_torque_weight =
+      r.Number("localisation.roll_torque_weight", 1e-6, 1e6, l.roll_torque_weight);
+  l.pitch_torque_weight =
+      r.Number("localisation.pitch_torque_weight", 1e-6, 1e6, l.pitch_torque_weight);
   l.min_jacobian_cond = r.Number("localisation.min_jacobian_cond", 0.0, 0.5, l.min_jacobian_cond);
   l.friction_cone_mu = r.Number("localisation.friction_cone_mu", 0.0, 100.0, l.friction_cone_mu);
   l.tangential_force_weight = r.Number("localisation.tangential_force_weight", 0.0, 100.0,
@@ -161,7 +165,8 @@ void ValidateEstimatorConfig(const EstimatorConfig& c) {
   const auto& l = c.localisation;
   Require(l.grid_step_deg >= 1.5 && l.grid_step_deg <= 45.0,
           "localisation.grid_step_deg must be in [1.5, 45]");
-  Require(finite_pos(l.torque_weight), "localisation.torque_weight must be > 0");
+  Require(finite_pos(l.roll_torque_weight), "localisation.roll_torque_weight must be > 0");
+  Require(finite_pos(l.pitch_torque_weight), "localisation.pitch_torque_weight must be > 0");
   Require(l.min_jacobian_cond >= 0.0 && l.min_jacobian_cond < 1.0,
           "localisation.min_jacobian_cond must be in [0, 1)");
   Require(l.friction_cone_mu >= 0.0, "localisation.friction_cone_mu must be >= 0");

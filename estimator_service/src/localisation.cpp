@@ -387,7 +387,8 @@ Localiser::Localiser(const RobotDescription& robot, const DynamicsModel& model,
     : linkage_(robot.linkage), model_(model), config_(config) {
   step_rad_ = config.grid_step_deg * M_PI / 180.0;
   upper_max_rad_ = config.upper_rim_max_deg * M_PI / 180.0;
-  sqrt_w_ = std::sqrt(config.torque_weight);
+  sqrt_w_roll_ = std::sqrt(config.roll_torque_weight);
+  sqrt_w_pitch_ = std::sqrt(config.pitch_torque_weight);
   const double c = config.min_jacobian_cond;
   cond_ratio_ = c / (1.0 + c * c);
   sqrt_kt_ = std::sqrt(config.tangential_force_weight);
@@ -461,8 +462,8 @@ bool Localiser::CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eigen::Ve
   }
   *prior = r;
   Vec4 w = LegWrench(in_[k].leg, rp.p_H, *f_H);
-  w[2] *= sqrt_w_;
-  w[3] *= sqrt_w_;
+  w[2] *= sqrt_w_roll_;
+  w[3] *= sqrt_w_pitch_;
   *w_scaled = w;
   return true;
 }
@@ -622,8 +623,8 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
   }
   cr_ = std::cos(roll); sr_ = std::sin(roll); cp_ = std::cos(pitch); sp_ = std::sin(pitch);
   Vec4 t = w_body;
-  t[2] *= sqrt_w_;
-  t[3] *= sqrt_w_;
+  t[2] *= sqrt_w_roll_;
+  t[3] *= sqrt_w_pitch_;
   const CandidateSet* sets[kNumLegs];
   for (int k = 0; k < num; ++k) {
     in_[k] = legs[k];

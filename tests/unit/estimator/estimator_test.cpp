@@ -35,7 +35,10 @@ TEST(EstimatorConfig, RejectsUnknownAndOutOfRange) {
                ConfigError);
   EXPECT_NO_THROW(LoadEstimatorConfigFromString("detector:\n  stop_weight_fraction: 0\n", "0"));
   EstimatorConfig c;
-  c.localisation.torque_weight = 0.0;
+  c.localisation.roll_torque_weight = 0.0;
+  EXPECT_THROW(ValidateEstimatorConfig(c), ConfigError);
+  c = EstimatorConfig{};
+  c.localisation.pitch_torque_weight = -1.0;
   EXPECT_THROW(ValidateEstimatorConfig(c), ConfigError);
 }
 

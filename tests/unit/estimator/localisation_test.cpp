@@ -97,7 +97,7 @@ class LocalisationTest : public ::testing::Test {
   static constexpr double kMinSigma = 5.0;
   bool WellPosed(const Case& cs, const LocalisationConfig& lc) {
     Eigen::Matrix<double, 4, Eigen::Dynamic> J(4, cs.n);
-    const double sw = std::sqrt(lc.torque_weight);
+    const double sr = std::sqrt(lc.roll_torque_weight), sp = std::sqrt(lc.pitch_torque_weight);
     for (int k = 0; k < cs.n; ++k) {
       const TrueContact& c = cs.c[k];
       const RimGeometry geom = ComputeRimGeometry(robot.linkage, cs.in[k].theta_rad);
@@ -109,8 +109,8 @@ class LocalisationTest : public ::testing::Test {
         const Eigen::Vector3d f_W = BaseRotation(cs.q[kIdxRoll], cs.q[kIdxPitch]) *
                                     Eigen::Vector3d(f.x(), 0, f.y());
         Vec4 w = (Jp.transpose() * f_W).head<4>();
-        w[2] *= sw;
-        w[3] *= sw;
+        w[2] *= sr;
+        w[3] *= sp;
         return w;
       };
       const double h = 1e-6;
@@ -122,8 +122,8 @@ class LocalisationTest : public ::testing::Test {
     // truth (e.g. one leg: two rim points on the force's line of action can explain the same
     // wrench). Scan each segment at 0.05 deg for near-zero local minima > 1 mm from the truth.
     Vec4 total = cs.w_body;
-    total[2] *= sw;
-    total[3] *= sw;
+    total[2] *= sr;
+    total[3] *= sp;
     for (int k = 0; k < cs.n; ++k) {
       const TrueContact& c = cs.c[k];
       const RimGeometry geom = ComputeRimGeometry(robot.linkage, cs.in[k].theta_rad);
@@ -137,8 +137,8 @@ class LocalisationTest : public ::testing::Test {
         const Eigen::Vector3d f_W = BaseRotation(cs.q[kIdxRoll], cs.q[kIdxPitch]) *
                                     Eigen::Vector3d(fo.x(), 0, fo.y());
         Vec4 w = (Jp.transpose() * f_W).head<4>();
-        w[2] *= sw;
-        w[3] *= sw;
+        w[2] *= sr;
+        w[3] *= sp;
         return w;
       };
       Eigen::Vector2d p;
@@ -347,8 +347,8 @@ class SearchEquivalenceTest : public LocalisationTest {
       const CandidateSet* sets[kNumLegs];
       for (int k = 0; k < n; ++k) sets[k] = &loc.candidates(k);
       Vec4 target = cs.w_body;
-      target[2] *= std::sqrt(lc.torque_weight);
-      target[3] *= std::sqrt(lc.torque_weight);
+      target[2] *= std::sqrt(lc.roll_torque_weight);
+      target[3] *= std::sqrt(lc.pitch_torque_weight);
       std::array<int, kNumLegs> a, b;
       const double ca = BruteForceSearch(sets, n, target, &a);
       const double cb = FastSearch(sets, n, target, &scratch, &b, nullptr);

@@ -95,7 +95,9 @@ struct LocalisationConfig {
   SearchMode search = SearchMode::kFast;
   double grid_step_deg = 5.0;         ///< candidate spacing (paper: 5 deg)
   double upper_rim_max_deg = 135.0;   ///< |alpha| limit on the upper rims (paper: 55 points)
-  double torque_weight = 10.0;        ///< w of W = diag(1, 1, w, w), > 0 (paper: w > 1)
+  /// W = diag(1, 1, w_roll, w_pitch) of eq. 18, > 0 (the paper: one w > 1 on both rows).
+  double roll_torque_weight = 0.3;
+  double pitch_torque_weight = 9.0;
   double min_jacobian_cond = 1e-3;    ///< skip candidates with sigma_min/sigma_max(J_p) below
   /// Unilateral contact: skip candidates whose implied force F_p is not pushing into the leg
   /// within a friction cone of this coefficient about the surface normal (the ground can only

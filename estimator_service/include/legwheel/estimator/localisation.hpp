@@ -9,8 +9,9 @@
 //   W_i = [ (R F)_x, (R F)_z, y F_z, cos(roll)(z F_x - x F_z) + sin(roll) y F_x ]
 // with (x, y, z) the point in {B} and R = R_W'B; at zero roll and pitch this is exactly
 // [F_x, F_z, y F_z, z F_x - x F_z] of the paper. The residual is
-//   gamma = W_body - sum_i W_i,   cost = gamma^T diag(1, 1, w, w) gamma         (eq. 18)
-// and is computed on rows pre-scaled by sqrt(diag(1, 1, w, w)). One addition to eq. 18
+//   gamma = W_body - sum_i W_i,   cost = gamma^T diag(1, 1, w_r, w_p) gamma     (eq. 18)
+// and is computed on rows pre-scaled by sqrt(diag(1, 1, w_r, w_p)) (the paper: w_r = w_p = w;
+// here the roll row, the noisier one, gets less weight than the pitch row). One addition to eq. 18
 // (tangential_force_weight kappa, 0 = the paper's cost): + kappa sum_i F_t,i^2, the squared
 // tangential component of each candidate force. On a small tyre (the toe) every point on the
 // force's line of action explains the wrench equally well; the prior picks the point whose
@@ -171,7 +172,8 @@ class Localiser {
   LinkageGeometry linkage_;
   DynamicsModel model_;
   LocalisationConfig config_;
-  double step_rad_ = 0.0, upper_max_rad_ = 0.0, sqrt_w_ = 1.0;
+  double step_rad_ = 0.0, upper_max_rad_ = 0.0;
+  double sqrt_w_roll_ = 1.0, sqrt_w_pitch_ = 1.0;  // sqrt of W's torque entries
   double cond_ratio_ = 0.0;  // threshold on |det J| / |J|_F^2
   double cone_cos_ = 0.0;
   double cone_cos2_ = 0.0;   // its square
