@@ -50,7 +50,7 @@ localisation:
   continuity_cap_m: 0.02
   friction_cone_mu: 1.5         # unilateral contact + friction cone on candidates; 0 = off (paper)
   refine: true
-  refine_iterations: 8
+  refine_iterations: 3
   stop_point_from_geometry: true # legs at the theta0 stop (wheel mode): lowest tyre point and
                                  # least-squares forces; false = eqs. 13-18 (the paper)
 limits:

@@ -159,159 +159,12 @@ double BruteForceSearch(const CandidateSet* const* sets, int n, const Vec4& t,
   return best_cost;
 }
 
-double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, SearchScratch* sc,
-                  std::array<int, kNumLegs>* best, const std::array<int, kNumLegs>* incumbent) {
-  // The incumbent's cost in the canonical summation order (the same as `consider` and the
-  // brute force), so that the incumbent itself is reproduced exactly if it is the optimum.
-  double U = kInf;
-  if (incumbent != nullptr) {
-    Vec4 s = Vec4::Zero();
-    double q = 0.0;
-    for (int i = 0; i < n; ++i) {
-      s = s + sets_in[i]->w[(*incumbent)[i]];
-      q = q + sets_in[i]->penalty[(*incumbent)[i]];
-    }
-    U = SearchCost(t, s) + q;
-  }
-  auto prune = [&](double lb) { return lb > U * (1.0 + 1e-9) + 1e-12; };
-  // Pre-pass (only with a finite incumbent): drop candidates that cannot reach U.
-  const CandidateSet* sets[kNumLegs] = {};
-  for (int i = 0; i < n; ++i) {
-    CandidateSet& f = sc->filtered[i];
-    f.size = sets_in[i]->size;
-    for (int c = 0; c < f.size; ++c) {
-      f.w[c] = sets_in[i]->w[c];
-      f.penalty[c] = sets_in[i]->penalty[c];
-      sc->original[i][c] = static_cast<int16_t>(c);
-    }
-    sets[i] = &f;
-  }
-  if (std::isfinite(U) && n > 1) {
-    bool pairs_done = n < 3;
-    for (int pass = 0; pass < 6; ++pass) {
-      Vec4 lo[kNumLegs], hi[kNumLegs];
-      double pmin[kNumLegs];
-      for (int i = 0; i < n; ++i) {
-        const CandidateSet& f = sc->filtered[i];
-        lo[i] = hi[i] = f.w[0];
-        pmin[i] = f.penalty[0];
-        for (int c = 1; c < f.size; ++c) {
-          lo[i] = lo[i].cwiseMin(f.w[c]);
-          hi[i] = hi[i].cwiseMax(f.w[c]);
-          pmin[i] = std::min(pmin[i], f.penalty[c]);
-        }
-      }
-      bool changed = false;
-      for (int i = 0; i < n; ++i) {
-        Vec4 olo = Vec4::Zero(), ohi = Vec4::Zero();
-        double open = 0.0;
-        for (int j = 0; j < n; ++j)
-          if (j != i) {
-            olo += lo[j];
-            ohi += hi[j];
-            open += pmin[j];
-          }
-        CandidateSet& f = sc->filtered[i];
-        changed = Compact(&f, &sc->original[i], [&](int c) {
-                    return !prune(BoxGap(olo, ohi, t - f.w[c]) + f.penalty[c] + open);
-                  }) > 0 || changed;
-        if (f.size == 0) {  // nothing reaches U: only possible if U was not feasible
-          best->fill(-1);
-          return kInf;
-        }
-      }
-      if (!changed && !pairs_done) {
-        // Pairwise pass: a candidate c of leg i survives only if some candidate d of one
-        // partner leg j (the widest box) gives dist^2(t - W_i(c) - W_j(d), sum of the other
-        // boxes) + penalties <= U. Costs N_i N_j, so only run while the product is large.
-        double combos = 1.0;
-        for (int i = 0; i < n; ++i) combos *= sc->filtered[i].size;
-        pairs_done = true;
-        if (combos > kPairPassMinCombos) {
-          for (int i = 0; i < n; ++i) {
-            int j = -1;
-            double wj = -1.0;
-            for (int k = 0; k < n; ++k) {
-              const double wk = (hi[k] - lo[k]).maxCoeff();
-              if (k != i && wk > wj) {
-                wj = wk;
-                j = k;
-              }
-            }
-            Vec4 olo = Vec4::Zero(), ohi = Vec4::Zero();
-            double open = 0.0;
-            for (int k = 0; k < n; ++k)
-              if (k != i && k != j) {
-                olo += lo[k];
-                ohi += hi[k];
-                open += pmin[k];
-              }
-            CandidateSet& f = sc->filtered[i];
-            const CandidateSet& g = sc->filtered[j];
-            changed = Compact(&f, &sc->original[i], [&](int c) {
-                        const Vec4 r = t - f.w[c];
-                        const double base = f.penalty[c] + open;
-                        for (int d = 0; d < g.size; ++d)
-                          if (!prune(BoxGap(olo, ohi, r - g.w[d]) + g.penalty[d] + base))
-                            return true;
-                        return false;
-                      }) > 0 || changed;
-            if (f.size == 0) {
-              best->fill(-1);
-              return kInf;
-            }
-          }
-        }
-      }
-      if (!changed) break;
-    }
-  }
-  sc->kept = 0;
-  long combos = 1;
-  for (int i = 0; i < n; ++i) combos *= sets[i]->size;
-  if (combos <= kDirectScanCombos) {
-    // Few combinations left: scan them (same canonical sums and tie-break as the tree search).
-    for (int i = 0; i < n; ++i) sc->kept += sets[i]->size;
-    sc->visits = 0;
-    std::array<int, kNumLegs> local;
-    const double c = BruteForceSearch(sets, n, t, &local);
-    for (int i = 0; i < n; ++i) (*best)[i] = sc->original[i][local[i]];
-    return c;
-  }
-  for (int i = 0; i < n; ++i) {
-    sc->kept += sets[i]->size;
-    sc->num_nodes[i] = 0;
-    BuildTree(*sets[i], 0, sets[i]->size, sc->tree[i].data(), &sc->num_nodes[i]);
-  }
-  bool have_best = false;
-  std::array<int, kNumLegs> best_local{-1, -1, -1, -1};
-  best->fill(-1);
-  if (incumbent != nullptr && std::isfinite(U)) {
-    // The incumbent survives the pre-pass (its own bound is its cost); find its positions.
-    have_best = true;
-    for (int i = 0; i < n && have_best; ++i) {
-      const auto& orig = sc->original[i];
-      const auto* end = orig.data() + sets[i]->size;
-      const auto* it = std::lower_bound(orig.data(), end, static_cast<int16_t>((*incumbent)[i]));
-      have_best = it != end && *it == (*incumbent)[i];
-      best_local[i] = static_cast<int>(it - orig.data());
-    }
-    if (!have_best) U = kInf;  // not expected; the survivors still hold the optimum
-  }
-  auto consider = [&](const std::array<int, kNumLegs>& idx) {
-    Vec4 s = Vec4::Zero();
-    double q = 0.0;
-    for (int i = 0; i < n; ++i) {
-      s = s + sets[i]->w[idx[i]];
-      q = q + sets[i]->penalty[idx[i]];
-    }
-    const double c = SearchCost(t, s) + q;
-    if (c < U || (c == U && (!have_best || TupleLess(idx, best_local, n)))) {
-      U = c;
-      best_local = idx;
-      have_best = true;
-    }
-  };
+// Depth-first branch and bound over the product of the legs' box trees (built on the
+// filtered sets in sc); t: the target in the frame of the boxes. consider(idx) evaluates a
+// leaf combination (positions in the filtered sets) and lowers the incumbent; prune(lb) says
+// whether a lower bound cannot beat it.
+template <class Prune, class Consider>
+void TreeSearch(int n, const Vec4& t, SearchScratch* sc, const Prune& prune, Consider&& consider) {
   int top = 0;
   SearchScratch::Entry& root = sc->stack[top++];
   root.node.fill(0);
@@ -324,7 +177,6 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
     root.pen += sc->tree[i][0].pmin;
   }
   root.lb = BoxGap(root.sum_lo, root.sum_hi, t) + root.pen;
-  sc->visits = 0;
   while (top > 0) {
     const SearchScratch::Entry e = sc->stack[--top];
     ++sc->visits;
@@ -377,6 +229,179 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
       c.lb = lb;
     }
   }
+}
+
+double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, SearchScratch* sc,
+                  std::array<int, kNumLegs>* best, const std::array<int, kNumLegs>* incumbent) {
+  // The incumbent's cost in the canonical summation order (the same as `consider` and the
+  // brute force), so that the incumbent itself is reproduced exactly if it is the optimum.
+  double U = kInf;
+  if (incumbent != nullptr) {
+    Vec4 s = Vec4::Zero();
+    double q = 0.0;
+    for (int i = 0; i < n; ++i) {
+      s = s + sets_in[i]->w[(*incumbent)[i]];
+      q = q + sets_in[i]->penalty[(*incumbent)[i]];
+    }
+    U = SearchCost(t, s) + q;
+  }
+  auto prune = [&](double lb) { return lb > U * (1.0 + 1e-9) + 1e-12; };
+  // Bounds are computed in the rotated frame (filtered sets and t_box); leaf costs in the
+  // original rows (sets_in), so both searches sum exactly the same numbers.
+  const Vec4 t_box = sc->rotation * t;
+  // Pre-pass (only with a finite incumbent): drop candidates that cannot reach U.
+  const CandidateSet* sets[kNumLegs] = {};
+  for (int i = 0; i < n; ++i) {
+    CandidateSet& f = sc->filtered[i];
+    f.size = sets_in[i]->size;
+    for (int c = 0; c < f.size; ++c) {
+      f.w[c].noalias() = sc->rotation * sets_in[i]->w[c];
+      f.penalty[c] = sets_in[i]->penalty[c];
+      sc->original[i][c] = static_cast<int16_t>(c);
+    }
+    sets[i] = &f;
+  }
+  if (std::isfinite(U) && n > 1) {
+    bool pairs_done = n < 3;
+    for (int pass = 0; pass < 6; ++pass) {
+      Vec4 lo[kNumLegs], hi[kNumLegs];
+      double pmin[kNumLegs];
+      for (int i = 0; i < n; ++i) {
+        const CandidateSet& f = sc->filtered[i];
+        lo[i] = hi[i] = f.w[0];
+        pmin[i] = f.penalty[0];
+        for (int c = 1; c < f.size; ++c) {
+          lo[i] = lo[i].cwiseMin(f.w[c]);
+          hi[i] = hi[i].cwiseMax(f.w[c]);
+          pmin[i] = std::min(pmin[i], f.penalty[c]);
+        }
+      }
+      bool changed = false;
+      for (int i = 0; i < n; ++i) {
+        Vec4 olo = Vec4::Zero(), ohi = Vec4::Zero();
+        double open = 0.0;
+        for (int j = 0; j < n; ++j)
+          if (j != i) {
+            olo += lo[j];
+            ohi += hi[j];
+            open += pmin[j];
+          }
+        CandidateSet& f = sc->filtered[i];
+        changed = Compact(&f, &sc->original[i], [&](int c) {
+                    return !prune(BoxGap(olo, ohi, t_box - f.w[c]) + f.penalty[c] + open);
+                  }) > 0 || changed;
+        if (f.size == 0) {  // nothing reaches U: only possible if U was not feasible
+          best->fill(-1);
+          return kInf;
+        }
+      }
+      if (!changed && !pairs_done) {
+        // Pairwise pass: a candidate c of leg i survives only if some candidate d of one
+        // partner leg j (the widest box) gives dist^2(t - W_i(c) - W_j(d), sum of the other
+        // boxes) + penalties <= U. Costs N_i N_j, so only run while the product is large.
+        double combos = 1.0;
+        for (int i = 0; i < n; ++i) combos *= sc->filtered[i].size;
+        pairs_done = true;
+        if (combos > kPairPassMinCombos) {
+          for (int i = 0; i < n; ++i) {
+            int j = -1;
+            double wj = -1.0;
+            for (int k = 0; k < n; ++k) {
+              const double wk = (hi[k] - lo[k]).maxCoeff();
+              if (k != i && wk > wj) {
+                wj = wk;
+                j = k;
+              }
+            }
+            Vec4 olo = Vec4::Zero(), ohi = Vec4::Zero();
+            double open = 0.0;
+            for (int k = 0; k < n; ++k)
+              if (k != i && k != j) {
+                olo += lo[k];
+                ohi += hi[k];
+                open += pmin[k];
+              }
+            CandidateSet& f = sc->filtered[i];
+            const CandidateSet& g = sc->filtered[j];
+            changed = Compact(&f, &sc->original[i], [&](int c) {
+                        const Vec4 r = t_box - f.w[c];
+                        const double base = f.penalty[c] + open;
+                        for (int d = 0; d < g.size; ++d)
+                          if (!prune(BoxGap(olo, ohi, r - g.w[d]) + g.penalty[d] + base))
+                            return true;
+                        return false;
+                      }) > 0 || changed;
+            if (f.size == 0) {
+              best->fill(-1);
+              return kInf;
+            }
+          }
+        }
+      }
+      if (!changed) break;
+    }
+  }
+  sc->kept = 0;
+  long combos = 1;
+  for (int i = 0; i < n; ++i) {
+    combos *= sets[i]->size;
+    sc->kept += sets[i]->size;
+  }
+  bool have_best = false;
+  std::array<int, kNumLegs> best_local{-1, -1, -1, -1};
+  best->fill(-1);
+  if (incumbent != nullptr && std::isfinite(U)) {
+    // The incumbent survives the pre-pass (its own bound is its cost); find its positions.
+    have_best = true;
+    for (int i = 0; i < n && have_best; ++i) {
+      const auto& orig = sc->original[i];
+      const auto* end = orig.data() + sets[i]->size;
+      const auto* it = std::lower_bound(orig.data(), end, static_cast<int16_t>((*incumbent)[i]));
+      have_best = it != end && *it == (*incumbent)[i];
+      best_local[i] = static_cast<int>(it - orig.data());
+    }
+    if (!have_best) U = kInf;  // not expected; the survivors still hold the optimum
+  }
+  auto consider = [&](const std::array<int, kNumLegs>& idx) {
+    Vec4 s = Vec4::Zero();
+    double q = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const int c = sc->original[i][idx[i]];
+      s = s + sets_in[i]->w[c];
+      q = q + sets_in[i]->penalty[c];
+    }
+    const double c = SearchCost(t, s) + q;
+    if (c < U || (c == U && (!have_best || TupleLess(idx, best_local, n)))) {
+      U = c;
+      best_local = idx;
+      have_best = true;
+    }
+  };
+  // Scans every combination of the positions [lo, hi) of each leg, leg n-1 fastest.
+  auto scan = [&](const std::array<int, kNumLegs>& lo, const std::array<int, kNumLegs>& hi) {
+    std::array<int, kNumLegs> idx = lo;
+    for (;;) {
+      consider(idx);
+      int i = n - 1;
+      while (i >= 0 && ++idx[i] == hi[i]) {
+        idx[i] = lo[i];
+        --i;
+      }
+      if (i < 0) return;
+    }
+  };
+  sc->visits = 0;
+  if (combos <= kDirectScanCombos) {  // few combinations left: no trees
+    std::array<int, kNumLegs> lo{}, hi{};
+    for (int i = 0; i < n; ++i) hi[i] = sets[i]->size;
+    scan(lo, hi);
+  } else {
+    for (int i = 0; i < n; ++i) {
+      sc->num_nodes[i] = 0;
+      BuildTree(*sets[i], 0, sets[i]->size, sc->tree[i].data(), &sc->num_nodes[i]);
+    }
+    TreeSearch(n, t_box, sc, prune, consider);
+  }
   if (!have_best) return kInf;
   for (int i = 0; i < n; ++i) (*best)[i] = sc->original[i][best_local[i]];
   return U;
@@ -399,6 +424,21 @@ Localiser::Localiser(const RobotDescription& robot, const DynamicsModel& model,
                   ? 1.0 / std::sqrt(1.0 + config.friction_cone_mu * config.friction_cone_mu)
                   : 0.0;
   cone_cos2_ = cone_cos_ * cone_cos_;
+  // Box frame of the fast search: a leg's candidates spread mostly along its vertical force,
+  // which moves the scaled F_z row (1) and the pitch row (3) together, about (1, -s_p x_hip)
+  // (s_p = sqrt(w_pitch)); front and hind legs thus spread along two diagonals of the (1, 3)
+  // plane. Rotating that plane so the two directions sit symmetric about 45 deg puts both
+  // near the axes, where axis-aligned boxes are tight.
+  const double sp = std::sqrt(config.pitch_torque_weight);
+  const double a_front = std::atan2(-sp * model_.p_BoH_B[kLF].x(), 1.0);
+  const double a_hind = std::atan2(-sp * model_.p_BoH_B[kLH].x(), 1.0);
+  const double rot = M_PI / 4.0 - 0.5 * (a_front + a_hind);
+  Eigen::Matrix4d R = Eigen::Matrix4d::Identity();
+  R(1, 1) = std::cos(rot);
+  R(1, 3) = -std::sin(rot);
+  R(3, 1) = std::sin(rot);
+  R(3, 3) = std::cos(rot);
+  scratch_.rotation = R;
 }
 
 Vec4 Localiser::LegWrench(int leg, const Eigen::Vector2d& p_H, const Eigen::Vector2d& f_H) const {

@@ -351,6 +351,13 @@ class SearchEquivalenceTest : public LocalisationTest {
       target[3] *= std::sqrt(lc.pitch_torque_weight);
       std::array<int, kNumLegs> a, b;
       const double ca = BruteForceSearch(sets, n, target, &a);
+      // Odd cases: boxes in a random orthogonal frame (the result must not depend on it).
+      scratch.rotation = Eigen::Matrix4d::Identity();
+      if (i % 2 == 1) {
+        Eigen::Matrix4d m;
+        for (int r = 0; r < 16; ++r) m(r / 4, r % 4) = noise(rng);
+        scratch.rotation = Eigen::HouseholderQR<Eigen::Matrix4d>(m).householderQ();
+      }
       const double cb = FastSearch(sets, n, target, &scratch, &b, nullptr);
       visits += scratch.visits;
       std::array<int, kNumLegs> c3;

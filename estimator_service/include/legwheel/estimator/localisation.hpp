@@ -87,6 +87,10 @@ struct SearchScratch {
   std::array<Entry, kMaxStack> stack;
   std::array<CandidateSet, kNumLegs> filtered;     // candidates surviving the pre-pass
   std::array<std::array<int16_t, kMaxRimCandidates>, kNumLegs> original;  // their indices
+  /// Orthogonal map into the frame the boxes are built in (distances are the same in every
+  /// such frame; a frame aligned with the candidates' spread gives tighter boxes). Leaf costs
+  /// are always summed in the original rows, so the result does not depend on it.
+  Eigen::Matrix4d rotation = Eigen::Matrix4d::Identity();
   long visits = 0;  ///< nodes popped in the last fast search (diagnostics)
   int kept = 0;     ///< candidates kept by the pre-pass, all legs (diagnostics)
 };
