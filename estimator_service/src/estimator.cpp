@@ -241,21 +241,11 @@ struct Estimator::Impl {
       // RMS within 0.1 mm and cost up to 4x more). Points are output only for detected stance
       // legs.
       loc_output[leg] = st;
-      if (st && !(s_paper > 1.0)) {
-        StanceLegInput& in = light[num_light++];
-        in.leg = leg;
-        in.theta_rad = th;
-        in.beta_rad = q[BetaIndex(leg)];
-        in.tau_theta = le.f_theta_nm;
-        in.tau_beta = le.tau_beta_nm;
-      }
+      const StanceLegInput in{leg, th, q[BetaIndex(leg)], le.f_theta_nm, le.tau_beta_nm};
       if (s_paper > 1.0) {
-        StanceLegInput& in = stance[num_stance++];
-        in.leg = leg;
-        in.theta_rad = th;
-        in.beta_rad = q[BetaIndex(leg)];
-        in.tau_theta = le.f_theta_nm;
-        in.tau_beta = le.tau_beta_nm;
+        stance[num_stance++] = in;
+      } else if (st) {
+        light[num_light++] = in;
       }
     }
     for (int i = 0; i < 4; ++i) out->w_body[i] = tau_hat[i];

@@ -731,9 +731,6 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
     prev_seg_leg_[legs[k].leg] = seg_[k];
     prev_alpha_leg_[legs[k].leg] = alpha_[k];
     prev_p_[legs[k].leg] = result->legs[legs[k].leg].p_HoC_H;
-    prev_leg_[k] = legs[k].leg;
-    prev_seg_[k] = seg_[k];
-    prev_alpha_[k] = alpha_[k];
   }
   result->grid_cost = grid_cost;
   result->cost = cost;

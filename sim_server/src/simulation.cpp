@@ -159,6 +159,17 @@ struct LegParts {
   std::array<std::array<std::pair<int, btVector3>, 10>, 2> points;
 };
 
+// The rim of a rim-terrain manifold (nullptr for any other pair); *rim_is_body0 says which
+// body of the manifold it is.
+const RimInfo* TerrainRim(const btPersistentManifold* man, bool* rim_is_body0) {
+  const auto* r0 = static_cast<const RimInfo*>(man->getBody0()->getUserPointer());
+  const auto* r1 = static_cast<const RimInfo*>(man->getBody1()->getUserPointer());
+  const RimInfo* rim = r0 ? r0 : r1;
+  const btCollisionObject* other = r0 ? man->getBody1() : man->getBody0();
+  *rim_is_body0 = r0 != nullptr;
+  return rim && other->getUserIndex() == kTagTerrain ? rim : nullptr;
+}
+
 }  // namespace
 
 struct Simulation::Impl {
@@ -645,11 +656,9 @@ void Simulation::Impl::FillTruth(GroundTruth* t) const {
   const int nm = d->getNumManifolds();
   for (int m = 0; m < nm; ++m) {
     const btPersistentManifold* man = d->getManifoldByIndexInternal(m);
-    const auto* r0 = static_cast<const RimInfo*>(man->getBody0()->getUserPointer());
-    const auto* r1 = static_cast<const RimInfo*>(man->getBody1()->getUserPointer());
-    const RimInfo* rim = r0 ? r0 : r1;
-    const btCollisionObject* other = r0 ? man->getBody1() : man->getBody0();
-    if (!rim || other->getUserIndex() != kTagTerrain) continue;
+    bool r0 = false;
+    const RimInfo* rim = TerrainRim(man, &r0);
+    if (!rim) continue;
     const double sign = r0 ? 1.0 : -1.0;
     for (int i = 0; i < man->getNumContacts(); ++i) {
       const btManifoldPoint& pt = man->getContactPoint(i);
@@ -677,11 +686,9 @@ void Simulation::Impl::FillTruth(GroundTruth* t) const {
   one_patch.fill(true);
   for (int m = 0; m < nm; ++m) {
     const btPersistentManifold* man = d->getManifoldByIndexInternal(m);
-    const auto* r0 = static_cast<const RimInfo*>(man->getBody0()->getUserPointer());
-    const auto* r1 = static_cast<const RimInfo*>(man->getBody1()->getUserPointer());
-    const RimInfo* rim = r0 ? r0 : r1;
-    const btCollisionObject* other = r0 ? man->getBody1() : man->getBody0();
-    if (!rim || other->getUserIndex() != kTagTerrain || fn_sum[rim->leg] <= 0.0) continue;
+    bool r0 = false;
+    const RimInfo* rim = TerrainRim(man, &r0);
+    if (!rim || fn_sum[rim->leg] <= 0.0) continue;
     const btVector3 cop = p_sum_W[rim->leg] / fn_sum[rim->leg];
     for (int i = 0; i < man->getNumContacts(); ++i) {
       const btManifoldPoint& pt = man->getContactPoint(i);

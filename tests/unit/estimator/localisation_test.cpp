@@ -95,24 +95,30 @@ class LocalisationTest : public ::testing::Test {
   // sigma_min of d(sum W_i)/d(alpha) (weighted rows, 4 x n) >= kMinSigma (N/rad), so one grid
   // step (5 deg) off the truth costs at least (kMinSigma * 0.087)^2.
   static constexpr double kMinSigma = 5.0;
+  // Scaled base rows of leg k's estimated wrench if it acted at alpha on its true segment
+  // (p_H: that rim point).
+  Vec4 ScaledLegWrench(const Case& cs, int k, const RimGeometry& geom, double alpha,
+                       const LocalisationConfig& lc, Eigen::Vector2d* p_H = nullptr) const {
+    const TrueContact& c = cs.c[k];
+    const RimPoint rp = EvaluateRimPoint(geom, c.segment, alpha, cs.in[k].beta_rad);
+    if (p_H != nullptr) *p_H = rp.p_H;
+    const Eigen::Vector2d tau_eta(cs.in[k].tau_theta, cs.in[k].tau_beta);
+    const Eigen::Vector2d f = rp.J_eta.transpose().inverse() * tau_eta;
+    const auto Jp = LegPointJacobianW(model, cs.q, c.leg, rp.p_H, rp.J_eta);
+    const Eigen::Vector3d f_W =
+        BaseRotation(cs.q[kIdxRoll], cs.q[kIdxPitch]) * Eigen::Vector3d(f.x(), 0, f.y());
+    Vec4 w = (Jp.transpose() * f_W).head<4>();
+    w[2] *= std::sqrt(lc.roll_torque_weight);
+    w[3] *= std::sqrt(lc.pitch_torque_weight);
+    return w;
+  }
   bool WellPosed(const Case& cs, const LocalisationConfig& lc) {
     Eigen::Matrix<double, 4, Eigen::Dynamic> J(4, cs.n);
     const double sr = std::sqrt(lc.roll_torque_weight), sp = std::sqrt(lc.pitch_torque_weight);
     for (int k = 0; k < cs.n; ++k) {
       const TrueContact& c = cs.c[k];
       const RimGeometry geom = ComputeRimGeometry(robot.linkage, cs.in[k].theta_rad);
-      auto w_of = [&](double a) {
-        const RimPoint rp = EvaluateRimPoint(geom, c.segment, a, cs.in[k].beta_rad);
-        const Eigen::Vector2d tau_eta(cs.in[k].tau_theta, cs.in[k].tau_beta);
-        const Eigen::Vector2d f = rp.J_eta.transpose().inverse() * tau_eta;
-        const auto Jp = LegPointJacobianW(model, cs.q, c.leg, rp.p_H, rp.J_eta);
-        const Eigen::Vector3d f_W = BaseRotation(cs.q[kIdxRoll], cs.q[kIdxPitch]) *
-                                    Eigen::Vector3d(f.x(), 0, f.y());
-        Vec4 w = (Jp.transpose() * f_W).head<4>();
-        w[2] *= sr;
-        w[3] *= sp;
-        return w;
-      };
+      auto w_of = [&](double a) { return ScaledLegWrench(cs, k, geom, a, lc); };
       const double h = 1e-6;
       J.col(k) = (w_of(c.alpha + h) - w_of(c.alpha - h)) / (2 * h);
     }
@@ -128,19 +134,7 @@ class LocalisationTest : public ::testing::Test {
       const TrueContact& c = cs.c[k];
       const RimGeometry geom = ComputeRimGeometry(robot.linkage, cs.in[k].theta_rad);
       const SegmentFrame& f = geom[c.segment];
-      auto wk = [&](double a, Eigen::Vector2d* p) {
-        const RimPoint rp = EvaluateRimPoint(geom, c.segment, a, cs.in[k].beta_rad);
-        *p = rp.p_H;
-        const Eigen::Vector2d tau_eta(cs.in[k].tau_theta, cs.in[k].tau_beta);
-        const Eigen::Vector2d fo = rp.J_eta.transpose().inverse() * tau_eta;
-        const auto Jp = LegPointJacobianW(model, cs.q, c.leg, rp.p_H, rp.J_eta);
-        const Eigen::Vector3d f_W = BaseRotation(cs.q[kIdxRoll], cs.q[kIdxPitch]) *
-                                    Eigen::Vector3d(fo.x(), 0, fo.y());
-        Vec4 w = (Jp.transpose() * f_W).head<4>();
-        w[2] *= sr;
-        w[3] *= sp;
-        return w;
-      };
+      auto wk = [&](double a, Eigen::Vector2d* p) { return ScaledLegWrench(cs, k, geom, a, lc, p); };
       Eigen::Vector2d p;
       const Vec4 others = total - wk(c.alpha, &p);
       const double da = 0.05 * M_PI / 180.0;

@@ -179,7 +179,7 @@ class Localiser {
   double step_rad_ = 0.0, upper_max_rad_ = 0.0;
   double sqrt_w_roll_ = 1.0, sqrt_w_pitch_ = 1.0;  // sqrt of W's torque entries
   double cond_ratio_ = 0.0;  // threshold on |det J| / |J|_F^2
-  double cone_cos_ = 0.0;
+  double cone_cos_ = 0.0;    // cos of the friction cone half-angle (0: no cone test)
   double cone_cos2_ = 0.0;   // its square
   double sqrt_kt_ = 0.0;     // sqrt of the tangential-force weight
   double sqrt_kh_ = 0.0;     // sqrt of the height weight
@@ -189,7 +189,7 @@ class Localiser {
   std::array<bool, kNumLegs> prev_valid_{};          // by leg: in stance at the last Solve
   std::array<Eigen::Vector2d, kNumLegs> prev_p_;     // by leg: last contact point, hip frame
   std::array<RimSegment, kNumLegs> prev_seg_leg_{};  // by leg: last segment
-  std::array<double, kNumLegs> prev_alpha_leg_{};    // by leg: last alpha    // cos of the friction cone half-angle (0: no cone test)
+  std::array<double, kNumLegs> prev_alpha_leg_{};    // by leg: last alpha
   double cr_ = 1, sr_ = 0, cp_ = 1, sp_ = 0;  // attitude of the current Solve
   std::array<StanceLegInput, kNumLegs> in_;
   std::array<RimGeometry, kNumLegs> geom_;
@@ -199,11 +199,8 @@ class Localiser {
   std::array<RimSegment, kNumLegs> seg_;
   SearchScratch scratch_;
   std::array<int, kNumLegs> pick_{};  // incumbent candidate per stance slot (fast search)
-  // Warm start: the previous solution (legs, segments, refined alphas) gives the incumbent.
+  // Warm start: the last Solve succeeded with this many legs (0: seed from the lowest points).
   int prev_num_ = 0;
-  std::array<int, kNumLegs> prev_leg_{};
-  std::array<RimSegment, kNumLegs> prev_seg_{};
-  std::array<double, kNumLegs> prev_alpha_{};
 };
 
 }  // namespace legwheel
