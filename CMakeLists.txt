@@ -10,6 +10,13 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# ccache (installed by scripts/setup.sh) makes rebuilds and fresh clones cheap.
+find_program(LEGWHEEL_CCACHE ccache)
+if(LEGWHEEL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${LEGWHEEL_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${LEGWHEEL_CCACHE})
+endif()
+
 option(LEGWHEEL_BUILD_TESTS "Build unit and integration tests" ON)
 option(LEGWHEEL_BUILD_BENCH "Build benchmarks" ON)
 option(LEGWHEEL_WITH_SIM "Build the Bullet simulation (sim_server)" ON)

@@ -58,7 +58,8 @@ int main(int argc, char** argv) {
     if (json_path.empty()) json_path = dir + "/estimator_metrics.json";
     const legwheel::RobotDescription robot = legwheel::LoadRobotDescription(robot_path);
     const legwheel::EstimatorConfig cfg = legwheel::LoadEstimatorConfig(config_path);
-    const auto samples = legwheel::ReadCsv<legwheel::SensorSample>(dir + "/" + legwheel::kSensorsCsv);
+    const auto samples =
+        legwheel::ReadCsv<legwheel::SensorSample>(dir + "/" + legwheel::kSensorsCsv);
     log->info("{} samples from {}", samples.size(), dir);
     const auto final_est = Run(robot, cfg, legwheel::DetectorMode::kFinal, samples,
                                dir + "/" + prefix + legwheel::kEstimatesCsv);
@@ -77,15 +78,16 @@ int main(int argc, char** argv) {
        << "\",\n  \"settle_time_s\": " << opt.settle_time_s
        << ",\n  \"cycle_period_s\": " << opt.cycle_period_s
        << ",\n  \"truth_contact_threshold\": \"as recorded by sim_server (truth.csv contact flag)\""
-       << ",\n  \"paper\": " << legwheel::ToJson(m_paper, 4) << ",\n  \"final\": "
-       << legwheel::ToJson(m_final, 4) << "\n}\n";
+       << ",\n  \"paper\": " << legwheel::ToJson(m_paper, 4)
+       << ",\n  \"final\": " << legwheel::ToJson(m_final, 4) << "\n}\n";
     for (const auto* m : {&m_paper, &m_final}) {
-      log->info("{}: single-leg {:.2f} %, overall {:.2f} %, P {:.3f} R {:.3f}, point RMS {:.1f} mm "
-                "(coverage {:.1f} %), TD delay {:.1f} ms, LO delay {:.1f} ms, step p99 {:.1f} us",
-                m == &m_paper ? "paper" : "final", 100 * m->single_leg_accuracy,
-                100 * m->overall_accuracy, m->precision, m->recall, 1e3 * m->point_error_m.rms,
-                100 * m->point_coverage, m->touchdown.delay_ms.mean, m->liftoff.delay_ms.mean,
-                m->compute_time_us.p99);
+      log->info(
+          "{}: single-leg {:.2f} %, overall {:.2f} %, P {:.3f} R {:.3f}, point RMS {:.1f} mm "
+          "(coverage {:.1f} %), TD delay {:.1f} ms, LO delay {:.1f} ms, step p99 {:.1f} us",
+          m == &m_paper ? "paper" : "final", 100 * m->single_leg_accuracy,
+          100 * m->overall_accuracy, m->precision, m->recall, 1e3 * m->point_error_m.rms,
+          100 * m->point_coverage, m->touchdown.delay_ms.mean, m->liftoff.delay_ms.mean,
+          m->compute_time_us.p99);
     }
     log->info("metrics written to {}", json_path);
   } catch (const std::exception& e) {

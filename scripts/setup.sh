@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config ccache
+  clang-format                               # the format check of scripts/test.sh
   libbullet-dev libbullet-extras-dev         # physics (double precision: the -float64 libraries)
   cyclonedds-dev cyclonedds-tools            # DDS transport (C API, idlc)
   libeigen3-dev libspdlog-dev libyaml-cpp-dev libcli11-dev

@@ -1,7 +1,6 @@
 // sim_server: the Bullet simulation of the leg-wheel robot, headless. Parses options, loads
 // the robot description and sim config, runs a scenario, records, writes summary.json.
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -28,15 +27,18 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario, "stand, walk, hybrid, trot, climb, wheel");
   app.add_option("--duration", duration_s, "sim seconds to run")->check(CLI::Range(0.001, 1e6));
   app.add_option("--seed", seed, "sensor noise seed (default: sim.yaml sensors.seed)");
-  app.add_option("--record", record_dir, "folder for sensors.csv, truth.csv, commands.csv, summary.json");
+  app.add_option("--record", record_dir,
+                 "folder for sensors.csv, truth.csv, commands.csv, summary.json");
   app.add_option("--config", robot_path, "robot description YAML");
   app.add_option("--sim-config", sim_path, "simulation YAML");
-  app.add_option("--terrain", terrain, "override terrain.type")->check(CLI::IsMember({"flat", "stairs"}));
+  app.add_option("--terrain", terrain, "override terrain.type")
+      ->check(CLI::IsMember({"flat", "stairs"}));
   app.add_option("--log-level", log_level, "trace..off");
   gaits::GaitOptions gait_options;  // --speed, --stand-height, ... (NaN: the gait file's value)
   gaits::AddGaitOptions(app, &gait_options);
   double progress_s = 0.0;
-  app.add_option("--progress", progress_s, "log progress every this many simulated seconds (0: off)")
+  app.add_option("--progress", progress_s,
+                 "log progress every this many simulated seconds (0: off)")
       ->check(CLI::Range(0.0, 1e6));
 #ifdef LEGWHEEL_WITH_DDS
   // DDS (issue 6): clock mode and where to talk; "offline" runs without DDS.
@@ -69,7 +71,8 @@ int main(int argc, char** argv) {
     sim::SimConfig config = sim::LoadSimConfig(sim_path);
     if (seed >= 0) config.noise.seed = static_cast<uint64_t>(seed);
     if (!terrain.empty()) {
-      config.terrain.type = terrain == "stairs" ? sim::TerrainType::kStairs : sim::TerrainType::kFlat;
+      config.terrain.type =
+          terrain == "stairs" ? sim::TerrainType::kStairs : sim::TerrainType::kFlat;
     } else if (scenario == "climb") {
       config.terrain.type = sim::TerrainType::kStairs;  // the climb needs its stair
     }
@@ -145,10 +148,10 @@ int main(int argc, char** argv) {
       }
 #endif
       if (progress_s > 0.0 && out.truth.stamp_s >= next_progress_s) {
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                             run_start).count();
-        log->info("{}: {:.1f} / {:.1f} s simulated, {:.0f} samples/s", scenario,
-                  out.truth.stamp_s, duration_s, (k + 1) / std::max(elapsed, 1e-9));
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+        log->info("{}: {:.1f} / {:.1f} s simulated, {:.0f} samples/s", scenario, out.truth.stamp_s,
+                  duration_s, (k + 1) / std::max(elapsed, 1e-9));
         next_progress_s += progress_s;
       }
       if (runner.source().Done(out.truth.stamp_s)) break;
@@ -162,24 +165,27 @@ int main(int argc, char** argv) {
       }
       const transport::LatencySummary lat = loop->bridge().LatencyStats();
       const transport::SimLoopStats st = loop->stats();
-      log->info("DDS: {} estimates for {} samples; e2e latency p50 {:.1f} us, p99 {:.1f} us, max "
-                "{:.1f} us; deadline misses {}, bridge-blocked ticks {}",
-                loop->bridge().counters().estimates_received, st.ticks, lat.p50_us, lat.p99_us,
-                lat.max_us, st.deadline_misses, st.bridge_blocked_ticks);
+      log->info(
+          "DDS: {} estimates for {} samples; e2e latency p50 {:.1f} us, p99 {:.1f} us, max "
+          "{:.1f} us; deadline misses {}, bridge-blocked ticks {}",
+          loop->bridge().counters().estimates_received, st.ticks, lat.p50_us, lat.p99_us,
+          lat.max_us, st.deadline_misses, st.bridge_blocked_ticks);
     }
 #endif
     if (!record_dir.empty()) {
-      const std::string summary_path = (std::filesystem::path(record_dir) / "summary.json").string();
+      const std::string summary_path =
+          (std::filesystem::path(record_dir) / "summary.json").string();
       std::string extra;
 #ifdef LEGWHEEL_WITH_DDS
       if (loop) extra = loop->SummaryJsonMembers();
 #endif
       summary.WriteJson(summary_path, scenario, config.noise.seed, extra);
     }
-    log->info("done: {:.3f} s simulated, real-time factor {:.1f}, max closure error {:.4f} mm, "
-              "mean normal force / weight {:.4f}, fell {}",
-              summary.DurationS(), summary.RealtimeFactor(), summary.MaxClosureErrorM() * 1e3,
-              summary.MeanTotalNormalForceN() / runner.simulation().TotalWeightN(), summary.Fell());
+    log->info(
+        "done: {:.3f} s simulated, real-time factor {:.1f}, max closure error {:.4f} mm, "
+        "mean normal force / weight {:.4f}, fell {}",
+        summary.DurationS(), summary.RealtimeFactor(), summary.MaxClosureErrorM() * 1e3,
+        summary.MeanTotalNormalForceN() / runner.simulation().TotalWeightN(), summary.Fell());
   } catch (const std::exception& e) {
     log->error("{}", e.what());
     return 1;

@@ -13,8 +13,8 @@ namespace {
 
 // {"theta_rad":..,"beta_rad":..,"points":{"R":{"A":[x,z],..},"L":{..}},
 //  "segments":{"upper_L":[[x,z],..],..}} with 16 surface points per segment.
-void PrintJson(const legwheel::RobotDescription& robot, const legwheel::LegPoints& lp,
-               double theta, double beta) {
+void PrintJson(const legwheel::RobotDescription& robot, const legwheel::LegPoints& lp, double theta,
+               double beta) {
   using namespace legwheel;
   std::printf("{\"theta_rad\": %.9f, \"beta_rad\": %.9f, \"points\": {", theta, beta);
   const char* names[] = {"A", "B", "C", "D", "E", "F", "G", "H", "U", "L"};
@@ -79,7 +79,8 @@ int main(int argc, char** argv) {
       const SidePoints& p = lp.side[s];
       const Vec2* pts[] = {&p.A, &p.B, &p.C, &p.D, &p.E, &p.F, &p.G, &p.H, &p.U, &p.L};
       std::printf("  side %s:", s == 0 ? "R" : "L");
-      for (int k = 0; k < 10; ++k) std::printf(" %s(%+.5f, %+.5f)", names[k], pts[k]->x(), pts[k]->y());
+      for (int k = 0; k < 10; ++k)
+        std::printf(" %s(%+.5f, %+.5f)", names[k], pts[k]->x(), pts[k]->y());
       std::printf("\n");
     }
     std::printf("  |OG| = %.5f m\n", lp.side[0].G.norm());
@@ -98,9 +99,10 @@ int main(int argc, char** argv) {
     std::printf("  R_m(theta) = %+.6e %+.6e t %+.6e t^2 %+.6e t^3 %+.6e t^4   max error %.2e m\n",
                 fits.R_m.c[0], fits.R_m.c[1], fits.R_m.c[2], fits.R_m.c[3], fits.R_m.c[4],
                 fits.R_m_max_error);
-    std::printf("  I_c(theta) = %+.6e %+.6e t %+.6e t^2 %+.6e t^3 %+.6e t^4   max error %.2e kg m^2\n",
-                fits.I_c.c[0], fits.I_c.c[1], fits.I_c.c[2], fits.I_c.c[3], fits.I_c.c[4],
-                fits.I_c_max_error);
+    std::printf(
+        "  I_c(theta) = %+.6e %+.6e t %+.6e t^2 %+.6e t^3 %+.6e t^4   max error %.2e kg m^2\n",
+        fits.I_c.c[0], fits.I_c.c[1], fits.I_c.c[2], fits.I_c.c[3], fits.I_c.c[4],
+        fits.I_c_max_error);
     std::printf("  at theta: fitted R_m = %.5f m, I_c = %.6f kg m^2\n", fits.R_m.Eval(theta),
                 fits.I_c.Eval(theta));
   } catch (const ConfigError& e) {

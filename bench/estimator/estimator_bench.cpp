@@ -39,9 +39,8 @@ const Inputs& MakeInputs(int n) {
   static const RobotDescription robot = test::TestRobot();
   static const DynamicsModel model = MakeDynamicsModel(robot);
   test::ModelSim sim(robot, model);
-  static const std::array<std::array<int, 4>, 5> kLegs = {{{0, 0, 0, 0}, {kLF, 0, 0, 0},
-                                                           {kLF, kRH, 0, 0}, {kLF, kRH, kRF, 0},
-                                                           {kLF, kRH, kRF, kLH}}};
+  static const std::array<std::array<int, 4>, 5> kLegs = {
+      {{0, 0, 0, 0}, {kLF, 0, 0, 0}, {kLF, kRH, 0, 0}, {kLF, kRH, kRF, 0}, {kLF, kRH, kRF, kLH}}};
   std::array<bool, kNumLegs> stance{};
   for (int k = 0; k < n; ++k) stance[kLegs[n][k]] = true;
   VecQ q0 = test::NominalPose();
@@ -184,8 +183,8 @@ void BM_Localise(benchmark::State& state) {
       const double a = g[seg].alpha_min + (g[seg].alpha_max - g[seg].alpha_min) * u(rng);
       const RimPoint rp = EvaluateRimPoint(g, seg, a, beta);
       const double N = 30 + 60 * u(rng);
-      const Eigen::Vector2d f = -N * rp.n_H + 0.5 * N * (u(rng) - 0.5) *
-                                                 Eigen::Vector2d(-rp.n_H.y(), rp.n_H.x());
+      const Eigen::Vector2d f =
+          -N * rp.n_H + 0.5 * N * (u(rng) - 0.5) * Eigen::Vector2d(-rp.n_H.y(), rp.n_H.x());
       const Eigen::Vector2d te = rp.J_eta.transpose() * f;
       c.in[k] = {k, theta, beta, te.x(), te.y()};
       c.w += loc.LegWrench(k, rp.p_H, f);
@@ -207,7 +206,6 @@ void StepArgs(benchmark::internal::Benchmark* b) {
   b->ArgNames({"stance", "fast"});
   b->Unit(benchmark::kMicrosecond);
 }
-
 
 // Full Step() over a sim_server recording (sensors.csv of the Bullet co-simulation), with the
 // shipped estimator config: the per-sample time of every sample and of the samples whose

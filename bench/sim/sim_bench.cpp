@@ -6,10 +6,9 @@
 // and "energy" (the energy test's suspended leg, motors off, released at --energy-amplitude).
 // Real-time factors come from this thread's CPU time (the machine is shared, wall time would
 // measure the neighbours); --repeat N keeps the fastest of N runs per case.
-#include <CLI/CLI.hpp>
-
 #include <time.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -40,7 +39,7 @@ struct Variant {
   int min_iterations = 0;     // 0: = iterations (fixed count)
   int wheel_iterations = -1;  // -1: keep the config's
   double wheel_warm = -1.0;   // -1: keep the config's
-  int stop_solver = -1;      // -1: keep the config's, 0: PGS, 1: Dantzig
+  int stop_solver = -1;       // -1: keep the config's, 0: PGS, 1: Dantzig
   int solver = -1;            // -1: keep the config's, 0: PGS, 1: Dantzig, 2: adaptive
 };
 
@@ -75,7 +74,8 @@ std::unique_ptr<gaits::CommandSource> MakeSource(const RobotDescription& robot, 
         "sweep", robot, pose, [t0, t1](double t, std::array<LegAngles, kNumLegs>* legs) {
           // 0.3 s up, 0.3 s down, repeated (smooth cosine profile).
           const double ph = std::fmod(t, 0.6) / 0.3;
-          const double s = ph < 1.0 ? 0.5 - 0.5 * std::cos(M_PI * ph) : 0.5 + 0.5 * std::cos(M_PI * (ph - 1.0));
+          const double s =
+              ph < 1.0 ? 0.5 - 0.5 * std::cos(M_PI * ph) : 0.5 + 0.5 * std::cos(M_PI * (ph - 1.0));
           for (auto& l : *legs) l = {t0 + (t1 - t0) * s, 0.0};
         });
   }
@@ -85,8 +85,8 @@ std::unique_ptr<gaits::CommandSource> MakeSource(const RobotDescription& robot, 
     gaits::InitialPose pose;
     for (auto& l : pose.legs) l = {robot.theta_max, g_energy_amplitude_rad};
     pose.body_height_m = 1.0;
-    return std::make_unique<sim::ScriptedSource>(
-        "energy", robot, pose, [](double, std::array<LegAngles, kNumLegs>*) {});
+    return std::make_unique<sim::ScriptedSource>("energy", robot, pose,
+                                                 [](double, std::array<LegAngles, kNumLegs>*) {});
   }
   if (c == "roll") {  // the same roll as SimRolling.WheelModeRollsWithSmoothForceAndContact
     const double rho = robot.linkage.R + robot.linkage.r, omega = 2.0, t_ramp = 0.5;
@@ -112,7 +112,8 @@ std::unique_ptr<gaits::CommandSource> MakeSource(const RobotDescription& robot, 
   return gaits::CreateCommandSource(c, robot, opt);
 }
 
-Result Run(const RobotDescription& robot, sim::SimConfig cfg, const std::string& c, double duration_s) {
+Result Run(const RobotDescription& robot, sim::SimConfig cfg, const std::string& c,
+           double duration_s) {
   std::unique_ptr<gaits::CommandSource> src = MakeSource(robot, &cfg, c);
   sim::SimRunner runner(robot, cfg, std::move(src));
   const long ticks = std::lround(duration_s * cfg.physics.control_rate_hz);
@@ -141,12 +142,17 @@ Result Run(const RobotDescription& robot, sim::SimConfig cfg, const std::string&
     const double e = runner.simulation().ClosureErrorM();
     ce += e;
     r.closure_max = std::max(r.closure_max, e);
-    if (k == ticks / 5) { x0 = out.truth.p_WB[0]; z0 = out.truth.p_WB[2]; }
+    if (k == ticks / 5) {
+      x0 = out.truth.p_WB[0];
+      z0 = out.truth.p_WB[2];
+    }
     if (k == ticks - 1) r.drift = std::hypot(out.truth.p_WB[0] - x0, out.truth.p_WB[2] - z0);
     if (k >= settle && (c == "wheel" || c == "roll")) {
       for (int leg = 0; leg < kNumLegs; ++leg) {
-        if (out.truth.legs[leg].contact) fn_leg[leg].push_back(out.truth.legs[leg].normal_force_n);
-        else ++r.lost;
+        if (out.truth.legs[leg].contact)
+          fn_leg[leg].push_back(out.truth.legs[leg].normal_force_n);
+        else
+          ++r.lost;
       }
     }
     if (c != "sweep" && c != "energy" && out.truth.p_WB[2] < cfg.truth.fall_height_m) r.fell = true;
@@ -169,7 +175,8 @@ Result Run(const RobotDescription& robot, sim::SimConfig cfg, const std::string&
     r.ripple = std::max(r.ripple, dev / mean);
   }
   // The unit test's scale: m g 0.18 m (1 - cos amplitude), the energy the swing converts.
-  const double swing = robot.LegMass() * robot.gravity_mps2 * 0.18 * (1 - std::cos(g_energy_amplitude_rad));
+  const double swing =
+      robot.LegMass() * robot.gravity_mps2 * 0.18 * (1 - std::cos(g_energy_amplitude_rad));
   r.energy_band = (e_max - e_min) / swing;
   r.energy_drift = (e_last - e0) / swing;
   r.points = points_n ? points_sum / points_n : 0.0;
@@ -198,21 +205,27 @@ int main(int argc, char** argv) {
   std::string sim_path = DefaultConfigPath("sim.yaml");
   std::string cases_arg = "stand,sweep,walk,hybrid,trot,climb,wheel,roll,energy";
   std::string variants_arg = "default";
-  app.add_option("--duration", duration, "sim seconds per case (sweep: at most 1.2 s; roll: at least 5.5 s; climb: at least 30 s, the stairs start at ~10 s; energy: 2 s)");
+  app.add_option("--duration", duration,
+                 "sim seconds per case (sweep: at most 1.2 s; roll: at least 5.5 s; climb: at "
+                 "least 30 s, the stairs start at ~10 s; energy: 2 s)");
   app.add_option("--sim-config", sim_path, "base simulation YAML");
-  app.add_option("--cases", cases_arg, "comma list of stand,sweep,walk,hybrid,trot,climb,wheel,roll,energy");
+  app.add_option("--cases", cases_arg,
+                 "comma list of stand,sweep,walk,hybrid,trot,climb,wheel,roll,energy");
   app.add_option("--variants", variants_arg, "comma list of variant names, 'default' or 'all'");
   double amp_deg = 70.0;
-  app.add_option("--energy-amplitude", amp_deg, "energy case: release angle beta, deg")->check(CLI::Range(1.0, 120.0));
-  app.add_option("--repeat", repeat, "runs per case; the fastest CPU time is shown")->check(CLI::Range(1, 100));
+  app.add_option("--energy-amplitude", amp_deg, "energy case: release angle beta, deg")
+      ->check(CLI::Range(1.0, 120.0));
+  app.add_option("--repeat", repeat, "runs per case; the fastest CPU time is shown")
+      ->check(CLI::Range(1, 100));
   CLI11_PARSE(app, argc, argv);
   g_energy_amplitude_rad = amp_deg * M_PI / 180.0;
   const RobotDescription robot = LoadRobotDescription(DefaultConfigPath("robot.yaml"));
   const sim::SimConfig base = sim::LoadSimConfig(sim_path);
   const sim::PhysicsConfig& p = base.physics;
   const std::vector<Variant> all = {
-      {"default", p.solver_iterations, p.substeps, p.erp_closure, p.warmstart, p.two_friction_directions,
-       p.erp_friction, p.erp_contact, p.residual_threshold_ns, p.friction_warmstart, p.min_solver_iterations},
+      {"default", p.solver_iterations, p.substeps, p.erp_closure, p.warmstart,
+       p.two_friction_directions, p.erp_friction, p.erp_contact, p.residual_threshold_ns,
+       p.friction_warmstart, p.min_solver_iterations},
       {"it10", 10, 1, 0.9, 0.85, true},
       {"it20", 20, 1, 0.9, 0.85, true},
       {"it50", 50, 1, 0.9, 0.85, true},
@@ -226,17 +239,23 @@ int main(int argc, char** argv) {
       {"adapt8..20", 20, 1, 0.9, 0.85, true, 0.2, 0.2, 0.0, 0.0, 8},
       {"adapt10..30", 30, 1, 0.9, 0.85, true, 0.2, 0.2, 0.0, 0.0, 10},
       {"wheel-pgs80", p.solver_iterations, 1, p.erp_closure, p.warmstart, p.two_friction_directions,
-       p.erp_friction, p.erp_contact, 0.0, p.friction_warmstart, p.min_solver_iterations, 80, 0.2, 0},
+       p.erp_friction, p.erp_contact, 0.0, p.friction_warmstart, p.min_solver_iterations, 80, 0.2,
+       0},
       {"wheel-pgs40", p.solver_iterations, 1, p.erp_closure, p.warmstart, p.two_friction_directions,
-       p.erp_friction, p.erp_contact, 0.0, p.friction_warmstart, p.min_solver_iterations, 40, 0.2, 0},
-      {"wheel-dantzig", p.solver_iterations, 1, p.erp_closure, p.warmstart, p.two_friction_directions,
-       p.erp_friction, p.erp_contact, 0.0, p.friction_warmstart, p.min_solver_iterations, -1, -1.0, 1},
+       p.erp_friction, p.erp_contact, 0.0, p.friction_warmstart, p.min_solver_iterations, 40, 0.2,
+       0},
+      {"wheel-dantzig", p.solver_iterations, 1, p.erp_closure, p.warmstart,
+       p.two_friction_directions, p.erp_friction, p.erp_contact, 0.0, p.friction_warmstart,
+       p.min_solver_iterations, -1, -1.0, 1},
       {"dantzig", p.solver_iterations, 1, p.erp_closure, p.warmstart, p.two_friction_directions,
-       p.erp_friction, p.erp_contact, 0.0, p.friction_warmstart, p.min_solver_iterations, -1, -1.0, 1, 1},
+       p.erp_friction, p.erp_contact, 0.0, p.friction_warmstart, p.min_solver_iterations, -1, -1.0,
+       1, 1},
       {"adaptive-dz", p.solver_iterations, 1, p.erp_closure, p.warmstart, p.two_friction_directions,
-       p.erp_friction, p.erp_contact, 0.0, p.friction_warmstart, p.min_solver_iterations, -1, -1.0, 1, 2},
+       p.erp_friction, p.erp_contact, 0.0, p.friction_warmstart, p.min_solver_iterations, -1, -1.0,
+       1, 2},
       {"pgs", p.solver_iterations, 1, p.erp_closure, p.warmstart, p.two_friction_directions,
-       p.erp_friction, p.erp_contact, 0.0, p.friction_warmstart, p.min_solver_iterations, -1, -1.0, 1, 0},
+       p.erp_friction, p.erp_contact, 0.0, p.friction_warmstart, p.min_solver_iterations, -1, -1.0,
+       1, 0},
   };
   std::vector<const Variant*> variants;
   for (const std::string& name : Split(variants_arg)) {
@@ -256,17 +275,21 @@ int main(int argc, char** argv) {
   }
   const std::vector<std::string> cases = Split(cases_arg);
   for (const std::string& c : cases) {
-    static const std::vector<std::string> known = {"stand", "sweep", "walk", "hybrid", "trot", "climb", "wheel", "roll", "energy"};
+    static const std::vector<std::string> known = {"stand", "sweep", "walk", "hybrid", "trot",
+                                                   "climb", "wheel", "roll", "energy"};
     if (std::find(known.begin(), known.end(), c) == known.end()) {
       std::fprintf(stderr, "sim_bench: unknown case '%s'\n", c.c_str());
       return 2;
     }
   }
-  std::printf("sim_bench: %s, %.1f s per case (sweep <= 1.2 s, roll >= 5.5 s, climb >= 30 s, energy 2 s), fastest of %d; "
-              "us/tick and RTF from this thread's CPU time; closure errors in um; pts: mean contact points per touching leg\n",
-              sim_path.c_str(), duration, repeat);
-  std::printf("%-14s %-7s %8s %6s %9s %9s %5s %s\n", "variant", "case", "us/tick", "RTF", "clos.max",
-              "clos.avg", "pts", "extra");
+  std::printf(
+      "sim_bench: %s, %.1f s per case (sweep <= 1.2 s, roll >= 5.5 s, climb >= 30 s, energy 2 s), "
+      "fastest of %d; "
+      "us/tick and RTF from this thread's CPU time; closure errors in um; pts: mean contact points "
+      "per touching leg\n",
+      sim_path.c_str(), duration, repeat);
+  std::printf("%-14s %-7s %8s %6s %9s %9s %5s %s\n", "variant", "case", "us/tick", "RTF",
+              "clos.max", "clos.avg", "pts", "extra");
   for (const Variant* v : variants) {
     sim::SimConfig cfg = base;
     cfg.physics.solver_iterations = v->iterations;
@@ -286,9 +309,14 @@ int main(int argc, char** argv) {
                            : v->solver == 2 ? sim::SolverKind::kAdaptive
                                             : sim::SolverKind::kPgs;
     }
-    if (v->stop_solver >= 0) cfg.physics.stop_solver = v->stop_solver ? sim::SolverKind::kDantzig : sim::SolverKind::kPgs;
+    if (v->stop_solver >= 0)
+      cfg.physics.stop_solver = v->stop_solver ? sim::SolverKind::kDantzig : sim::SolverKind::kPgs;
     for (const std::string& c : cases) {
-      const double d = c == "sweep" ? std::min(duration, 1.2) : c == "energy" ? 2.0 : c == "climb" ? std::max(duration, 30.0) : c == "roll" ? std::max(duration, 5.5) : duration;
+      const double d = c == "sweep"    ? std::min(duration, 1.2)
+                       : c == "energy" ? 2.0
+                       : c == "climb"  ? std::max(duration, 30.0)
+                       : c == "roll"   ? std::max(duration, 5.5)
+                                       : duration;
       Result best;
       for (int k = 0; k < repeat; ++k) {
         const Result r = Run(robot, cfg, c, d);
@@ -296,19 +324,22 @@ int main(int argc, char** argv) {
       }
       char extra[128] = "";
       if (c == "stand") {
-        std::snprintf(extra, sizeof extra, "Fn/W %.4f drift %.2f mm", best.force_ratio, best.drift * 1e3);
+        std::snprintf(extra, sizeof extra, "Fn/W %.4f drift %.2f mm", best.force_ratio,
+                      best.drift * 1e3);
       } else if (c == "wheel" || c == "roll") {
         std::snprintf(extra, sizeof extra, "ripple %.1f %% lost %d%s", best.ripple * 100, best.lost,
                       best.fell ? " FELL" : "");
       } else if (c == "energy") {
-        std::snprintf(extra, sizeof extra, "energy band %.2f %%, end-start %+.2f %% of swing, theta %.1f..%.1f deg",
+        std::snprintf(extra, sizeof extra,
+                      "energy band %.2f %%, end-start %+.2f %% of swing, theta %.1f..%.1f deg",
                       best.energy_band * 100, best.energy_drift * 100, best.theta_lo * 180 / M_PI,
                       best.theta_hi * 180 / M_PI);
       } else if (best.fell) {
         std::snprintf(extra, sizeof extra, "FELL");
       }
-      std::printf("%-14s %-7s %8.1f %6.2f %9.1f %9.1f %5.2f %s\n", v->name.c_str(), c.c_str(), best.us_per_tick,
-                  best.rtf, best.closure_max * 1e6, best.closure_mean * 1e6, best.points, extra);
+      std::printf("%-14s %-7s %8.1f %6.2f %9.1f %9.1f %5.2f %s\n", v->name.c_str(), c.c_str(),
+                  best.us_per_tick, best.rtf, best.closure_max * 1e6, best.closure_mean * 1e6,
+                  best.points, extra);
       std::fflush(stdout);
     }
   }

@@ -85,8 +85,7 @@ double ConfigReader::Number(const std::string& key, double min, double max) cons
   return v;
 }
 
-double ConfigReader::Number(const std::string& key, double min, double max,
-                            double fallback) const {
+double ConfigReader::Number(const std::string& key, double min, double max, double fallback) const {
   return Has(key) ? Number(key, min, max) : fallback;
 }
 
@@ -101,7 +100,8 @@ long ConfigReader::Integer(const std::string& key, long min, long max) const {
   } catch (const YAML::Exception&) {
     Fail(key, "expected an integer in " + range);
   }
-  if (v < min || v > max) Fail(key, "value " + n.Scalar() + " is outside the allowed range " + range);
+  if (v < min || v > max)
+    Fail(key, "value " + n.Scalar() + " is outside the allowed range " + range);
   return v;
 }
 
@@ -129,7 +129,8 @@ std::string ConfigReader::String(const std::string& key,
   YAML::Node n = Find(key);
   std::string choices;
   for (const auto& a : allowed) choices += (choices.empty() ? "" : ", ") + a;
-  if (!n.IsDefined()) Fail(key, allowed.empty() ? "missing (string)" : "missing (one of " + choices + ")");
+  if (!n.IsDefined())
+    Fail(key, allowed.empty() ? "missing (string)" : "missing (one of " + choices + ")");
   if (!n.IsScalar()) Fail(key, "expected a string");
   std::string v = n.Scalar();
   if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
@@ -178,17 +179,17 @@ ConfigReader ConfigReader::Section(const std::string& key) const {
 
 void ConfigReader::RejectUnknownKeys(const std::vector<std::string>& known) const {
   std::vector<std::string> unknown;
-  std::function<void(const YAML::Node&, const std::string&)> walk =
-      [&](const YAML::Node& node, const std::string& path) {
-        for (auto it = node.begin(); it != node.end(); ++it) {
-          const std::string key = path + it->first.as<std::string>();
-          if (it->second.IsMap()) {
-            walk(it->second, key + ".");
-          } else if (std::find(known.begin(), known.end(), key) == known.end()) {
-            unknown.push_back(prefix_ + key);
-          }
-        }
-      };
+  std::function<void(const YAML::Node&, const std::string&)> walk = [&](const YAML::Node& node,
+                                                                        const std::string& path) {
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string key = path + it->first.as<std::string>();
+      if (it->second.IsMap()) {
+        walk(it->second, key + ".");
+      } else if (std::find(known.begin(), known.end(), key) == known.end()) {
+        unknown.push_back(prefix_ + key);
+      }
+    }
+  };
   walk(root_, "");
   if (!unknown.empty()) {
     std::string list;

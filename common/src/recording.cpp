@@ -100,7 +100,9 @@ void VisitAll(T& row, F&& f) {
 struct HeaderCollector {
   std::vector<std::string>* out;
   template <class V>
-  void operator()(const std::string& name, const V&) const { out->push_back(name); }
+  void operator()(const std::string& name, const V&) const {
+    out->push_back(name);
+  }
   template <class V, size_t N>
   void operator()(const std::string& name, const std::array<V, N>&,
                   const std::vector<std::string>& sfx) const {
@@ -116,15 +118,32 @@ struct RowWriter {
     if (!*first) std::fputc(',', f);
     *first = false;
   }
-  void Put(double v) const { Sep(); std::fprintf(f, "%.17g", v); }
-  void Put(uint64_t v) const { Sep(); std::fprintf(f, "%" PRIu64, v); }
-  void Put(uint32_t v) const { Sep(); std::fprintf(f, "%" PRIu32, v); }
-  void Put(int v) const { Sep(); std::fprintf(f, "%d", v); }
-  void Put(bool v) const { Sep(); std::fputc(v ? '1' : '0', f); }
+  void Put(double v) const {
+    Sep();
+    std::fprintf(f, "%.17g", v);
+  }
+  void Put(uint64_t v) const {
+    Sep();
+    std::fprintf(f, "%" PRIu64, v);
+  }
+  void Put(uint32_t v) const {
+    Sep();
+    std::fprintf(f, "%" PRIu32, v);
+  }
+  void Put(int v) const {
+    Sep();
+    std::fprintf(f, "%d", v);
+  }
+  void Put(bool v) const {
+    Sep();
+    std::fputc(v ? '1' : '0', f);
+  }
   void Put(RimSegment v) const { Put(static_cast<int>(v)); }
   void Put(ContactState v) const { Put(static_cast<int>(v)); }
   template <class V>
-  void operator()(const std::string&, const V& v) const { Put(v); }
+  void operator()(const std::string&, const V& v) const {
+    Put(v);
+  }
   template <class V, size_t N>
   void operator()(const std::string&, const std::array<V, N>& a,
                   const std::vector<std::string>&) const {
@@ -174,7 +193,9 @@ struct RowReader {
   void Get(RimSegment& v) const { v = static_cast<RimSegment>(GetInt()); }
   void Get(ContactState& v) const { v = static_cast<ContactState>(GetInt()); }
   template <class V>
-  void operator()(const std::string&, V& v) const { Get(v); }
+  void operator()(const std::string&, V& v) const {
+    Get(v);
+  }
   template <class V, size_t N>
   void operator()(const std::string&, std::array<V, N>& a, const std::vector<std::string>&) const {
     for (V& v : a) Get(v);
@@ -263,9 +284,9 @@ std::vector<T> ReadCsv(const std::string& path) {
   return rows;
 }
 
-#define LEGWHEEL_INSTANTIATE(T)                          \
-  template std::vector<std::string> CsvColumns<T>();     \
-  template class CsvWriter<T>;                           \
+#define LEGWHEEL_INSTANTIATE(T)                      \
+  template std::vector<std::string> CsvColumns<T>(); \
+  template class CsvWriter<T>;                       \
   template std::vector<T> ReadCsv<T>(const std::string&);
 LEGWHEEL_INSTANTIATE(SensorSample)
 LEGWHEEL_INSTANTIATE(GroundTruth)

@@ -1,9 +1,8 @@
 // Simplified 12-DOF model: mass matrix, energies and their exact gradients (see dynamics.hpp).
 #include "legwheel/estimator/dynamics.hpp"
 
-#include <cmath>
-
 #include <Eigen/Geometry>
+#include <cmath>
 
 #include "legwheel/dual.hpp"
 
@@ -19,15 +18,15 @@ S PolyEval(const Poly4& p, const S& t) {
 // velocity vector u = [xd, zd, rolld, pitchd, thetad, betad].
 template <class S>
 struct LegTerms {
-  S A[3][6];   // body-frame COM velocity Jacobian v_C_B = A u
-  S a[6];      // leg angular rate about +y: a u
-  S I_c;       // kg m^2
-  S com_z_W;   // (R c)_z: COM height above the body COM in {W'}, m
+  S A[3][6];  // body-frame COM velocity Jacobian v_C_B = A u
+  S a[6];     // leg angular rate about +y: a u
+  S I_c;      // kg m^2
+  S com_z_W;  // (R c)_z: COM height above the body COM in {W'}, m
 };
 
 template <class S>
-void ComputeLegTerms(const DynamicsModel& m, int leg, const S& roll, const S& pitch,
-                     const S& theta, const S& beta, LegTerms<S>* t) {
+void ComputeLegTerms(const DynamicsModel& m, int leg, const S& roll, const S& pitch, const S& theta,
+                     const S& beta, LegTerms<S>* t) {
   using std::cos;
   using std::sin;
   const S cr = cos(roll), sr = sin(roll), cp = cos(pitch), sp = sin(pitch);
@@ -162,8 +161,7 @@ DynamicsModel MakeDynamicsModel(const RobotDescription& robot) {
 }
 
 Eigen::Matrix3d BaseRotation(double roll, double pitch) {
-  const double cr = std::cos(roll), sr = std::sin(roll), cp = std::cos(pitch),
-               sp = std::sin(pitch);
+  const double cr = std::cos(roll), sr = std::sin(roll), cp = std::cos(pitch), sp = std::sin(pitch);
   Eigen::Matrix3d Ry, Rx;
   Ry << cp, 0, sp, 0, 1, 0, -sp, 0, cp;
   Rx << 1, 0, 0, 0, cr, -sr, 0, sr, cr;
@@ -181,10 +179,10 @@ void ComputeMassMatrix(const DynamicsModel& model, const VecQ& q, MatQ* M) {
 
 double KineticEnergy(const DynamicsModel& m, const VecQ& q, const VecQ& qd) {
   const double cr = std::cos(q[kIdxRoll]), sr = std::sin(q[kIdxRoll]);
-  double T = 0.5 * m.m_body * (qd[kIdxX] * qd[kIdxX] + qd[kIdxZ] * qd[kIdxZ]) +
-             0.5 * m.I_body.x() * qd[kIdxRoll] * qd[kIdxRoll] +
-             0.5 * (m.I_body.y() * cr * cr + m.I_body.z() * sr * sr) * qd[kIdxPitch] *
-                 qd[kIdxPitch];
+  double T =
+      0.5 * m.m_body * (qd[kIdxX] * qd[kIdxX] + qd[kIdxZ] * qd[kIdxZ]) +
+      0.5 * m.I_body.x() * qd[kIdxRoll] * qd[kIdxRoll] +
+      0.5 * (m.I_body.y() * cr * cr + m.I_body.z() * sr * sr) * qd[kIdxPitch] * qd[kIdxPitch];
   for (int leg = 0; leg < kNumLegs; ++leg) {
     double u[6];
     LegVelocity(qd, leg, u);
@@ -235,8 +233,7 @@ void EnergyGradients(const DynamicsModel& m, const VecQ& q, const VecQ* qd, VecQ
 }
 }  // namespace
 
-void KineticEnergyGradient(const DynamicsModel& model, const VecQ& q, const VecQ& qd,
-                           VecQ* dT_dq) {
+void KineticEnergyGradient(const DynamicsModel& model, const VecQ& q, const VecQ& qd, VecQ* dT_dq) {
   EnergyGradients(model, q, &qd, dT_dq, nullptr);
 }
 

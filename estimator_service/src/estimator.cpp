@@ -9,13 +9,14 @@
 //      a = R_W'B f_B - g e_z (IMU at the body COM), then the discrete GMO (eq. 11)
 //   6. per-leg wrench -> detector (paper eq. 12 or the HMM)
 //   7. stance legs -> localisation (eqs. 13-18), fast exact grid search + refinement
-#include <chrono>
+#include "legwheel/estimator/estimator.hpp"
+
 #include <Eigen/Cholesky>
+#include <chrono>
 #include <cmath>
 
 #include "legwheel/estimator/detector.hpp"
 #include "legwheel/estimator/dynamics.hpp"
-#include "legwheel/estimator/estimator.hpp"
 #include "legwheel/estimator/localisation.hpp"
 #include "legwheel/estimator/observer.hpp"
 #include "legwheel/linkage.hpp"
@@ -43,8 +44,8 @@ struct Estimator::Impl {
                                                                    : c.observer.cutoff_hz);
     for (auto& d : detectors) d = LegContactDetector(c.detector, c.sample_period_s, lambda_det);
     const double lambda = 2.0 * M_PI * c.observer.cutoff_hz;
-    warmup_samples = static_cast<long>(
-        std::ceil(c.observer.warmup_time_constants / lambda / c.sample_period_s));
+    warmup_samples =
+        static_cast<long>(std::ceil(c.observer.warmup_time_constants / lambda / c.sample_period_s));
     theta_margin = 5.0 * M_PI / 180.0;
     Reset();
   }
@@ -80,8 +81,8 @@ struct Estimator::Impl {
     }
     if (n2 < 0.25 || n2 > 2.25) return false;
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      const double th = 0.5 * (s.motor_angle_rad[2 * leg] - s.motor_angle_rad[2 * leg + 1]) +
-                        model.theta0;
+      const double th =
+          0.5 * (s.motor_angle_rad[2 * leg] - s.motor_angle_rad[2 * leg + 1]) + model.theta0;
       if (th < model.theta_min - theta_margin || th > model.theta_max + theta_margin) return false;
     }
     return true;
@@ -141,8 +142,8 @@ struct Estimator::Impl {
     qd[kIdxRoll] = euler_rates.x();
     qd[kIdxPitch] = euler_rates.y();
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      const LegAngles a = ToLegAngles({s.motor_angle_rad[2 * leg], s.motor_angle_rad[2 * leg + 1]},
-                                      model.theta0);
+      const LegAngles a =
+          ToLegAngles({s.motor_angle_rad[2 * leg], s.motor_angle_rad[2 * leg + 1]}, model.theta0);
       AngleRateFilter& ft = leg_filters[2 * leg];
       AngleRateFilter& fb = leg_filters[2 * leg + 1];
       ft.Update(gains, a.theta_rad);
@@ -339,7 +340,8 @@ struct Estimator::Impl {
   /// stop_point_from_geometry): point = the lowest tyre point; forces = least squares of the
   /// body rows left by the other stance legs' localised forces, weighted diag(1, 1, w_roll,
   /// w_pitch), plus each stop leg's beta row (tau_beta = -z F_x + x F_z in the hip frame, a
-  /// torque about y like pitch: weight w_pitch; the stop does not act on beta). Writes the legs' outputs; returns true if any leg was assigned.
+  /// torque about y like pitch: weight w_pitch; the stop does not act on beta). Writes the legs'
+  /// outputs; returns true if any leg was assigned.
   bool AssignStopContacts(const std::array<bool, kNumLegs>& at_stop,
                           const std::array<TyrePoint, kNumLegs>& lowest, const Vec4& w_body,
                           ContactEstimate* out) const {

@@ -105,8 +105,8 @@ EstimatorConfig FromReader(const ConfigReader& r) {
       r.Number("localisation.pitch_torque_weight", 1e-6, 1e6, l.pitch_torque_weight);
   l.min_jacobian_cond = r.Number("localisation.min_jacobian_cond", 0.0, 0.5, l.min_jacobian_cond);
   l.friction_cone_mu = r.Number("localisation.friction_cone_mu", 0.0, 100.0, l.friction_cone_mu);
-  l.tangential_force_weight = r.Number("localisation.tangential_force_weight", 0.0, 100.0,
-                                       l.tangential_force_weight);
+  l.tangential_force_weight =
+      r.Number("localisation.tangential_force_weight", 0.0, 100.0, l.tangential_force_weight);
   l.height_weight = r.Number("localisation.height_weight", 0.0, 1e9, l.height_weight);
   l.continuity_weight = r.Number("localisation.continuity_weight", 0.0, 1e9, l.continuity_weight);
   l.continuity_cap_m = r.Number("localisation.continuity_cap_m", 1e-4, 1.0, l.continuity_cap_m);

@@ -96,7 +96,7 @@ void GridRimPoints(const RimGeometry& geom, const RimGrid& grid, double beta_rad
     prev_seg = g.segment;
     prev_alpha = g.alpha_rad;
     // Same formulas as EvaluateRimPoint (rim.cpp), with the trigonometry shared.
-    const double nx = s_psi, nz = -c_psi;                 // DirectionFromDown(psi)
+    const double nx = s_psi, nz = -c_psi;  // DirectionFromDown(psi)
     const double px = f.center.x() + f.radius * nx, pz = f.center.y() + f.radius * nz;
     const double k = f.radius * f.dref_dtheta;
     const double dx = f.dcenter_dtheta.x() + k * c_psi, dz = f.dcenter_dtheta.y() + k * s_psi;
@@ -126,7 +126,10 @@ double BruteForceSearch(const CandidateSet* const* sets, int n, const Vec4& t,
     const double q1 = 0.0 + s0.penalty[a];
     if (n == 1) {
       const double c = SearchCost(t, p1) + q1;
-      if (c < best_cost) { best_cost = c; *best = {a, -1, -1, -1}; }
+      if (c < best_cost) {
+        best_cost = c;
+        *best = {a, -1, -1, -1};
+      }
       continue;
     }
     const CandidateSet& s1 = *sets[1];
@@ -135,7 +138,10 @@ double BruteForceSearch(const CandidateSet* const* sets, int n, const Vec4& t,
       const double q2 = q1 + s1.penalty[b];
       if (n == 2) {
         const double c = SearchCost(t, p2) + q2;
-        if (c < best_cost) { best_cost = c; *best = {a, b, -1, -1}; }
+        if (c < best_cost) {
+          best_cost = c;
+          *best = {a, b, -1, -1};
+        }
         continue;
       }
       const CandidateSet& s2 = *sets[2];
@@ -144,14 +150,20 @@ double BruteForceSearch(const CandidateSet* const* sets, int n, const Vec4& t,
         const double q3 = q2 + s2.penalty[c2];
         if (n == 3) {
           const double c = SearchCost(t, p3) + q3;
-          if (c < best_cost) { best_cost = c; *best = {a, b, c2, -1}; }
+          if (c < best_cost) {
+            best_cost = c;
+            *best = {a, b, c2, -1};
+          }
           continue;
         }
         const CandidateSet& s3 = *sets[3];
         for (int d = 0; d < s3.size; ++d) {
           const Vec4 p4 = p3 + s3.w[d];
           const double c = SearchCost(t, p4) + (q3 + s3.penalty[d]);
-          if (c < best_cost) { best_cost = c; *best = {a, b, c2, d}; }
+          if (c < best_cost) {
+            best_cost = c;
+            *best = {a, b, c2, d};
+          }
         }
       }
     }
@@ -287,9 +299,11 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
             open += pmin[j];
           }
         CandidateSet& f = sc->filtered[i];
-        changed = Compact(&f, &sc->original[i], [&](int c) {
-                    return !prune(BoxGap(olo, ohi, t_box - f.w[c]) + f.penalty[c] + open);
-                  }) > 0 || changed;
+        changed = Compact(&f, &sc->original[i],
+                          [&](int c) {
+                            return !prune(BoxGap(olo, ohi, t_box - f.w[c]) + f.penalty[c] + open);
+                          }) > 0 ||
+                  changed;
         if (f.size == 0) {  // nothing reaches U: only possible if U was not feasible
           best->fill(-1);
           return kInf;
@@ -323,14 +337,16 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
               }
             CandidateSet& f = sc->filtered[i];
             const CandidateSet& g = sc->filtered[j];
-            changed = Compact(&f, &sc->original[i], [&](int c) {
-                        const Vec4 r = t_box - f.w[c];
-                        const double base = f.penalty[c] + open;
-                        for (int d = 0; d < g.size; ++d)
-                          if (!prune(BoxGap(olo, ohi, r - g.w[d]) + g.penalty[d] + base))
-                            return true;
-                        return false;
-                      }) > 0 || changed;
+            changed = Compact(&f, &sc->original[i],
+                              [&](int c) {
+                                const Vec4 r = t_box - f.w[c];
+                                const double base = f.penalty[c] + open;
+                                for (int d = 0; d < g.size; ++d)
+                                  if (!prune(BoxGap(olo, ohi, r - g.w[d]) + g.penalty[d] + base))
+                                    return true;
+                                return false;
+                              }) > 0 ||
+                      changed;
             if (f.size == 0) {
               best->fill(-1);
               return kInf;
@@ -453,8 +469,8 @@ Vec4 Localiser::LegWrench(int leg, const Eigen::Vector2d& p_H, const Eigen::Vect
   return w;
 }
 
-bool Localiser::Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled,
-                          Eigen::Vector2d* f_H, RimPoint* rp, Vec4* prior) const {
+bool Localiser::Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled, Eigen::Vector2d* f_H,
+                          RimPoint* rp, Vec4* prior) const {
   *rp = EvaluateRimPoint(geom_[k], seg, alpha, in_[k].beta_rad);
   return CandidateAt(k, *rp, w_scaled, f_H, prior);
 }
@@ -661,7 +677,10 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
     result->ok = true;
     return true;
   }
-  cr_ = std::cos(roll); sr_ = std::sin(roll); cp_ = std::cos(pitch); sp_ = std::sin(pitch);
+  cr_ = std::cos(roll);
+  sr_ = std::sin(roll);
+  cp_ = std::cos(pitch);
+  sp_ = std::sin(pitch);
   Vec4 t = w_body;
   t[2] *= sqrt_w_roll_;
   t[3] *= sqrt_w_pitch_;
@@ -690,10 +709,10 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
   }
   std::array<int, kNumLegs> best;
   const bool have_incumbent = mode == SearchMode::kFast && SeedIncumbent(num, t, prev_num > 0);
-  const double grid_cost = mode == SearchMode::kBruteForce
-                               ? BruteForceSearch(sets, num, t, &best)
-                               : FastSearch(sets, num, t, &scratch_, &best,
-                                            have_incumbent ? &pick_ : nullptr);
+  const double grid_cost =
+      mode == SearchMode::kBruteForce
+          ? BruteForceSearch(sets, num, t, &best)
+          : FastSearch(sets, num, t, &scratch_, &best, have_incumbent ? &pick_ : nullptr);
   if (!std::isfinite(grid_cost)) return false;
   std::array<Vec4, kNumLegs> w;
   std::array<Vec4, kNumLegs> ft;

@@ -70,7 +70,10 @@ VelocityFilterGains MakeVelocityFilterGains(double sigma_z, double sigma_a, doub
   double lo = 0.1, hi = 0.5 / dt;
   for (int it = 0; it < 60; ++it) {
     const double mid = std::sqrt(lo * hi);
-    if (gain(mid) > std::sqrt(0.5)) lo = mid; else hi = mid;
+    if (gain(mid) > std::sqrt(0.5))
+      lo = mid;
+    else
+      hi = mid;
   }
   g.bandwidth_hz = lo;
   return g;

@@ -20,7 +20,8 @@ Stats ComputeStats(std::vector<double> v) {
     sq += x * x;
   }
   auto pct = [&](double p) {
-    const size_t i = std::min(v.size() - 1, static_cast<size_t>(std::floor(p * (v.size() - 1) + 0.5)));
+    const size_t i =
+        std::min(v.size() - 1, static_cast<size_t>(std::floor(p * (v.size() - 1) + 0.5)));
     return v[i];
   };
   s.mean = sum / v.size();
@@ -184,8 +185,9 @@ std::string ToJson(const EvaluationResult& r, int indent) {
   std::ostringstream o;
   char buf[256];
   o << "{\n";
-  std::snprintf(buf, sizeof buf, "%s\"samples\": %ld,\n%s\"t_begin_s\": %.6f,\n%s\"t_end_s\": %.6f,\n",
-                p1.c_str(), r.samples, p1.c_str(), r.t_begin_s, p1.c_str(), r.t_end_s);
+  std::snprintf(buf, sizeof buf,
+                "%s\"samples\": %ld,\n%s\"t_begin_s\": %.6f,\n%s\"t_end_s\": %.6f,\n", p1.c_str(),
+                r.samples, p1.c_str(), r.t_begin_s, p1.c_str(), r.t_end_s);
   o << buf;
   o << p1 << "\"leg_accuracy\": {";
   for (int l = 0; l < kNumLegs; ++l) {
@@ -210,9 +212,11 @@ std::string ToJson(const EvaluationResult& r, int indent) {
     o << p1 << "},\n";
   }
   StatsJson(o, p1, "point_error_m", r.point_error_m);
-  std::snprintf(buf, sizeof buf, "%s\"point_rms_m\": %.6g,\n%s\"point_coverage\": %.6f,\n%s\"segment_agreement\": %.6f,\n",
-                p1.c_str(), r.point_error_m.rms, p1.c_str(), r.point_coverage, p1.c_str(),
-                r.segment_agreement);
+  std::snprintf(
+      buf, sizeof buf,
+      "%s\"point_rms_m\": %.6g,\n%s\"point_coverage\": %.6f,\n%s\"segment_agreement\": %.6f,\n",
+      p1.c_str(), r.point_error_m.rms, p1.c_str(), r.point_coverage, p1.c_str(),
+      r.segment_agreement);
   o << buf;
   StatsJson(o, p1, "point_error_all_correct_m", r.point_error_all_correct_m);
   StatsJson(o, p1, "point_error_misdetected_m", r.point_error_misdetected_m);

@@ -144,15 +144,26 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
     } else {
       g.stance_theta_rad = cfg.Number("stance.theta_deg", 30.0, 160.0) * kDeg;
     }
-    known.insert(known.end(),
-                 {"timing.period_s", "timing.duty_factor", "timing.phase_offset",
-                  "motion.stand_height_m", "motion.swing_height_m", "motion.body_sway_m",
-                  "stance.segment", "stance.segment_hind", "stance.foot_x_m", "stance.theta_deg",
-                  "swing.lift_fraction", "swing.land_fraction", "swing.approach_height_m",
-                  "swing.approach_fraction", "swing.lift_hold_fraction",
-                  "swing.land_hold_fraction", "swing.match_ground_speed",
-                  "swing.touchdown_height_m", "swing.touchdown_height_hind_m",
-                  "swing.load_fraction"});
+    known.insert(known.end(), {"timing.period_s",
+                               "timing.duty_factor",
+                               "timing.phase_offset",
+                               "motion.stand_height_m",
+                               "motion.swing_height_m",
+                               "motion.body_sway_m",
+                               "stance.segment",
+                               "stance.segment_hind",
+                               "stance.foot_x_m",
+                               "stance.theta_deg",
+                               "swing.lift_fraction",
+                               "swing.land_fraction",
+                               "swing.approach_height_m",
+                               "swing.approach_fraction",
+                               "swing.lift_hold_fraction",
+                               "swing.land_hold_fraction",
+                               "swing.match_ground_speed",
+                               "swing.touchdown_height_m",
+                               "swing.touchdown_height_hind_m",
+                               "swing.load_fraction"});
   }
   if (g.kind == GaitKind::kClimb) {
     if (g.stance_segment != RimSegment::kToe)

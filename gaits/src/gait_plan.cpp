@@ -208,20 +208,20 @@ void PlanLegCycle(const RobotDescription& robot, GaitPlan* plan, int leg, int n)
                             phi_mid, tau_of(k_mid), mid);
   fill_stance(k_mid, a);
   for (int k = k_mid + 1; k < num_stance; ++k) {
-    a = SolveStance(robot, g, seg, rho, z_at(tau_of(k)), x_mid - sway(phase_of(k)), phi_mid, tau_of(k), a);
+    a = SolveStance(robot, g, seg, rho, z_at(tau_of(k)), x_mid - sway(phase_of(k)), phi_mid,
+                    tau_of(k), a);
     fill_stance(k, a);
   }
-  const LegAngles lift_off =
-      SolveStance(robot, g, seg, rho, z_at(0.5 * t_stance), x_mid - sway(g.duty_factor), phi_mid,
-                  0.5 * t_stance, a);
+  const LegAngles lift_off = SolveStance(robot, g, seg, rho, z_at(0.5 * t_stance),
+                                         x_mid - sway(g.duty_factor), phi_mid, 0.5 * t_stance, a);
   a = cycle[k_mid].angles;
   for (int k = k_mid - 1; k >= 0; --k) {
-    a = SolveStance(robot, g, seg, rho, z_at(tau_of(k)), x_mid - sway(phase_of(k)), phi_mid, tau_of(k), a);
+    a = SolveStance(robot, g, seg, rho, z_at(tau_of(k)), x_mid - sway(phase_of(k)), phi_mid,
+                    tau_of(k), a);
     fill_stance(k, a);
   }
-  const LegAngles touch_down =
-      SolveStance(robot, g, seg, rho, z_at(-0.5 * t_stance), x_mid - sway(0.0), phi_mid,
-                  -0.5 * t_stance, a);
+  const LegAngles touch_down = SolveStance(robot, g, seg, rho, z_at(-0.5 * t_stance),
+                                           x_mid - sway(0.0), phi_mid, -0.5 * t_stance, a);
 
   const double t_swing = g.period_s - t_stance;
   auto swing_s = [&](int k) {

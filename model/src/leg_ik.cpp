@@ -62,8 +62,7 @@ template <class Fn>
 IkResult Solve(const RobotDescription& robot, Fn&& point, const Vec2& target, double hint) {
   IkResult res;
   const double d = target.norm();
-  const double theta =
-      SolveDistance(point, d, robot.theta_min, robot.theta_max, hint, &res.status);
+  const double theta = SolveDistance(point, d, robot.theta_min, robot.theta_max, hint, &res.status);
   if (std::isnan(theta)) return res;
   // Rotating by beta turns the point's angle from down by beta.
   const double beta = std::remainder(AngleFromDown(target) - point(theta).angle, 2.0 * M_PI);
@@ -80,24 +79,30 @@ IkResult Solve(const RobotDescription& robot, Fn&& point, const Vec2& target, do
 
 const char* ToString(IkStatus s) {
   switch (s) {
-    case IkStatus::kOk: return "ok";
-    case IkStatus::kTooFar: return "target out of reach (too far from the hip)";
-    case IkStatus::kTooClose: return "target out of reach (too close to the hip)";
-    case IkStatus::kBetaOutOfRange: return "needed beta outside the joint limits";
+    case IkStatus::kOk:
+      return "ok";
+    case IkStatus::kTooFar:
+      return "target out of reach (too far from the hip)";
+    case IkStatus::kTooClose:
+      return "target out of reach (too close to the hip)";
+    case IkStatus::kBetaOutOfRange:
+      return "needed beta outside the joint limits";
   }
   return "unknown";
 }
 
 IkResult SolveToeIk(const RobotDescription& robot, const Vec2& p_target_H) {
   const auto& g = robot.linkage;
-  return Solve(robot, [&](double t) { return ToePoint(g, t); }, p_target_H, robot.theta_min);
+  return Solve(
+      robot, [&](double t) { return ToePoint(g, t); }, p_target_H, robot.theta_min);
 }
 
 IkResult SolveRimPointIk(const RobotDescription& robot, RimSegment segment, double alpha_rad,
                          const Vec2& p_target_H, double theta_hint_rad) {
   const auto& g = robot.linkage;
-  return Solve(robot, [&](double t) { return RimPointAt(g, segment, alpha_rad, t); }, p_target_H,
-               theta_hint_rad);
+  return Solve(
+      robot, [&](double t) { return RimPointAt(g, segment, alpha_rad, t); }, p_target_H,
+      theta_hint_rad);
 }
 
 }  // namespace legwheel

@@ -19,11 +19,11 @@ struct SideCx {
 // Side R ("+") points in the construction frame (leg axis along -x), leg_geometry.md.
 template <class S>
 SideCx<S> ConstructSideR(const LinkageGeometry& g, S theta) {
+  using detail::Polar;
   using std::abs;
   using std::acos;
   using std::asin;
   using std::cos;
-  using detail::Polar;
   SideCx<S> p;
   p.A = Polar(theta) * g.l1;
   p.B = Polar(theta) * g.R;
@@ -78,9 +78,11 @@ LegPointsRate ComputeLegPointsRate(const LinkageGeometry& g, double theta_rad) {
     if (s == 1) ForEachPoint(side, [](Cx<D1>& z) { z = detail::Conj(z); });
     SideCx<double> val, der;
     const Cx<D1>* src[] = {&side.A, &side.B, &side.C, &side.D, &side.E,
-                             &side.F, &side.G, &side.H, &side.U, &side.L};
-    Cx<double>* dv[] = {&val.A, &val.B, &val.C, &val.D, &val.E, &val.F, &val.G, &val.H, &val.U, &val.L};
-    Cx<double>* dd[] = {&der.A, &der.B, &der.C, &der.D, &der.E, &der.F, &der.G, &der.H, &der.U, &der.L};
+                           &side.F, &side.G, &side.H, &side.U, &side.L};
+    Cx<double>* dv[] = {&val.A, &val.B, &val.C, &val.D, &val.E,
+                        &val.F, &val.G, &val.H, &val.U, &val.L};
+    Cx<double>* dd[] = {&der.A, &der.B, &der.C, &der.D, &der.E,
+                        &der.F, &der.G, &der.H, &der.U, &der.L};
     for (int k = 0; k < 10; ++k) {
       *dv[k] = {-src[k]->im.v, src[k]->re.v};
       *dd[k] = {-src[k]->im.d[0], src[k]->re.d[0]};

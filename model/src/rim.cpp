@@ -69,7 +69,7 @@ RimPoint EvaluateRimPoint(const RimGeometry& geom, RimSegment segment, double al
   const double psi = alpha_rad + f.ref_angle;
   const Vec2 n = DirectionFromDown(psi);
   const Vec2 dn_dpsi(std::cos(psi), std::sin(psi));
-  const Vec2 p_leg = f.center + f.radius * n;                            // beta = 0
+  const Vec2 p_leg = f.center + f.radius * n;  // beta = 0
   const Vec2 dp_dtheta_leg = f.dcenter_dtheta + f.radius * f.dref_dtheta * dn_dpsi;
   const Mat2 rot = RotBeta(beta_rad);
   RimPoint out;

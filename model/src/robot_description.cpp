@@ -12,15 +12,33 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 RobotDescription Load(const ConfigReader& cfg) {
-  cfg.RejectUnknownKeys({"linkage.R", "linkage.r", "linkage.rim_width", "linkage.theta0_deg",
-                         "linkage.arc_HF_deg", "linkage.arc_BC_deg", "linkage.l1_over_R",
-                         "linkage.l4_over_R", "linkage.l5_over_R", "linkage.l6_over_R",
-                         "leg_mass.crank", "leg_mass.ade_bar", "leg_mass.dc_bar",
-                         "leg_mass.upper_rim", "leg_mass.lower_rim", "body.mass", "body.size",
-                         "hips.x", "hips.y", "hips.z", "joint_limits.theta_min_deg",
-                         "joint_limits.theta_max_deg", "joint_limits.beta_min_deg",
-                         "joint_limits.beta_max_deg", "motor.torque_limit_nm",
-                         "motor.speed_limit_radps", "gravity"});
+  cfg.RejectUnknownKeys({"linkage.R",
+                         "linkage.r",
+                         "linkage.rim_width",
+                         "linkage.theta0_deg",
+                         "linkage.arc_HF_deg",
+                         "linkage.arc_BC_deg",
+                         "linkage.l1_over_R",
+                         "linkage.l4_over_R",
+                         "linkage.l5_over_R",
+                         "linkage.l6_over_R",
+                         "leg_mass.crank",
+                         "leg_mass.ade_bar",
+                         "leg_mass.dc_bar",
+                         "leg_mass.upper_rim",
+                         "leg_mass.lower_rim",
+                         "body.mass",
+                         "body.size",
+                         "hips.x",
+                         "hips.y",
+                         "hips.z",
+                         "joint_limits.theta_min_deg",
+                         "joint_limits.theta_max_deg",
+                         "joint_limits.beta_min_deg",
+                         "joint_limits.beta_max_deg",
+                         "motor.torque_limit_nm",
+                         "motor.speed_limit_radps",
+                         "gravity"});
   RobotDescription d;
   d.linkage = MakeLinkageGeometry(
       cfg.Number("linkage.R", 0.01, 1.0), cfg.Number("linkage.r", 0.0, 0.1),
@@ -49,13 +67,15 @@ RobotDescription Load(const ConfigReader& cfg) {
   d.theta_min = cfg.Number("joint_limits.theta_min_deg", theta0_deg, 170.0) * kDeg;
   d.theta_max = cfg.Number("joint_limits.theta_max_deg", theta0_deg, 170.0) * kDeg;
   if (d.theta_max <= d.theta_min) {
-    throw ConfigError(cfg.source() + ": key 'joint_limits.theta_max_deg': must be greater than "
+    throw ConfigError(cfg.source() +
+                      ": key 'joint_limits.theta_max_deg': must be greater than "
                       "joint_limits.theta_min_deg (limits reversed or equal)");
   }
   d.beta_min = cfg.Number("joint_limits.beta_min_deg", -360.0, 360.0) * kDeg;
   d.beta_max = cfg.Number("joint_limits.beta_max_deg", -360.0, 360.0) * kDeg;
   if (d.beta_max <= d.beta_min) {
-    throw ConfigError(cfg.source() + ": key 'joint_limits.beta_max_deg': must be greater than "
+    throw ConfigError(cfg.source() +
+                      ": key 'joint_limits.beta_max_deg': must be greater than "
                       "joint_limits.beta_min_deg (limits reversed or equal)");
   }
   d.motor.torque_limit_nm = cfg.Number("motor.torque_limit_nm", 0.1, 1000.0);
@@ -66,9 +86,9 @@ RobotDescription Load(const ConfigReader& cfg) {
 
 }  // namespace
 
-LinkageGeometry MakeLinkageGeometry(double R, double r, double theta0, double arc_HF,
-                                    double arc_BC, double l1_over_R, double l4_over_R,
-                                    double l5_over_R, double l6_over_R, double rim_width) {
+LinkageGeometry MakeLinkageGeometry(double R, double r, double theta0, double arc_HF, double arc_BC,
+                                    double l1_over_R, double l4_over_R, double l5_over_R,
+                                    double l6_over_R, double rim_width) {
   LinkageGeometry g;
   g.R = R;
   g.r = r;

@@ -16,8 +16,8 @@ ArcShape::ArcShape(const btVector3& centre_L, double radius, double start_angle,
   m_shapeType = CUSTOM_CONVEX_SHAPE_TYPE;
   setMargin(tyre);
   end0_ = centre_ + btVector3(radius * std::cos(start_), 0.0, radius * std::sin(start_));
-  end1_ = centre_ + btVector3(radius * std::cos(start_ + span_), 0.0,
-                              radius * std::sin(start_ + span_));
+  end1_ = centre_ +
+          btVector3(radius * std::cos(start_ + span_), 0.0, radius * std::sin(start_ + span_));
   u0x_ = std::cos(start_);
   u0z_ = std::sin(start_);
   u1x_ = std::cos(start_ + span_);

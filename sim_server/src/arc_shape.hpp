@@ -13,13 +13,13 @@ class ArcShape final : public btConvexInternalShape {
  public:
   /// centre_L: arc centre in the link frame (y component ignored), radius: pitch radius R,
   /// start_angle/span: the arc runs counter-clockwise in atan2(z, x) from start over span
-  /// (0 < span < pi, required by the support function), half_width >= 0 along y, tyre: margin r > 0.
+  /// (0 < span < pi, required by the support function), half_width >= 0 along y, tyre: margin r >
+  /// 0.
   ArcShape(const btVector3& centre_L, double radius, double start_angle, double span,
            double half_width, double tyre);
 
   btVector3 localGetSupportingVertexWithoutMargin(const btVector3& dir) const override;
-  void batchedUnitVectorGetSupportingVertexWithoutMargin(const btVector3* dirs,
-                                                         btVector3* out,
+  void batchedUnitVectorGetSupportingVertexWithoutMargin(const btVector3* dirs, btVector3* out,
                                                          int n) const override;
   void calculateLocalInertia(btScalar mass, btVector3& inertia) const override;
   void getAabb(const btTransform& t, btVector3& aabb_min, btVector3& aabb_max) const override;
@@ -35,7 +35,7 @@ class ArcShape final : public btConvexInternalShape {
  private:
   btVector3 centre_;
   double radius_, start_, span_, half_width_;
-  btVector3 end0_, end1_;  // arc end points (start, start + span), local
+  btVector3 end0_, end1_;                         // arc end points (start, start + span), local
   double u0x_ = 1, u0z_ = 0, u1x_ = 1, u1z_ = 0;  // unit directions of the two ends (x, z)
 };
 

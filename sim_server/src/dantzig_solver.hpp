@@ -56,7 +56,8 @@ class DantzigSolver final : public btMLCPSolverInterface {
       x_[i] = x[i];
       dep_[i] = dep[i];
     }
-    if (!btSolveDantzigLCP(n, &a_[0], &x_[0], &b_[0], &w_[0], 0, &lo_[0], &hi_[0], &dep_[0], scratch_)) {
+    if (!btSolveDantzigLCP(n, &a_[0], &x_[0], &b_[0], &w_[0], 0, &lo_[0], &hi_[0], &dep_[0],
+                           scratch_)) {
       return false;
     }
     for (int i = 0; i < n; ++i) {
@@ -68,7 +69,6 @@ class DantzigSolver final : public btMLCPSolverInterface {
     for (int i = 0; i < x.rows(); ++i) x[i] = x_[i];
     return true;
   }
-
 
   static constexpr double kAcceptableImpulse = 1000.0;  // N s; above: failed, PGS fallback
   btAlignedObjectArray<btScalar> a_, b_, x_, w_, lo_, hi_;

@@ -1,10 +1,10 @@
 #include "planar_point_constraint.hpp"
 
-#include "constraint_rows.hpp"
-
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <algorithm>
+
+#include "constraint_rows.hpp"
 
 namespace legwheel::sim {
 
@@ -75,8 +75,10 @@ double PlanarPointConstraint::ErrorM() const {
   // (integrateTransforms) and at construction; every link has a collider.
   const btMultiBodyLinkCollider* a = m_bodyA->getLink(m_linkA).m_collider;
   const btMultiBodyLinkCollider* b = m_bodyA->getLink(link_b_).m_collider;
-  if (a && b) return (a->getWorldTransform() * pivot_A_ - b->getWorldTransform() * pivot_B_).length();
-  return (m_bodyA->localPosToWorld(m_linkA, pivot_A_) - m_bodyA->localPosToWorld(link_b_, pivot_B_)).length();
+  if (a && b)
+    return (a->getWorldTransform() * pivot_A_ - b->getWorldTransform() * pivot_B_).length();
+  return (m_bodyA->localPosToWorld(m_linkA, pivot_A_) - m_bodyA->localPosToWorld(link_b_, pivot_B_))
+      .length();
 }
 
 }  // namespace legwheel::sim

@@ -53,7 +53,8 @@ void RunSummary::Add(const TickOutput& tick, double closure_error_m) {
     const double k = std::floor((t.p_WB[0] - s.start_x_m) / s.depth_m) + 1.0;
     ground_z = std::clamp(k, 0.0, double(s.count)) * s.height_m;
   }
-  if (std::abs(roll) > config_.truth.fall_tilt_rad || std::abs(pitch) > config_.truth.fall_tilt_rad ||
+  if (std::abs(roll) > config_.truth.fall_tilt_rad ||
+      std::abs(pitch) > config_.truth.fall_tilt_rad ||
       t.p_WB[2] - ground_z < config_.truth.fall_height_m) {
     fell_ = true;
   }
@@ -105,8 +106,8 @@ void RunSummary::WriteJson(const std::string& path, const std::string& scenario,
   f << "},\n";
   f << "  \"segment_fraction\": {";
   for (int s = 0; s < kNumSegments; ++s) {
-    f << (s ? ", " : "") << "\"" << kSegmentNames[s] << "\": "
-      << (stance_total_ ? double(segment_count_[s]) / stance_total_ : 0.0);
+    f << (s ? ", " : "") << "\"" << kSegmentNames[s]
+      << "\": " << (stance_total_ ? double(segment_count_[s]) / stance_total_ : 0.0);
   }
   f << "},\n";
   f << "  \"steps_climbed\": " << StepsClimbed();

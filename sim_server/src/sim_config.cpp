@@ -10,18 +10,50 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 SimConfig Load(const ConfigReader& c) {
-  c.RejectUnknownKeys({"physics.control_rate_hz", "physics.substeps", "physics.solver_iterations", "physics.min_solver_iterations",
-                       "physics.adaptive_closure_threshold_m", "physics.adaptive_hold_steps",
-                       "physics.erp_closure", "physics.erp_contact", "physics.erp_friction",
-                       "physics.two_friction_directions", "physics.closure_max_impulse_ns", "physics.warmstart", "physics.friction_warmstart", "physics.residual_threshold_ns", "physics.wheel_warmstart", "physics.stop_solver", "physics.solver", "physics.dantzig_cfm", "physics.wheel_solver_iterations",
-                       "physics.hip_mount_mass", "motor.kp", "motor.ki", "motor.kd",
-                       "motor.integral_limit_nm", "motor.theta_stop_margin_deg", "motor.mechanical_stop", "motor.theta_stop_preload_deg", "sensors.seed",
-                       "sensors.gyro_sigma", "sensors.accel_sigma", "sensors.attitude_sigma",
-                       "sensors.encoder_sigma", "sensors.torque_sigma", "terrain.type",
-                       "terrain.friction", "terrain.restitution", "terrain.stairs.count",
-                       "terrain.stairs.height", "terrain.stairs.depth", "terrain.stairs.start_x",
-                       "terrain.stairs.edge_radius", "truth.contact_threshold_n",
-                       "truth.fall_tilt_deg", "truth.fall_height_m"});
+  c.RejectUnknownKeys({"physics.control_rate_hz",
+                       "physics.substeps",
+                       "physics.solver_iterations",
+                       "physics.min_solver_iterations",
+                       "physics.adaptive_closure_threshold_m",
+                       "physics.adaptive_hold_steps",
+                       "physics.erp_closure",
+                       "physics.erp_contact",
+                       "physics.erp_friction",
+                       "physics.two_friction_directions",
+                       "physics.closure_max_impulse_ns",
+                       "physics.warmstart",
+                       "physics.friction_warmstart",
+                       "physics.residual_threshold_ns",
+                       "physics.wheel_warmstart",
+                       "physics.stop_solver",
+                       "physics.solver",
+                       "physics.dantzig_cfm",
+                       "physics.wheel_solver_iterations",
+                       "physics.hip_mount_mass",
+                       "motor.kp",
+                       "motor.ki",
+                       "motor.kd",
+                       "motor.integral_limit_nm",
+                       "motor.theta_stop_margin_deg",
+                       "motor.mechanical_stop",
+                       "motor.theta_stop_preload_deg",
+                       "sensors.seed",
+                       "sensors.gyro_sigma",
+                       "sensors.accel_sigma",
+                       "sensors.attitude_sigma",
+                       "sensors.encoder_sigma",
+                       "sensors.torque_sigma",
+                       "terrain.type",
+                       "terrain.friction",
+                       "terrain.restitution",
+                       "terrain.stairs.count",
+                       "terrain.stairs.height",
+                       "terrain.stairs.depth",
+                       "terrain.stairs.start_x",
+                       "terrain.stairs.edge_radius",
+                       "truth.contact_threshold_n",
+                       "truth.fall_tilt_deg",
+                       "truth.fall_height_m"});
   SimConfig s;
   PhysicsConfig& p = s.physics;
   p.control_rate_hz = c.Number("physics.control_rate_hz", 100.0, 10000.0, p.control_rate_hz);
@@ -37,24 +69,24 @@ SimConfig Load(const ConfigReader& c) {
   p.erp_closure = c.Number("physics.erp_closure", 0.0, 1.0, p.erp_closure);
   p.erp_contact = c.Number("physics.erp_contact", 0.0, 1.0, p.erp_contact);
   p.erp_friction = c.Number("physics.erp_friction", 0.0, 1.0, p.erp_friction);
-  p.two_friction_directions =
-      c.Bool("physics.two_friction_directions", p.two_friction_directions);
+  p.two_friction_directions = c.Bool("physics.two_friction_directions", p.two_friction_directions);
   p.closure_max_impulse_ns =
       c.Number("physics.closure_max_impulse_ns", 1e-3, 1e3, p.closure_max_impulse_ns);
   p.warmstart = c.Number("physics.warmstart", 0.0, 1.0, p.warmstart);
   p.wheel_warmstart = c.Number("physics.wheel_warmstart", 0.0, 1.0, p.wheel_warmstart);
   p.stop_solver = c.String("physics.stop_solver", {"pgs", "dantzig"}, "pgs") == "dantzig"
-                       ? SolverKind::kDantzig
-                       : SolverKind::kPgs;
+                      ? SolverKind::kDantzig
+                      : SolverKind::kPgs;
   {
     const std::string k = c.String("physics.solver", {"pgs", "dantzig", "adaptive"}, "pgs");
-    p.solver = k == "dantzig" ? SolverKind::kDantzig : k == "adaptive" ? SolverKind::kAdaptive : SolverKind::kPgs;
+    p.solver = k == "dantzig"    ? SolverKind::kDantzig
+               : k == "adaptive" ? SolverKind::kAdaptive
+                                 : SolverKind::kPgs;
   }
   p.dantzig_cfm = c.Number("physics.dantzig_cfm", 0.0, 1e-3, p.dantzig_cfm);
   p.wheel_solver_iterations = static_cast<int>(
       c.Integer("physics.wheel_solver_iterations", 0, 500, p.wheel_solver_iterations));
-  p.friction_warmstart =
-      c.Number("physics.friction_warmstart", 0.0, 1.0, p.friction_warmstart);
+  p.friction_warmstart = c.Number("physics.friction_warmstart", 0.0, 1.0, p.friction_warmstart);
   p.residual_threshold_ns =
       c.Number("physics.residual_threshold_ns", 0.0, 1.0, p.residual_threshold_ns);
   p.hip_mount_mass_kg = c.Number("physics.hip_mount_mass", 0.01, 2.0, p.hip_mount_mass_kg);
@@ -87,7 +119,8 @@ SimConfig Load(const ConfigReader& c) {
   t.stairs.edge_radius_m =
       c.Number("terrain.stairs.edge_radius", 0.0, 0.05, t.stairs.edge_radius_m);
   TruthConfig& tr = s.truth;
-  tr.contact_threshold_n = c.Number("truth.contact_threshold_n", 0.0, 100.0, tr.contact_threshold_n);
+  tr.contact_threshold_n =
+      c.Number("truth.contact_threshold_n", 0.0, 100.0, tr.contact_threshold_n);
   tr.fall_tilt_rad = kDeg * c.Number("truth.fall_tilt_deg", 1.0, 90.0, 30.0);
   tr.fall_height_m = c.Number("truth.fall_height_m", 0.0, 1.0, tr.fall_height_m);
   if (t.stairs.edge_radius_m * 2.0 >= t.stairs.height_m) {

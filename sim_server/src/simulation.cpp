@@ -35,8 +35,17 @@ namespace {
 
 // Link indices inside one leg's btMultiBody (parents before children). Base = hip mount at O.
 enum LinkId : int {
-  kCrankR = 0, kAdeR, kDcR, kUpperRimR, kLowerRimR,
-  kCrankL, kAdeL, kDcL, kUpperRimL, kLowerRimL, kNumLinks
+  kCrankR = 0,
+  kAdeR,
+  kDcR,
+  kUpperRimR,
+  kLowerRimR,
+  kCrankL,
+  kAdeL,
+  kDcL,
+  kUpperRimL,
+  kLowerRimL,
+  kNumLinks
 };
 constexpr int kParent[kNumLinks] = {-1, kCrankR, kAdeR, kCrankR, kUpperRimR,
                                     -1, kCrankL, kAdeL, kCrankL, kUpperRimL};
@@ -89,7 +98,8 @@ class LegwheelWorld final : public btMultiBodyDynamicsWorld {
       if (!r0 && !r1) continue;
       for (int i = man->getNumContacts() - 1; i >= 0; --i) {
         const btManifoldPoint& pt = man->getContactPoint(i);
-        const bool keep = (!r0 || Keep(*r0, pt.m_localPointA)) && (!r1 || Keep(*r1, pt.m_localPointB));
+        const bool keep =
+            (!r0 || Keep(*r0, pt.m_localPointA)) && (!r1 || Keep(*r1, pt.m_localPointB));
         if (!keep) man->removeContactPoint(i);
       }
     }
@@ -153,7 +163,7 @@ struct LegParts {
   std::array<ThetaStopConstraint*, 2> stops{};  // theta_min (may be null), theta_max
   std::array<btMultiBodyLinkCollider*, kNumLinks> colliders{};
   btMultiBodyLinkCollider* base_collider = nullptr;
-  std::array<RimInfo, 4> rims;  // upper R, lower R, upper L, lower L
+  std::array<RimInfo, 4> rims;        // upper R, lower R, upper L, lower L
   double phi0_R = 0.0, phi0_L = 0.0;  // motor angles at zero joint angles
   // Joint points (link, local position) for SimulatedLegPointsH: per side A B C D E F G H U L.
   std::array<std::array<std::pair<int, btVector3>, 10>, 2> points;
@@ -194,7 +204,7 @@ struct Simulation::Impl {
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
   std::vector<std::unique_ptr<btMultiBody>> multibodies;
   btMultiBody* body = nullptr;  // the robot body: a multibody with no links (owned below)
-  double body_mass_kg = 0.0;     // simulated mass of `body`
+  double body_mass_kg = 0.0;    // simulated mass of `body`
   std::array<LegParts, kNumLegs> legs;
 
   // Motors.
@@ -302,7 +312,8 @@ void Simulation::Impl::BuildBody(const gaits::InitialPose& pose) {
     I.y() -= m_mount * (p.x() * p.x() + p.z() * p.z()) + i_mount;
     I.z() -= m_mount * (p.x() * p.x() + p.y() * p.y()) + i_mount;
   }
-  if (I.minCoeff() <= 0.0) throw std::invalid_argument("hip mounts carry more inertia than the body");
+  if (I.minCoeff() <= 0.0)
+    throw std::invalid_argument("hip mounts carry more inertia than the body");
   double mass = m_rest;
   btVector3 inertia(I.x(), I.y(), I.z());
   if (config.physics.fixed_body) {
@@ -377,13 +388,19 @@ void Simulation::Impl::BuildLeg(int leg, const LegAngles& angles) {
   for (int k = 0; k < kNumLinks; ++k) {
     const SidePoints& s = pts.side[k < kCrankL ? 0 : 1];
     const int kind = k % 5;
-    const Vec2 pivot = kind == 0 ? Vec2(0, 0) : kind == 1 ? s.A : kind == 2 ? s.D : kind == 3 ? s.B : s.F;
+    const Vec2 pivot = kind == 0   ? Vec2(0, 0)
+                       : kind == 1 ? s.A
+                       : kind == 2 ? s.D
+                       : kind == 3 ? s.B
+                                   : s.F;
     const int parent = kParent[k] < 0 ? -1 : kParent[k] + (k < kCrankL ? 0 : 0);
     const btTransform X_HP = parent < 0 ? btTransform::getIdentity() : X_HL[parent];
     const btQuaternion q_this = X_HL[k].getRotation(), q_parent = X_HP.getRotation();
     const btQuaternion rot_parent_to_this = q_this.inverse() * q_parent;
-    const btVector3 parent_com_to_pivot_P = X_HP.getBasis().transpose() * (ToBt(pivot) - X_HP.getOrigin());
-    const btVector3 pivot_to_com_L = X_HL[k].getBasis().transpose() * (X_HL[k].getOrigin() - ToBt(pivot));
+    const btVector3 parent_com_to_pivot_P =
+        X_HP.getBasis().transpose() * (ToBt(pivot) - X_HP.getOrigin());
+    const btVector3 pivot_to_com_L =
+        X_HL[k].getBasis().transpose() * (X_HL[k].getOrigin() - ToBt(pivot));
     mb->setupRevolute(k, mass[k], inertia[k], parent, rot_parent_to_this, axis,
                       parent_com_to_pivot_P, pivot_to_com_L, true);
   }
@@ -396,7 +413,8 @@ void Simulation::Impl::BuildLeg(int leg, const LegAngles& angles) {
   mb->setMaxCoordinateVelocity(1000.0);
   const btTransform X_WB = body->getBaseWorldTransform();
   const Eigen::Vector3d& h = robot.p_BoH_B[leg];
-  const btTransform X_WH = X_WB * btTransform(btQuaternion::getIdentity(), btVector3(h.x(), h.y(), h.z()));
+  const btTransform X_WH =
+      X_WB * btTransform(btQuaternion::getIdentity(), btVector3(h.x(), h.y(), h.z()));
   mb->setBaseWorldTransform(X_WH);
   world->addMultiBody(mb.get());
 
@@ -454,8 +472,8 @@ void Simulation::Impl::BuildLeg(int leg, const LegAngles& angles) {
     info.end_L[0].setY(0.0);
     info.end_L[1].setY(0.0);
     // Caps kept: upper rims at H (free end), lower rims at F, right lower rim at G (the toe).
-    const bool keep_a = kind == 3 ? true : true;           // a = H (upper) or F (lower)
-    const bool keep_b = kind == 3 ? false : right;         // b = F (upper) or G (lower)
+    const bool keep_a = kind == 3 ? true : true;    // a = H (upper) or F (lower)
+    const bool keep_b = kind == 3 ? false : right;  // b = F (upper) or G (lower)
     info.keep_cap[0] = a_first ? keep_a : keep_b;
     info.keep_cap[1] = a_first ? keep_b : keep_a;
     make_collider(k, shape.get(), kGroupRim, kGroupTerrain, &info);
@@ -466,7 +484,8 @@ void Simulation::Impl::BuildLeg(int leg, const LegAngles& angles) {
   // Loop closures: C on each side (D-C bar to upper rim), E (A-D-E bars), G (lower rims).
   const double imp = config.physics.closure_max_impulse_ns;
   auto closure = [&](int slot, int la, int lb, const Vec2& p_H) {
-    auto c = std::make_unique<PlanarPointConstraint>(mb.get(), la, lb, local(la, p_H), local(lb, p_H), imp);
+    auto c = std::make_unique<PlanarPointConstraint>(mb.get(), la, lb, local(la, p_H),
+                                                     local(lb, p_H), imp);
     world->addMultiBodyConstraint(c.get());
     lp.closures[slot] = c.get();
     constraints.push_back(std::move(c));
@@ -487,10 +506,18 @@ void Simulation::Impl::BuildLeg(int leg, const LegAngles& angles) {
   for (int side = 0; side < 2; ++side) {
     const SidePoints& s = pts.side[side];
     const int o = side == 0 ? 0 : kCrankL;
-    const std::array<std::pair<int, Vec2>, 10> src = {{{o + kAdeR, s.A}, {o + kUpperRimR, s.B},
-        {o + kDcR, s.C}, {o + kDcR, s.D}, {o + kAdeR, s.E}, {o + kLowerRimR, s.F},
-        {o + kLowerRimR, s.G}, {o + kUpperRimR, s.H}, {o + kUpperRimR, s.U}, {o + kLowerRimR, s.L}}};
-    for (int i = 0; i < 10; ++i) lp.points[side][i] = {src[i].first, local(src[i].first, src[i].second)};
+    const std::array<std::pair<int, Vec2>, 10> src = {{{o + kAdeR, s.A},
+                                                       {o + kUpperRimR, s.B},
+                                                       {o + kDcR, s.C},
+                                                       {o + kDcR, s.D},
+                                                       {o + kAdeR, s.E},
+                                                       {o + kLowerRimR, s.F},
+                                                       {o + kLowerRimR, s.G},
+                                                       {o + kUpperRimR, s.H},
+                                                       {o + kUpperRimR, s.U},
+                                                       {o + kLowerRimR, s.L}}};
+    for (int i = 0; i < 10; ++i)
+      lp.points[side][i] = {src[i].first, local(src[i].first, src[i].second)};
   }
   const MotorAngles m0 = ToMotorAngles(angles, g.theta0);
   // Mechanical stops of the opening: theta_min (wheel mode, the cranks cannot pass each other)
@@ -498,8 +525,8 @@ void Simulation::Impl::BuildLeg(int leg, const LegAngles& angles) {
   // it is dphi0.
   const double dphi0 = m0.phi_R_rad - m0.phi_L_rad;
   if (config.motor.mechanical_stop) {
-    auto lo = std::make_unique<ThetaStopConstraint>(mb.get(), kCrankR, kCrankL, 1.0,
-                                                    dphi0 - 2.0 * (robot.theta_min - g.theta0), 10.0);
+    auto lo = std::make_unique<ThetaStopConstraint>(
+        mb.get(), kCrankR, kCrankL, 1.0, dphi0 - 2.0 * (robot.theta_min - g.theta0), 10.0);
     world->addMultiBodyConstraint(lo.get());
     lp.stops[0] = lo.get();
     constraints.push_back(std::move(lo));
@@ -526,7 +553,8 @@ void Simulation::Impl::AdaptIterations(double closure_error_m) {
     wheel = wheel || (lp.stops[0] && lp.stops[0]->Engaged());
   }
   if (p.warmstart > 0.0) {
-    world->getSolverInfo().m_articulatedWarmstartingFactor = wheel ? p.wheel_warmstart : p.warmstart;
+    world->getSolverInfo().m_articulatedWarmstartingFactor =
+        wheel ? p.wheel_warmstart : p.warmstart;
   }
   // PGS: min_solver_iterations while the closures are good and no leg is on a stop, else the
   // full count for adaptive_hold_steps (wheel mode: wheel_solver_iterations).
@@ -541,10 +569,10 @@ void Simulation::Impl::AdaptIterations(double closure_error_m) {
   UseDirectSolver(p.solver == SolverKind::kDantzig ||
                   (on_stop && p.stop_solver == SolverKind::kDantzig) ||
                   (full && p.solver == SolverKind::kAdaptive));
-  world->getSolverInfo().m_numIterations =
-      wheel && p.wheel_solver_iterations > 0 ? p.wheel_solver_iterations
-      : full                                 ? p.solver_iterations
-                                             : p.min_solver_iterations;
+  world->getSolverInfo().m_numIterations = wheel && p.wheel_solver_iterations > 0
+                                               ? p.wheel_solver_iterations
+                                           : full ? p.solver_iterations
+                                                  : p.min_solver_iterations;
 }
 
 // Switches between the PGS solver and the direct Dantzig MLCP solver (exact impulses of every
@@ -664,9 +692,11 @@ void Simulation::Impl::FillTruth(GroundTruth* t) const {
       const btManifoldPoint& pt = man->getContactPoint(i);
       const double fn = pt.m_appliedImpulse / dt;
       if (fn <= 0.0) continue;
-      const btVector3 f = sign * (pt.m_normalWorldOnB * pt.m_appliedImpulse +
-                                  pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
-                                  pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2) / dt;
+      const btVector3 f = sign *
+                          (pt.m_normalWorldOnB * pt.m_appliedImpulse +
+                           pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
+                           pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2) /
+                          dt;
       const btVector3 p = r0 ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
       f_W[rim->leg] += f;
       p_sum_W[rim->leg] += fn * p;
@@ -752,8 +782,8 @@ void Simulation::Step(const MotorCommand& command, SensorSample* sensors, Ground
   const LinkageGeometry& g = s.robot.linkage;
   // Targets, with theta held just above the mechanical stop (wheel mode) and below the max.
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    LegAngles a = ToLegAngles({command.motor_angle_rad[2 * leg], command.motor_angle_rad[2 * leg + 1]},
-                              g.theta0);
+    LegAngles a = ToLegAngles(
+        {command.motor_angle_rad[2 * leg], command.motor_angle_rad[2 * leg + 1]}, g.theta0);
     a.theta_rad = std::clamp(a.theta_rad, s.robot.theta_min + s.config.motor.theta_stop_margin_rad,
                              s.robot.theta_max);
     // Wheel mode against the hard stop: the motors press the cranks together with a preload

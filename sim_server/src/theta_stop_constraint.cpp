@@ -1,8 +1,8 @@
 #include "theta_stop_constraint.hpp"
 
-#include "constraint_rows.hpp"
-
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include "constraint_rows.hpp"
 
 namespace legwheel::sim {
 namespace {

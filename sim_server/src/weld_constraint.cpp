@@ -1,9 +1,9 @@
 #include "weld_constraint.hpp"
 
-#include "constraint_rows.hpp"
-
 #include <BulletDynamics/ConstraintSolver/btGeneric6DofSpring2Constraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include "constraint_rows.hpp"
 
 namespace legwheel::sim {
 

@@ -15,8 +15,8 @@ class WeldConstraint final : public btMultiBodyConstraint {
  public:
   /// Welds base of `a` at pivot_A (in a's base frame) to base of `b` at pivot_B (in b's base
   /// frame), with the frames' current relative rotation R_AB = identity assumed.
-  WeldConstraint(btMultiBody* a, btMultiBody* b, const btVector3& pivot_A,
-                 const btVector3& pivot_B, double max_impulse_ns);
+  WeldConstraint(btMultiBody* a, btMultiBody* b, const btVector3& pivot_A, const btVector3& pivot_B,
+                 double max_impulse_ns);
 
   void finalizeMultiDof() override;
   int getIslandIdA() const override;

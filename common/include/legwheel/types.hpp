@@ -32,30 +32,30 @@ enum class RimSegment : int {
 };
 constexpr int kNumSegments = 5;
 constexpr std::array<const char*, kNumSegments> kSegmentNames = {"upper_L", "lower_L", "toe",
-                                                                  "lower_R", "upper_R"};
+                                                                 "lower_R", "upper_R"};
 
 /// One 1 kHz sensor sample: what the robot's motor drivers and IMU give. Proprioceptive only.
 struct SensorSample {
-  uint64_t seq = 0;                                ///< sample counter, +1 per sample
-  double stamp_s = 0.0;                            ///< sample time (sim time), s
-  uint32_t robot_id = 0;                           ///< which robot sent it
+  uint64_t seq = 0;                                  ///< sample counter, +1 per sample
+  double stamp_s = 0.0;                              ///< sample time (sim time), s
+  uint32_t robot_id = 0;                             ///< which robot sent it
   std::array<double, kNumMotors> motor_angle_rad{};  ///< encoder angles [phi_R, phi_L] per leg
   std::array<double, kNumMotors> motor_torque_nm{};  ///< torque feedback, N m (applied torque)
-  std::array<double, 3> gyro_B{};                  ///< body angular velocity in {B}, rad/s
+  std::array<double, 3> gyro_B{};                    ///< body angular velocity in {B}, rad/s
   std::array<double, 3> accel_B{};                 ///< specific force at the body COM in {B}, m/s^2
   std::array<double, 4> q_WB{1.0, 0.0, 0.0, 0.0};  ///< attitude of {B} in {W}, (w, x, y, z)
 };
 
 /// Ground truth of one leg at one sample (evaluation only; the estimator never reads it).
 struct LegTruth {
-  bool contact = false;                 ///< total normal force > contact threshold
-  double normal_force_n = 0.0;          ///< total normal force of the leg on the terrain, N
-  std::array<double, 3> f_contact_W{};  ///< total contact force on the leg, {W}, N
-  std::array<double, 3> p_contact_W{};  ///< force-weighted contact centroid, {W}, m
-  std::array<double, 2> p_contact_H{};  ///< same point in the hip frame, (x, z), m
+  bool contact = false;                    ///< total normal force > contact threshold
+  double normal_force_n = 0.0;             ///< total normal force of the leg on the terrain, N
+  std::array<double, 3> f_contact_W{};     ///< total contact force on the leg, {W}, N
+  std::array<double, 3> p_contact_W{};     ///< force-weighted contact centroid, {W}, m
+  std::array<double, 2> p_contact_H{};     ///< same point in the hip frame, (x, z), m
   RimSegment segment = RimSegment::kNone;  ///< segment of the largest-force contact point
-  double alpha_rad = 0.0;               ///< rim coordinate of that point (see rim.hpp)
-  int num_points = 0;                   ///< contact points summed
+  double alpha_rad = 0.0;                  ///< rim coordinate of that point (see rim.hpp)
+  int num_points = 0;                      ///< contact points summed
 };
 
 /// Ground truth of the whole robot at one sample.
@@ -84,16 +84,16 @@ enum class ContactState : int { kSwing = 0, kStance = 1, kInvalid = -1 };
 /// Estimate of one leg at one sample.
 struct LegEstimate {
   ContactState state = ContactState::kSwing;
-  double stance_probability = 0.0;        ///< P(stance), in [0, 1]
-  double tau_beta_nm = 0.0;               ///< estimated external torque on the beta row, N m
-  double f_theta_nm = 0.0;                ///< estimated external generalized force, theta row, N m
-  double f_rm_n = 0.0;                    ///< same along R_m, N (0 where dR_m/dtheta is ~0)
-  bool f_rm_valid = false;                ///< f_rm_n defined (|dR_m/dtheta| large enough)
+  double stance_probability = 0.0;         ///< P(stance), in [0, 1]
+  double tau_beta_nm = 0.0;                ///< estimated external torque on the beta row, N m
+  double f_theta_nm = 0.0;                 ///< estimated external generalized force, theta row, N m
+  double f_rm_n = 0.0;                     ///< same along R_m, N (0 where dR_m/dtheta is ~0)
+  bool f_rm_valid = false;                 ///< f_rm_n defined (|dR_m/dtheta| large enough)
   RimSegment segment = RimSegment::kNone;  ///< localised segment (kNone in swing)
-  double alpha_rad = 0.0;                 ///< localised rim coordinate
-  std::array<double, 2> p_contact_H{};    ///< contact point in the hip frame (x, z), m
-  std::array<double, 3> p_contact_B{};    ///< contact point in {B}, m
-  std::array<double, 2> f_contact_H{};    ///< contact force (F_x, F_z) in the hip frame, N
+  double alpha_rad = 0.0;                  ///< localised rim coordinate
+  std::array<double, 2> p_contact_H{};     ///< contact point in the hip frame (x, z), m
+  std::array<double, 3> p_contact_B{};     ///< contact point in {B}, m
+  std::array<double, 2> f_contact_H{};     ///< contact force (F_x, F_z) in the hip frame, N
 };
 
 /// Status flags of an estimate (bit set).
@@ -107,8 +107,8 @@ enum EstimateStatus : uint32_t {
 
 /// The estimator's answer to one sensor sample.
 struct ContactEstimate {
-  uint64_t seq = 0;             ///< seq of the sample answered
-  double stamp_s = 0.0;         ///< stamp of the sample answered
+  uint64_t seq = 0;      ///< seq of the sample answered
+  double stamp_s = 0.0;  ///< stamp of the sample answered
   uint32_t robot_id = 0;
   uint32_t status = kEstimateOk;  ///< EstimateStatus bits
   std::array<LegEstimate, kNumLegs> legs{};

@@ -8,9 +8,9 @@ namespace legwheel {
 
 enum class IkStatus : int {
   kOk = 0,
-  kTooFar,        ///< target beyond the reach of the point over [theta_min, theta_max]
-  kTooClose,      ///< target nearer to O than the point can come
-  kBetaOutOfRange ///< a theta exists but the needed beta is outside [beta_min, beta_max]
+  kTooFar,         ///< target beyond the reach of the point over [theta_min, theta_max]
+  kTooClose,       ///< target nearer to O than the point can come
+  kBetaOutOfRange  ///< a theta exists but the needed beta is outside [beta_min, beta_max]
 };
 const char* ToString(IkStatus s);
 

@@ -31,8 +31,8 @@ LegPoints ComputeLegPoints(const LinkageGeometry& g, double theta_rad, double be
 /// Joint points at beta = 0 and their exact derivatives with respect to theta (forward-mode
 /// differentiation of the closed-form construction, not finite differences).
 struct LegPointsRate {
-  LegPoints p;         ///< points at beta = 0, m
-  LegPoints dp_dtheta; ///< d(point)/d(theta), m/rad
+  LegPoints p;          ///< points at beta = 0, m
+  LegPoints dp_dtheta;  ///< d(point)/d(theta), m/rad
 };
 LegPointsRate ComputeLegPointsRate(const LinkageGeometry& g, double theta_rad);
 
@@ -66,8 +66,6 @@ inline Mat2 LegAnglesJacobian() {
   return j;
 }
 /// Motor torques -> generalized torques: tau_theta = tau_R - tau_L, tau_beta = tau_R + tau_L.
-inline Vec2 MotorToLegTorques(double tau_R, double tau_L) {
-  return {tau_R - tau_L, tau_R + tau_L};
-}
+inline Vec2 MotorToLegTorques(double tau_R, double tau_L) { return {tau_R - tau_L, tau_R + tau_L}; }
 
 }  // namespace legwheel

@@ -28,9 +28,9 @@ std::array<BarMass, kNumBars> ComputeBarMasses(const RobotDescription& robot, do
 /// Whole-leg mass properties at theta, beta = 0.
 struct LegMassProperties {
   double mass_kg = 0.0;
-  Vec2 com_H;       ///< leg COM, on the leg axis by symmetry (x = 0), m
-  double R_m = 0.0; ///< distance of the COM from O along the leg axis, signed toward the toe, m
-  double I_c = 0.0; ///< inertia about the lateral axis through the leg COM, kg m^2
+  Vec2 com_H;        ///< leg COM, on the leg axis by symmetry (x = 0), m
+  double R_m = 0.0;  ///< distance of the COM from O along the leg axis, signed toward the toe, m
+  double I_c = 0.0;  ///< inertia about the lateral axis through the leg COM, kg m^2
 };
 LegMassProperties ComputeLegMassProperties(const RobotDescription& robot, double theta_rad);
 
@@ -45,10 +45,10 @@ struct Poly4 {
 /// Least-squares fits of R_m and I_c over [theta_min, theta_max] of the robot, with the
 /// largest deviation of each fit from the direct mass properties on a dense check grid.
 struct MassFits {
-  Poly4 R_m;                    ///< m
-  Poly4 I_c;                    ///< kg m^2
-  double R_m_max_error = 0.0;   ///< m
-  double I_c_max_error = 0.0;   ///< kg m^2
+  Poly4 R_m;                   ///< m
+  Poly4 I_c;                   ///< kg m^2
+  double R_m_max_error = 0.0;  ///< m
+  double I_c_max_error = 0.0;  ///< kg m^2
 };
 /// Fits on `num_samples` evenly spaced thetas (>= 5) and checks on 4x as many.
 MassFits FitMassProperties(const RobotDescription& robot, int num_samples = 144);

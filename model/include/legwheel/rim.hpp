@@ -49,10 +49,10 @@ RimGeometry ComputeRimGeometry(const LinkageGeometry& g, double theta_rad);
 
 /// A point of the tyre surface and its first-order kinematics.
 struct RimPoint {
-  Vec2 p_H;       ///< position in the hip frame (x, z), m
-  Vec2 n_H;       ///< outward unit normal in the hip frame
-  Mat2 J_eta;     ///< dP/d(theta, beta): columns theta, beta, m/rad
-  Mat2 J_phi;     ///< dP/d(phi_R, phi_L) = J_p of paper eq. (14), m/rad
+  Vec2 p_H;    ///< position in the hip frame (x, z), m
+  Vec2 n_H;    ///< outward unit normal in the hip frame
+  Mat2 J_eta;  ///< dP/d(theta, beta): columns theta, beta, m/rad
+  Mat2 J_phi;  ///< dP/d(phi_R, phi_L) = J_p of paper eq. (14), m/rad
 };
 
 /// Surface point of `segment` at `alpha` (not clamped to its range) for the theta of `geom` and
@@ -94,7 +94,6 @@ struct RimGrid {
   int size = 0;
 };
 /// Fills `grid`; needs step > 0 (at least ~1.5 deg so the grid fits kMaxRimCandidates).
-void MakeRimGrid(const RimGeometry& geom, double step_rad, double upper_rim_max_rad,
-                 RimGrid* grid);
+void MakeRimGrid(const RimGeometry& geom, double step_rad, double upper_rim_max_rad, RimGrid* grid);
 
 }  // namespace legwheel

@@ -13,11 +13,11 @@ namespace legwheel {
 /// Linkage constants (leg_geometry.md). Lengths in m, angles in rad. Derived lengths are
 /// computed by MakeLinkageGeometry, never read from the file.
 struct LinkageGeometry {
-  double R = 0.1;        ///< rim pitch radius
-  double r = 0.019;      ///< tyre thickness: contact surface at R + r from a rim centre
-  double theta0 = 0.0;   ///< wheel-mode half-opening (17 deg)
-  double arc_HF = 0.0;   ///< upper-rim arc H..F (130 deg)
-  double arc_BC = 0.0;   ///< arc B..C (101 deg)
+  double R = 0.1;           ///< rim pitch radius
+  double r = 0.019;         ///< tyre thickness: contact surface at R + r from a rim centre
+  double theta0 = 0.0;      ///< wheel-mode half-opening (17 deg)
+  double arc_HF = 0.0;      ///< upper-rim arc H..F (130 deg)
+  double arc_BC = 0.0;      ///< arc B..C (101 deg)
   double rim_width = 0.03;  ///< tyre width along y (simulation only)
   // Derived bar lengths and fixed angles.
   double l1 = 0, l3 = 0, l4 = 0, l5 = 0, l6 = 0, l7 = 0, l8 = 0, l_AE = 0, l_BF = 0;
@@ -25,9 +25,9 @@ struct LinkageGeometry {
 };
 
 /// Builds the derived lengths from R, the two arcs, theta0 and the ratios l1/R, l4/R, l5/R, l6/R.
-LinkageGeometry MakeLinkageGeometry(double R, double r, double theta0, double arc_HF,
-                                    double arc_BC, double l1_over_R, double l4_over_R,
-                                    double l5_over_R, double l6_over_R, double rim_width);
+LinkageGeometry MakeLinkageGeometry(double R, double r, double theta0, double arc_HF, double arc_BC,
+                                    double l1_over_R, double l4_over_R, double l5_over_R,
+                                    double l6_over_R, double rim_width);
 
 /// Masses of the bars of one side of a leg (the other side mirrors it), kg.
 struct LegMassModel {
@@ -56,8 +56,8 @@ struct RobotDescription {
   LegMassModel leg_mass;
   BodyModel body;
   std::array<Eigen::Vector3d, kNumLegs> p_BoH_B;  ///< hip O_i from the body COM, in {B}, m
-  double theta_min = 0, theta_max = 0;  ///< linkage limits, rad (17..160 deg)
-  double beta_min = 0, beta_max = 0;    ///< leg rotation limits, rad
+  double theta_min = 0, theta_max = 0;            ///< linkage limits, rad (17..160 deg)
+  double beta_min = 0, beta_max = 0;              ///< leg rotation limits, rad
   MotorLimits motor;
   double gravity_mps2 = 9.81;
 

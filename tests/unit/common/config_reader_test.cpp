@@ -1,10 +1,11 @@
 // Config validation: bad values stop start-up with the key and its allowed range.
+#include "legwheel/config_reader.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <regex>
 
-#include "legwheel/config_reader.hpp"
 #include "legwheel/robot_description.hpp"
 
 namespace legwheel {
@@ -40,7 +41,8 @@ TEST(RobotConfig, MissingKeyIsRejectedNamingIt) {
 }
 
 TEST(RobotConfig, NegativeMassIsRejectedWithRange) {
-  const std::string msg = LoadError(Replace(DefaultRobotYaml(), "upper_rim: 0.17", "upper_rim: -0.17"));
+  const std::string msg =
+      LoadError(Replace(DefaultRobotYaml(), "upper_rim: 0.17", "upper_rim: -0.17"));
   EXPECT_NE(msg.find("leg_mass.upper_rim"), std::string::npos) << msg;
   EXPECT_NE(msg.find("-0.17"), std::string::npos) << msg;
   EXPECT_NE(msg.find("range"), std::string::npos) << msg;

@@ -1,11 +1,11 @@
 // CSV recordings: exact round trip and clear errors on malformed files.
+#include "legwheel/recording.hpp"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
-#include <unistd.h>
-
-#include "legwheel/recording.hpp"
 
 namespace legwheel {
 namespace {

@@ -88,7 +88,9 @@ void RunSteps(SearchMode mode, DetectorMode det) {
   for (int k = 0; k < 60; ++k) {
     VecQ tau = VecQ::Zero();
     samples.push_back(sim.Sample(k, k * 1e-3, tau, &ext, &rng, 1.0));
-    sim.Advance(k * 1e-3, 1e-3, 10, [](double, const VecQ&, const VecQ&) { return VecQ::Zero().eval(); }, &ext);
+    sim.Advance(
+        k * 1e-3, 1e-3, 10, [](double, const VecQ&, const VecQ&) { return VecQ::Zero().eval(); },
+        &ext);
   }
   samples[30].motor_torque_nm[3] = std::nan("");  // the bad-input path too
   Estimator est(robot, cfg);

@@ -1,10 +1,11 @@
 // Simplified model: M SPD, dT/dq and g against finite differences, Mdot - 2C skew-symmetric.
+#include "legwheel/estimator/dynamics.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <random>
 
-#include "legwheel/estimator/dynamics.hpp"
 #include "model_sim.hpp"
 #include "test_common.hpp"
 

@@ -1,4 +1,6 @@
 // Estimator API: config loading and validation, bad inputs, reset, status bits, detectors.
+#include "legwheel/estimator/estimator.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +8,6 @@
 
 #include "legwheel/config_reader.hpp"
 #include "legwheel/estimator/detector.hpp"
-#include "legwheel/estimator/estimator.hpp"
 #include "model_sim.hpp"
 #include "test_common.hpp"
 
@@ -96,11 +97,21 @@ TEST_F(EstimatorTest, NanAndInfAreFlaggedAndDoNotPropagate) {
       }
       SensorSample s = samples[40];
       switch (field) {
-        case 0: s.motor_angle_rad[3] = bad; break;
-        case 1: s.motor_torque_nm[5] = bad; break;
-        case 2: s.gyro_B[1] = bad; break;
-        case 3: s.accel_B[2] = bad; break;
-        case 4: s.q_WB[0] = bad; break;
+        case 0:
+          s.motor_angle_rad[3] = bad;
+          break;
+        case 1:
+          s.motor_torque_nm[5] = bad;
+          break;
+        case 2:
+          s.gyro_B[1] = bad;
+          break;
+        case 3:
+          s.accel_B[2] = bad;
+          break;
+        case 4:
+          s.q_WB[0] = bad;
+          break;
       }
       const ContactEstimate before = ea;
       const uint32_t st = a.Step(s, &ea);

@@ -1,11 +1,12 @@
 // Contact point localisation on synthetic wrenches made from known contact points, and the
 // exactness of the fast search against the paper's brute force.
+#include "legwheel/estimator/localisation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <random>
 
-#include "legwheel/estimator/localisation.hpp"
 #include "model_sim.hpp"
 #include "test_common.hpp"
 
@@ -64,8 +65,10 @@ class LocalisationTest : public ::testing::Test {
         if (!on_grid) {
           const SegmentFrame& f = geom[g.segment];
           double lo = f.alpha_min, hi = f.alpha_max;
-          if (g.segment == RimSegment::kUpperL) hi = std::min(hi, lc.upper_rim_max_deg * M_PI / 180);
-          if (g.segment == RimSegment::kUpperR) lo = std::max(lo, -lc.upper_rim_max_deg * M_PI / 180);
+          if (g.segment == RimSegment::kUpperL)
+            hi = std::min(hi, lc.upper_rim_max_deg * M_PI / 180);
+          if (g.segment == RimSegment::kUpperR)
+            lo = std::max(lo, -lc.upper_rim_max_deg * M_PI / 180);
           c.alpha = lo + (hi - lo) * u(rng);
         }
         const RimPoint rp = EvaluateRimPoint(geom, c.segment, c.alpha, beta);
@@ -134,7 +137,9 @@ class LocalisationTest : public ::testing::Test {
       const TrueContact& c = cs.c[k];
       const RimGeometry geom = ComputeRimGeometry(robot.linkage, cs.in[k].theta_rad);
       const SegmentFrame& f = geom[c.segment];
-      auto wk = [&](double a, Eigen::Vector2d* p) { return ScaledLegWrench(cs, k, geom, a, lc, p); };
+      auto wk = [&](double a, Eigen::Vector2d* p) {
+        return ScaledLegWrench(cs, k, geom, a, lc, p);
+      };
       Eigen::Vector2d p;
       const Vec4 others = total - wk(c.alpha, &p);
       const double da = 0.05 * M_PI / 180.0;
@@ -182,7 +187,8 @@ TEST_F(LocalisationTest, GridSearchFindsTrueGridPoint) {
       EXPECT_LT(res.grid_cost, 1e-12);
     }
     EXPECT_GT(posed, 10) << "n=" << n;
-    std::printf("[ info ] %d stance legs: %d well-posed cases, %d found exactly\n", n, posed, found);
+    std::printf("[ info ] %d stance legs: %d well-posed cases, %d found exactly\n", n, posed,
+                found);
   }
 }
 
@@ -251,15 +257,19 @@ TEST_F(LocalisationTest, RefinementOffGridWithinOneMillimetre) {
       EXPECT_LT(e, 1e-3) << "n=" << n << " trial " << trial;
       if (e >= 1e-3 && getenv("LOC_DEBUG")) {
         for (int k = 0; k < n; ++k)
-          std::printf("  leg %d seg %d true %.5f grid %.5f refined %.5f (seg %d) grid cost %.3g cost %.3g theta %.3f\n", cs.c[k].leg,
-                      int(cs.c[k].segment), cs.c[k].alpha, grid.legs[cs.c[k].leg].alpha_rad,
-                      res.legs[cs.c[k].leg].alpha_rad, int(res.legs[cs.c[k].leg].segment), grid.grid_cost, res.cost, cs.in[k].theta_rad);
+          std::printf(
+              "  leg %d seg %d true %.5f grid %.5f refined %.5f (seg %d) grid cost %.3g cost %.3g "
+              "theta %.3f\n",
+              cs.c[k].leg, int(cs.c[k].segment), cs.c[k].alpha, grid.legs[cs.c[k].leg].alpha_rad,
+              res.legs[cs.c[k].leg].alpha_rad, int(res.legs[cs.c[k].leg].segment), grid.grid_cost,
+              res.cost, cs.in[k].theta_rad);
       }
     }
     EXPECT_GT(resolved, 3) << "n=" << n;
-    std::printf("[ info ] %d stance legs: %d well-posed, %d resolved by the grid (worst %.3g mm "
-                "after refinement); %d of all well-posed within 1 mm\n",
-                n, posed, resolved, worst * 1e3, within);
+    std::printf(
+        "[ info ] %d stance legs: %d well-posed, %d resolved by the grid (worst %.3g mm "
+        "after refinement); %d of all well-posed within 1 mm\n",
+        n, posed, resolved, worst * 1e3, within);
   }
 }
 
@@ -355,7 +365,8 @@ class SearchEquivalenceTest : public LocalisationTest {
       const double cb = FastSearch(sets, n, target, &scratch, &b, nullptr);
       visits += scratch.visits;
       std::array<int, kNumLegs> c3;
-      const double c3_cost = FastSearch(sets, n, target, &scratch, &c3, &a);  // optimum as incumbent
+      const double c3_cost =
+          FastSearch(sets, n, target, &scratch, &c3, &a);  // optimum as incumbent
       ASSERT_EQ(a, c3);
       ASSERT_EQ(ca, c3_cost);
       visits_opt += scratch.visits;
@@ -365,9 +376,10 @@ class SearchEquivalenceTest : public LocalisationTest {
     }
     long full = 1;
     for (int k = 0; k < n; ++k) full *= loc.candidates(k).size;
-    std::printf("[ info ] %d legs, %.0f deg grid: mean %.0f node visits, %.0f with the optimum as "
-                "incumbent (brute force ~%ld)\n", n, step_deg, double(visits) / cases,
-                double(visits_opt) / cases, full);
+    std::printf(
+        "[ info ] %d legs, %.0f deg grid: mean %.0f node visits, %.0f with the optimum as "
+        "incumbent (brute force ~%ld)\n",
+        n, step_deg, double(visits) / cases, double(visits_opt) / cases, full);
   }
 };
 
@@ -413,7 +425,8 @@ TEST_F(SearchEquivalenceTest, SolveModesAgree) {
     ASSERT_TRUE(fast.Solve(cs.in.data(), n, cs.w_body, 0, 0, SearchMode::kFast, &a));
     ASSERT_TRUE(brute.Solve(cs.in.data(), n, cs.w_body, 0, 0, SearchMode::kBruteForce, &b));
     EXPECT_EQ(a.cost, b.cost);
-    for (int k = 0; k < n; ++k) EXPECT_EQ(a.legs[cs.c[k].leg].alpha_rad, b.legs[cs.c[k].leg].alpha_rad);
+    for (int k = 0; k < n; ++k)
+      EXPECT_EQ(a.legs[cs.c[k].leg].alpha_rad, b.legs[cs.c[k].leg].alpha_rad);
   }
 }
 

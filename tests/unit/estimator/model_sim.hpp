@@ -56,15 +56,16 @@ class ModelSim {
       return Acceleration(q, qd, tau(tt, q, qd), te);
     };
     const VecQ k1v = f(t, q, qd), k1q = qd;
-    const VecQ k2v = f(t + 0.5 * h, q + 0.5 * h * k1q, qd + 0.5 * h * k1v), k2q = qd + 0.5 * h * k1v;
-    const VecQ k3v = f(t + 0.5 * h, q + 0.5 * h * k2q, qd + 0.5 * h * k2v), k3q = qd + 0.5 * h * k2v;
+    const VecQ k2v = f(t + 0.5 * h, q + 0.5 * h * k1q, qd + 0.5 * h * k1v),
+               k2q = qd + 0.5 * h * k1v;
+    const VecQ k3v = f(t + 0.5 * h, q + 0.5 * h * k2q, qd + 0.5 * h * k2v),
+               k3q = qd + 0.5 * h * k2v;
     const VecQ k4v = f(t + h, q + h * k3q, qd + h * k3v), k4q = qd + h * k3v;
     q += h / 6.0 * (k1q + 2 * k2q + 2 * k3q + k4q);
     qd += h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
   }
   /// Advances one sensor period dt in `sub` RK4 steps.
-  void Advance(double t, double dt, int sub, const TorqueFn& tau,
-               const ExternalForce* ext) {
+  void Advance(double t, double dt, int sub, const TorqueFn& tau, const ExternalForce* ext) {
     for (int j = 0; j < sub; ++j) Step(t + j * dt / sub, dt / sub, tau, ext);
   }
 
@@ -79,8 +80,7 @@ class ModelSim {
     std::normal_distribution<double> n01(0.0, 1.0);
     auto noise = [&](double sd) { return rng ? noise_scale * sd * n01(*rng) : 0.0; };
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      const MotorAngles m = ToMotorAngles({q[ThetaIndex(leg)], q[BetaIndex(leg)]},
-                                          model_.theta0);
+      const MotorAngles m = ToMotorAngles({q[ThetaIndex(leg)], q[BetaIndex(leg)]}, model_.theta0);
       s.motor_angle_rad[2 * leg] = m.phi_R_rad + noise(0.0015);
       s.motor_angle_rad[2 * leg + 1] = m.phi_L_rad + noise(0.0015);
       const double tt = tau[ThetaIndex(leg)], tb = tau[BetaIndex(leg)];

@@ -1,10 +1,11 @@
 // Momentum observer on a simulation of the simplified model itself (RK4 at 0.1 ms, sampled at
 // 1 kHz), with a known external force at a known rim point.
+#include "legwheel/estimator/observer.hpp"
+
 #include <gtest/gtest.h>
 
 #include "legwheel/estimator/dynamics.hpp"
 #include "legwheel/estimator/estimator.hpp"
-#include "legwheel/estimator/observer.hpp"
 #include "model_sim.hpp"
 #include "test_common.hpp"
 
@@ -22,8 +23,8 @@ class ObserverTest : public ::testing::Test {
 
   // Swinging legs: a PD hold of the nominal pose plus sinusoids; with `compensate`, the leg
   // rows of the external force are cancelled by the motors (the leg stays put under it).
-  test::TorqueFn Torques(const test::ModelSim* sim, const test::ExternalForce* ext,
-                         bool compensate, double swing) const {
+  test::TorqueFn Torques(const test::ModelSim* sim, const test::ExternalForce* ext, bool compensate,
+                         double swing) const {
     return [=](double t, const VecQ& q, const VecQ& qd) {
       VecQ tau = VecQ::Zero();
       for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -144,10 +145,10 @@ TEST_F(ObserverTest, EstimatorLegWrenchOnModelSimulation) {
       worst_leg = std::max({worst_leg, std::abs(lf.tau_beta_nm - te[BetaIndex(kLF)]),
                             std::abs(lf.f_theta_nm - te[ThetaIndex(kLF)])});
       for (int leg = 1; leg < kNumLegs; ++leg)
-        worst_free = std::max({worst_free, std::abs(out.legs[leg].tau_beta_nm),
-                               std::abs(out.legs[leg].f_theta_nm)});
-      worst_base = std::max({worst_base, std::abs(out.w_body[0] - te[0]),
-                             std::abs(out.w_body[1] - te[1])});
+        worst_free = std::max(
+            {worst_free, std::abs(out.legs[leg].tau_beta_nm), std::abs(out.legs[leg].f_theta_nm)});
+      worst_base =
+          std::max({worst_base, std::abs(out.w_body[0] - te[0]), std::abs(out.w_body[1] - te[1])});
     }
     sim.Advance(t, dt, 10, torques, &ext);
   }

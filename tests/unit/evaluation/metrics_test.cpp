@@ -1,9 +1,9 @@
 // Metrics on hand-made sequences with known answers.
+#include "legwheel/evaluation/metrics.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "legwheel/evaluation/metrics.hpp"
 
 namespace legwheel {
 namespace {
@@ -26,8 +26,8 @@ void Make(std::vector<GroundTruth>* truth, std::vector<ContactEstimate>* est) {
       t.legs[l].segment = RimSegment::kToe;
       e.legs[l].state = es ? ContactState::kStance : ContactState::kSwing;
       e.legs[l].segment = RimSegment::kToe;
-      e.legs[l].p_contact_H = l == 0 ? std::array<double, 2>{0.003, -0.2}
-                                     : std::array<double, 2>{0.0, -0.196};
+      e.legs[l].p_contact_H =
+          l == 0 ? std::array<double, 2>{0.003, -0.2} : std::array<double, 2>{0.0, -0.196};
     }
     truth->push_back(t);
     est->push_back(e);

@@ -227,10 +227,11 @@ void ExpectStanceSpeed(const std::string& name, double speed_scale) {
           ComputeRimPoint(lk, seg, b.contact_alpha_rad, b.angles.theta_rad, b.angles.beta_rad);
       // Contact point at the stand height (toe: plus the soft-loading offset after touch-down),
       // normal straight down.
-      const double load = g.stance_segment == RimSegment::kToe
-                              ? StanceLoadOffset(g.swing, leg, static_cast<double>(k) / cycle.size() /
-                                                              g.duty_factor)
-                              : 0.0;
+      const double load =
+          g.stance_segment == RimSegment::kToe
+              ? StanceLoadOffset(g.swing, leg,
+                                 static_cast<double>(k) / cycle.size() / g.duty_factor)
+              : 0.0;
       ASSERT_NEAR(pa.p_H.y(), -g.stand_height_m + load, 1e-6);
       ASSERT_NEAR(pa.n_H.y(), -1.0, 1e-6);
       const double v_hip =

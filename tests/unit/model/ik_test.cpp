@@ -39,12 +39,13 @@ TEST(LegIk, RimPointRoundTripOverWorkspace) {
     const double theta = (18.0 + 140.0 * u01(rng)) * kDeg, beta = (-70.0 + 140.0 * u01(rng)) * kDeg;
     const RimGeometry geom = ComputeRimGeometry(robot.linkage, theta);
     const SegmentFrame& f = geom[seg];
-    const double alpha = seg == RimSegment::kToe ? 0.0 : f.alpha_min + (f.alpha_max - f.alpha_min) * u01(rng);
+    const double alpha =
+        seg == RimSegment::kToe ? 0.0 : f.alpha_min + (f.alpha_max - f.alpha_min) * u01(rng);
     const Vec2 target = EvaluateRimPoint(geom, seg, alpha, beta).p_H;
     const IkResult ik = SolveRimPointIk(robot, seg, alpha, target, theta);
     ASSERT_TRUE(ik.ok()) << ToString(ik.status);
-    const Vec2 p = ComputeRimPoint(robot.linkage, seg, alpha, ik.angles.theta_rad,
-                                   ik.angles.beta_rad).p_H;
+    const Vec2 p =
+        ComputeRimPoint(robot.linkage, seg, alpha, ik.angles.theta_rad, ik.angles.beta_rad).p_H;
     EXPECT_LT((p - target).norm(), 1e-6);
     ++solved;
   }

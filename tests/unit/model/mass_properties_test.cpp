@@ -1,7 +1,8 @@
 // Mass properties from the per-bar model and the fitted polynomials (paper eqs. 2-3).
+#include "legwheel/mass_properties.hpp"
+
 #include <gtest/gtest.h>
 
-#include "legwheel/mass_properties.hpp"
 #include "test_util.hpp"
 
 namespace legwheel {
@@ -32,7 +33,7 @@ TEST(MassProperties, FitsAgreeWithDirectValuesWithinReportedError) {
   const RobotDescription& robot = DefaultRobot();
   const MassFits fits = FitMassProperties(robot);
   EXPECT_GT(fits.R_m_max_error, 0.0);
-  EXPECT_LT(fits.R_m_max_error, 1e-3);   // 1 mm over the whole range
+  EXPECT_LT(fits.R_m_max_error, 1e-3);  // 1 mm over the whole range
   EXPECT_LT(fits.I_c_max_error, 1e-4);
   for (double t = robot.theta_min; t <= robot.theta_max; t += 0.013) {
     const LegMassProperties mp = ComputeLegMassProperties(robot, t);
@@ -53,7 +54,7 @@ TEST(MassProperties, ArcInertiaIsMRSquaredAboutItsCentre) {
   const double theta = 75.0 * kDeg;
   const auto bars = ComputeBarMasses(robot, theta);
   const LegPoints lp_p = ComputeLegPoints(robot.linkage, theta, 0.0);
-    const SidePoints& p = lp_p.side[0];
+  const SidePoints& p = lp_p.side[0];
   int arcs = 0;
   for (const BarMass& b : bars) {
     if (b.side != Side::kR) continue;

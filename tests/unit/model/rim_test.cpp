@@ -1,10 +1,11 @@
 // Contact segments, surface points and their Jacobians (paper eqs. 14-16).
+#include "legwheel/rim.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
 #include <random>
 
-#include "legwheel/rim.hpp"
 #include "test_util.hpp"
 
 namespace legwheel {
@@ -136,11 +137,11 @@ TEST(Rim, GridCoversEverySegmentOnFiveDegreeLattice) {
     const double lattice = c.alpha_rad / (5.0 * kDeg);
     EXPECT_NEAR(lattice, std::round(lattice), 1e-9);
   }
-  EXPECT_EQ(per_seg[static_cast<int>(RimSegment::kLowerR)], 11);   // -50..0
+  EXPECT_EQ(per_seg[static_cast<int>(RimSegment::kLowerR)], 11);  // -50..0
   EXPECT_EQ(per_seg[static_cast<int>(RimSegment::kLowerL)], 11);
-  EXPECT_EQ(per_seg[static_cast<int>(RimSegment::kUpperR)], 18);   // -135..-50
+  EXPECT_EQ(per_seg[static_cast<int>(RimSegment::kUpperR)], 18);  // -135..-50
   EXPECT_EQ(per_seg[static_cast<int>(RimSegment::kUpperL)], 18);
-  EXPECT_EQ(per_seg[static_cast<int>(RimSegment::kToe)], 15);      // -35..35 at 100 deg
+  EXPECT_EQ(per_seg[static_cast<int>(RimSegment::kToe)], 15);  // -35..35 at 100 deg
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
+#include "legwheel/sim/sim_config.hpp"
+
 #include <gtest/gtest.h>
 
 #include "legwheel/config_reader.hpp"
-#include "legwheel/sim/sim_config.hpp"
 #include "sim_test_util.hpp"
 
 namespace legwheel::sim {
@@ -19,12 +20,15 @@ TEST(SimConfigLoad, ShippedFileLoadsInSiUnits) {
 }
 
 TEST(SimConfigLoad, SolverNames) {
-  const SimConfig c = LoadSimConfigFromString("physics:\n  solver: adaptive\n  stop_solver: pgs\n", "inline");
+  const SimConfig c =
+      LoadSimConfigFromString("physics:\n  solver: adaptive\n  stop_solver: pgs\n", "inline");
   EXPECT_EQ(c.physics.solver, SolverKind::kAdaptive);
   EXPECT_EQ(c.physics.stop_solver, SolverKind::kPgs);
-  EXPECT_EQ(LoadSimConfigFromString("physics:\n  solver: dantzig\n", "inline").physics.solver, SolverKind::kDantzig);
+  EXPECT_EQ(LoadSimConfigFromString("physics:\n  solver: dantzig\n", "inline").physics.solver,
+            SolverKind::kDantzig);
   EXPECT_THROW(LoadSimConfigFromString("physics:\n  solver: lemke\n", "inline"), ConfigError);
-  EXPECT_THROW(LoadSimConfigFromString("physics:\n  stop_solver: adaptive\n", "inline"), ConfigError);
+  EXPECT_THROW(LoadSimConfigFromString("physics:\n  stop_solver: adaptive\n", "inline"),
+               ConfigError);
   EXPECT_THROW(LoadSimConfigFromString("physics:\n  dantzig_cfm: -1\n", "inline"), ConfigError);
 }
 
@@ -33,7 +37,8 @@ TEST(SimConfigLoad, BadValueNamesKeyAndRange) {
     LoadSimConfigFromString("physics:\n  solver_iterations: 0\n", "inline");
     FAIL() << "no exception";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("physics.solver_iterations"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("physics.solver_iterations"), std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(LoadSimConfigFromString("terrain:\n  type: ice\n", "inline"), ConfigError);
   EXPECT_THROW(LoadSimConfigFromString("sensors:\n  gyro_sigmaa: 0.1\n", "inline"), ConfigError);

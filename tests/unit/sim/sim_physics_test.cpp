@@ -75,7 +75,8 @@ TEST(SimLinkage, LoopClosuresHoldDuringFastThetaSweep) {
       "sweep", robot, UniformPose(t0, 0.0, 1.0),
       [t0, t1](double t, std::array<LegAngles, kNumLegs>* legs) {
         const double ph = std::min(std::fmod(t, 0.6) / 0.3, 2.0);
-        const double s = ph < 1.0 ? 0.5 - 0.5 * std::cos(M_PI * ph) : 0.5 + 0.5 * std::cos(M_PI * (ph - 1.0));
+        const double s =
+            ph < 1.0 ? 0.5 - 0.5 * std::cos(M_PI * ph) : 0.5 + 0.5 * std::cos(M_PI * (ph - 1.0));
         for (auto& l : *legs) l = {t0 + (t1 - t0) * s, 0.0};
       });
   SimRunner runner(robot, cfg, std::move(src));
@@ -87,12 +88,21 @@ TEST(SimLinkage, LoopClosuresHoldDuringFastThetaSweep) {
     // Joint points of the simulated bars vs the closed-form kinematics at the same motor angles.
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const LegPoints sim = runner.simulation().SimulatedLegPointsH(leg);
-      const LegPoints fk = ComputeLegPoints(robot.linkage, out.truth.theta_rad[leg], out.truth.beta_rad[leg]);
+      const LegPoints fk =
+          ComputeLegPoints(robot.linkage, out.truth.theta_rad[leg], out.truth.beta_rad[leg]);
       for (int side = 0; side < 2; ++side) {
         const SidePoints& a = sim.side[side];
         const SidePoints& b = fk.side[side];
-        for (const auto& [p, q] : {std::pair{a.A, b.A}, {a.B, b.B}, {a.C, b.C}, {a.D, b.D}, {a.E, b.E},
-                                   {a.F, b.F}, {a.G, b.G}, {a.H, b.H}, {a.U, b.U}, {a.L, b.L}}) {
+        for (const auto& [p, q] : {std::pair{a.A, b.A},
+                                   {a.B, b.B},
+                                   {a.C, b.C},
+                                   {a.D, b.D},
+                                   {a.E, b.E},
+                                   {a.F, b.F},
+                                   {a.G, b.G},
+                                   {a.H, b.H},
+                                   {a.U, b.U},
+                                   {a.L, b.L}}) {
           worst_fk = std::max(worst_fk, (p - q).norm());
         }
       }
@@ -110,14 +120,15 @@ TEST(SimLinkage, JointPointsMatchModelKinematics) {
   SimConfig cfg = Config();
   cfg.physics.fixed_body = true;
   const RobotDescription& robot = Robot();
-  const std::array<LegAngles, 4> targets = {{{30 * kDeg, 0.4}, {70 * kDeg, -0.8}, {120 * kDeg, 1.5},
-                                             {155 * kDeg, -2.5}}};
+  const std::array<LegAngles, 4> targets = {
+      {{30 * kDeg, 0.4}, {70 * kDeg, -0.8}, {120 * kDeg, 1.5}, {155 * kDeg, -2.5}}};
   auto src = std::make_unique<ScriptedSource>(
       "poses", robot, UniformPose(100 * kDeg, 0.0, 1.0),
       [targets](double t, std::array<LegAngles, kNumLegs>* legs) {
         const double s = std::min(t / 0.5, 1.0);
         for (int i = 0; i < kNumLegs; ++i) {
-          (*legs)[i] = {100 * kDeg + s * (targets[i].theta_rad - 100 * kDeg), s * targets[i].beta_rad};
+          (*legs)[i] = {100 * kDeg + s * (targets[i].theta_rad - 100 * kDeg),
+                        s * targets[i].beta_rad};
         }
       });
   SimRunner runner(robot, cfg, std::move(src));
@@ -202,7 +213,8 @@ TEST(SimRolling, WheelModeRollsWithSmoothForceAndContact) {
       const double offset = std::remainder(l.alpha_rad + out.truth.beta_rad[leg], 2 * M_PI);
       worst_alpha_offset = std::max(worst_alpha_offset, std::abs(offset));
       if (k > 0) {
-        worst_alpha_step = std::max(worst_alpha_step, std::abs(std::remainder(l.alpha_rad - alpha_prev[leg], 2 * M_PI)));
+        worst_alpha_step = std::max(
+            worst_alpha_step, std::abs(std::remainder(l.alpha_rad - alpha_prev[leg], 2 * M_PI)));
         if (l.segment != seg_prev[leg]) ++segment_changes;
       }
       alpha_prev[leg] = l.alpha_rad;
@@ -219,7 +231,8 @@ TEST(SimRolling, WheelModeRollsWithSmoothForceAndContact) {
     double ripple = 0.0;
     for (double f : fn[leg]) ripple = std::max(ripple, std::abs(f - mean));
     EXPECT_LT(ripple / mean, 0.10) << "leg " << leg << " mean " << mean << " N";
-    RecordProperty("ripple_permille_leg" + std::to_string(leg), static_cast<int>(1000 * ripple / mean));
+    RecordProperty("ripple_permille_leg" + std::to_string(leg),
+                   static_cast<int>(1000 * ripple / mean));
   }
   EXPECT_LT(worst_alpha_step, 4.0 * omega * 1e-3 + 1e-3) << "contact point jumps along the rim";
   EXPECT_LT(worst_alpha_offset, 2.0 * kDeg) << "contact is not at the bottom of the wheel";
@@ -240,9 +253,8 @@ TEST(SimTerrain, RobotStandsOnAStepTop) {
   gaits::InitialPose pose = stand->Initial();
   pose.body_height_m += 0.12;
   auto src = std::make_unique<ScriptedSource>(
-      "stand_on_step", robot, pose, [pose](double, std::array<LegAngles, kNumLegs>* legs) {
-        *legs = pose.legs;
-      });
+      "stand_on_step", robot, pose,
+      [pose](double, std::array<LegAngles, kNumLegs>* legs) { *legs = pose.legs; });
   SimRunner runner(robot, cfg, std::move(src));
   for (int k = 0; k < 500; ++k) runner.Tick();
   const GroundTruth& t = runner.Tick().truth;
@@ -282,10 +294,13 @@ TEST(SimContact, SwingingLegInAirReportsNoContact) {
 // lowest tyre point of the closed-form geometry) and its alpha.
 TEST(SimContact, PressedLegReportsTheTouchingSegment) {
   const RobotDescription& robot = Robot();
-  struct Case { double theta_deg, beta_deg; };
+  struct Case {
+    double theta_deg, beta_deg;
+  };
   for (const Case c : {Case{100, 0}, Case{60, 40}, Case{60, -40}, Case{130, 70}, Case{130, -70}}) {
     const Lowest lo = LowestPoint(c.theta_deg * kDeg, c.beta_deg * kDeg);
-    ASSERT_GT(lo.z_other - lo.z, 2e-3) << "ambiguous test pose " << c.theta_deg << "/" << c.beta_deg;
+    ASSERT_GT(lo.z_other - lo.z, 2e-3)
+        << "ambiguous test pose " << c.theta_deg << "/" << c.beta_deg;
     auto src = std::make_unique<ScriptedSource>(
         "press", robot, UniformPose(c.theta_deg * kDeg, c.beta_deg * kDeg, -lo.z + 0.002),
         [c](double, std::array<LegAngles, kNumLegs>* legs) {
@@ -299,9 +314,11 @@ TEST(SimContact, PressedLegReportsTheTouchingSegment) {
       const Lowest now = LowestPoint(t.theta_rad[leg], t.beta_rad[leg]);
       EXPECT_TRUE(l.contact) << c.theta_deg << "/" << c.beta_deg << " leg " << leg;
       EXPECT_EQ(l.segment, now.segment) << c.theta_deg << "/" << c.beta_deg << " leg " << leg;
-      EXPECT_NEAR(l.alpha_rad, now.alpha, 2 * kDeg) << c.theta_deg << "/" << c.beta_deg << " leg " << leg;
+      EXPECT_NEAR(l.alpha_rad, now.alpha, 2 * kDeg)
+          << c.theta_deg << "/" << c.beta_deg << " leg " << leg;
       // The contact point sits on the tyre's lowest point (hip frame), within 1 mm.
-      const RimPoint p = ComputeRimPoint(robot.linkage, now.segment, now.alpha, t.theta_rad[leg], t.beta_rad[leg]);
+      const RimPoint p =
+          ComputeRimPoint(robot.linkage, now.segment, now.alpha, t.theta_rad[leg], t.beta_rad[leg]);
       EXPECT_NEAR(l.p_contact_H[0], p.p_H.x(), 1e-3);
       EXPECT_NEAR(l.p_contact_H[1], p.p_H.y(), 1e-3);
     }
@@ -342,7 +359,8 @@ TEST(SimEnergy, SuspendedLegSwingingUnderGravityKeepsEnergy) {
         robot.LegMass() * robot.gravity_mps2 * 0.18 * (1 - std::cos(amplitude_deg * kDeg));
     RecordProperty("energy_band_uJ_" + std::to_string(static_cast<int>(amplitude_deg)),
                    static_cast<int>((e_max - e_min) * 1e6));
-    EXPECT_GT(theta_lo, robot.theta_max - 0.5 * kDeg) << "the leg left its stop, amplitude " << amplitude_deg;
+    EXPECT_GT(theta_lo, robot.theta_max - 0.5 * kDeg)
+        << "the leg left its stop, amplitude " << amplitude_deg;
     EXPECT_LT(closure, 1e-4) << "amplitude " << amplitude_deg;
     EXPECT_LT((e_max - e_min) / swing_scale, 0.01)
         << "amplitude " << amplitude_deg << " deg: energy band " << (e_max - e_min) << " J, theta "
@@ -361,7 +379,8 @@ TEST(SimSensors, SeededNoiseIsReproducibleAndHasTheConfiguredSpread) {
       const TickOutput& out = runner.Tick();
       if (k < 100) continue;
       gyro_err->push_back(out.sensors.gyro_B[0] - out.truth.w_WB_B[0]);
-      const double phi_true = out.truth.beta_rad[0] + (out.truth.theta_rad[0] - robot.linkage.theta0);
+      const double phi_true =
+          out.truth.beta_rad[0] + (out.truth.theta_rad[0] - robot.linkage.theta0);
       enc_err->push_back(out.sensors.motor_angle_rad[0] - phi_true);
     }
   };

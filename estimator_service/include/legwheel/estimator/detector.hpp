@@ -107,9 +107,15 @@ class LegContactDetector {
     p_ = prior * el / (prior * el + 1.0 - prior);
     dwell_s_ += dt_;
     if (stance_) {
-      if (p_ < c_.p_exit && dwell_s_ >= c_.min_stance_s) { stance_ = false; dwell_s_ = 0.0; }
+      if (p_ < c_.p_exit && dwell_s_ >= c_.min_stance_s) {
+        stance_ = false;
+        dwell_s_ = 0.0;
+      }
     } else {
-      if (p_ > c_.p_enter && dwell_s_ >= c_.min_swing_s) { stance_ = true; dwell_s_ = 0.0; }
+      if (p_ > c_.p_enter && dwell_s_ >= c_.min_swing_s) {
+        stance_ = true;
+        dwell_s_ = 0.0;
+      }
     }
     if (mode == DetectorMode::kPaper) {
       const bool st = s_paper > 1.0;

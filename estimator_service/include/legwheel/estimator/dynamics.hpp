@@ -46,18 +46,18 @@ using Vec4 = Eigen::Matrix<double, 4, 1>;
 
 /// Constant parameters of the simplified model, built once from the robot description.
 struct DynamicsModel {
-  double m_body = 0.0;         ///< kg
-  double m_leg = 0.0;          ///< kg, each leg
-  double m_total = 0.0;        ///< kg
-  double gravity = 9.81;       ///< m/s^2
+  double m_body = 0.0;              ///< kg
+  double m_leg = 0.0;               ///< kg, each leg
+  double m_total = 0.0;             ///< kg
+  double gravity = 9.81;            ///< m/s^2
   Eigen::Vector3d I_body{0, 0, 0};  ///< principal inertia of the body about its COM, {B}, kg m^2
   std::array<Eigen::Vector3d, kNumLegs> p_BoH_B;  ///< hips from the body COM, {B}, m
-  Poly4 R_m;                   ///< m, of theta (rad)
-  Poly4 dR_m;                  ///< dR_m/dtheta as a polynomial, m/rad
-  Poly4 I_c;                   ///< kg m^2
-  Poly4 dI_c;                  ///< kg m^2/rad
-  double theta_min = 0.0, theta_max = 0.0;  ///< rad
-  double theta0 = 0.0;         ///< wheel-mode theta, rad (motor map, paper eq. 1)
+  Poly4 R_m;                                      ///< m, of theta (rad)
+  Poly4 dR_m;                                     ///< dR_m/dtheta as a polynomial, m/rad
+  Poly4 I_c;                                      ///< kg m^2
+  Poly4 dI_c;                                     ///< kg m^2/rad
+  double theta_min = 0.0, theta_max = 0.0;        ///< rad
+  double theta0 = 0.0;  ///< wheel-mode theta, rad (motor map, paper eq. 1)
 };
 
 /// Fits R_m, I_c (FitMassProperties) and copies masses, inertia and hips.
@@ -76,8 +76,7 @@ double PotentialEnergy(const DynamicsModel& model, const VecQ& q);
 
 /// dT/dq at (q, qd) (= C(q, qd)^T qd), 12. Rows x, z are zero (T does not depend on them).
 /// Pass qd with qd_x = qd_z = 0 to get dT_r/dq of the accelerometer formulation.
-void KineticEnergyGradient(const DynamicsModel& model, const VecQ& q, const VecQ& qd,
-                           VecQ* dT_dq);
+void KineticEnergyGradient(const DynamicsModel& model, const VecQ& q, const VecQ& qd, VecQ* dT_dq);
 
 /// Gravity vector g(q) = dV/dq, 12.
 void GravityVector(const DynamicsModel& model, const VecQ& q, VecQ* g);

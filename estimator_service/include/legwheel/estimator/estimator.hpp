@@ -32,7 +32,7 @@ enum class SearchMode : int {
 
 /// Discrete generalized momentum observer (paper eq. 11, sign corrected).
 struct ObserverConfig {
-  double cutoff_hz = 30.0;          ///< lambda = 2 pi cutoff_hz, rad/s
+  double cutoff_hz = 30.0;  ///< lambda = 2 pi cutoff_hz, rad/s
   /// Cut-off of a second observer channel (same p, h) whose leg wrenches feed the contact
   /// detectors: a faster channel shortens the detection lag at touchdown/lift-off while the
   /// localisation keeps the smoother cutoff_hz channel. 0 = use cutoff_hz for both.
@@ -43,8 +43,8 @@ struct ObserverConfig {
 /// Encoder-velocity filter: a steady-state 2-state Kalman filter (angle, rate) per coordinate
 /// (theta, beta of every leg) with a white-acceleration process model.
 struct VelocityFilterConfig {
-  double encoder_noise_rad = 0.0015;      ///< measurement noise std of theta and beta, rad
-  double accel_noise_radps2 = 300.0;      ///< process noise: white angular acceleration, rad/s^2
+  double encoder_noise_rad = 0.0015;  ///< measurement noise std of theta and beta, rad
+  double accel_noise_radps2 = 300.0;  ///< process noise: white angular acceleration, rad/s^2
 };
 
 /// Roll/pitch: complementary filter, gyro integrated, pulled toward the attitude measurement.
@@ -55,26 +55,26 @@ struct AttitudeFilterConfig {
 /// Contact-state thresholds, one set for every gait.
 struct DetectorConfig {
   DetectorMode mode = DetectorMode::kFinal;
-  double eps_tau_beta_nm = 1.0;     ///< paper eps_tau on |tau_hat_beta|, N m
-  double eps_force_n = 10.0;        ///< paper eps_F on |F_hat_Rm|, N
-  double min_drm_dtheta_m = 0.02;   ///< |dR_m/dtheta| below this: F_Rm undefined, the theta row
-                                    ///< is scaled with this value instead, m/rad
+  double eps_tau_beta_nm = 1.0;    ///< paper eps_tau on |tau_hat_beta|, N m
+  double eps_force_n = 10.0;       ///< paper eps_F on |F_hat_Rm|, N
+  double min_drm_dtheta_m = 0.02;  ///< |dR_m/dtheta| below this: F_Rm undefined, the theta row
+                                   ///< is scaled with this value instead, m/rad
   // Final detector (HMM on the score s = max(|tau_beta|/eps_tau, |F_Rm|/eps_F)).
-  double score_slope = 3.0;         ///< log-likelihood ratio = slope * (s - s_ref)
-  double exit_score = 0.5;          ///< s_ref while in stance (1 while in swing), in (0, 3]
-  double p_touchdown = 0.02;        ///< P(swing -> stance) per sample
-  double p_liftoff = 0.02;          ///< P(stance -> swing) per sample
-  double p_enter = 0.6;             ///< enter stance when P(stance) > p_enter
-  double p_exit = 0.4;              ///< leave stance when P(stance) < p_exit
-  double min_stance_s = 0.02;       ///< minimum dwell in stance before lift-off, s
-  double min_swing_s = 0.02;        ///< minimum dwell in swing before touchdown, s
+  double score_slope = 3.0;    ///< log-likelihood ratio = slope * (s - s_ref)
+  double exit_score = 0.5;     ///< s_ref while in stance (1 while in swing), in (0, 3]
+  double p_touchdown = 0.02;   ///< P(swing -> stance) per sample
+  double p_liftoff = 0.02;     ///< P(stance -> swing) per sample
+  double p_enter = 0.6;        ///< enter stance when P(stance) > p_enter
+  double p_exit = 0.4;         ///< leave stance when P(stance) < p_exit
+  double min_stance_s = 0.02;  ///< minimum dwell in stance before lift-off, s
+  double min_swing_s = 0.02;   ///< minimum dwell in swing before touchdown, s
   /// Final detector's own thresholds (score normalisation); 0 = eps_tau_beta_nm / eps_force_n.
   double final_eps_tau_beta_nm = 0.0;
   double final_eps_force_n = 0.0;
   /// Final detector: lag compensation w + lead_gain / lambda_det dw/dt of the detector
   /// channel's wrench (1 = inverts the observer's first-order low-pass), 0 = off.
-  double lead_gain = 0.0;         ///< applied while the decided state is stance (lift-off)
-  double lead_gain_swing = 0.0;   ///< applied while the decided state is swing (touchdown)
+  double lead_gain = 0.0;        ///< applied while the decided state is stance (lift-off)
+  double lead_gain_swing = 0.0;  ///< applied while the decided state is swing (touchdown)
   /// Final detector: Euclidean norm of the normalised (tau_beta, F_Rm) instead of the max.
   bool score_euclidean = false;
   /// Final detector only: wheel-mode fallback for legs at the theta0 mechanical stop (the stop
@@ -93,12 +93,12 @@ struct DetectorConfig {
 struct LocalisationConfig {
   bool enabled = true;
   SearchMode search = SearchMode::kFast;
-  double grid_step_deg = 5.0;         ///< candidate spacing (paper: 5 deg)
-  double upper_rim_max_deg = 135.0;   ///< |alpha| limit on the upper rims (paper: 55 points)
+  double grid_step_deg = 5.0;        ///< candidate spacing (paper: 5 deg)
+  double upper_rim_max_deg = 135.0;  ///< |alpha| limit on the upper rims (paper: 55 points)
   /// W = diag(1, 1, w_roll, w_pitch) of eq. 18, > 0 (the paper: one w > 1 on both rows).
   double roll_torque_weight = 0.3;
   double pitch_torque_weight = 9.0;
-  double min_jacobian_cond = 1e-3;    ///< skip candidates with sigma_min/sigma_max(J_p) below
+  double min_jacobian_cond = 1e-3;  ///< skip candidates with sigma_min/sigma_max(J_p) below
   /// Unilateral contact: skip candidates whose implied force F_p is not pushing into the leg
   /// within a friction cone of this coefficient about the surface normal (the ground can only
   /// push). 0 disables the test (the paper's unconstrained candidate set).
@@ -112,8 +112,8 @@ struct LocalisationConfig {
   double continuity_weight = 0.0;
   /// Jumps longer than this cost the same as this (truncated quadratic), m.
   double continuity_cap_m = 0.02;
-  bool refine = true;                 ///< continuous refinement of alpha after the grid search
-  int refine_iterations = 8;          ///< Levenberg-Marquardt iterations (max)
+  bool refine = true;         ///< continuous refinement of alpha after the grid search
+  int refine_iterations = 8;  ///< Levenberg-Marquardt iterations (max)
   /// Stance legs at the theta0 stop (wheel mode): the stop carries the theta row, so the motor
   /// torques cannot place the contact. true: their point is the tyre point lowest in the
   /// world-aligned frame (flat ground assumed) and their forces the least-squares split of

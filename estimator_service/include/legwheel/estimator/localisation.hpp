@@ -42,10 +42,10 @@
 // Candidates whose J_p has sigma_min / sigma_max below min_jacobian_cond are skipped (their
 // force is undefined, not large), and, with friction_cone_mu > 0, candidates whose force is not
 // inside the friction cone about the inward surface normal (the ground can only push; this
-// prunes about three quarters of the rim and removes unphysical minimisers). Refinement: Levenberg-Marquardt on all stance alphas jointly
-// (forward-difference Jacobian of the 4-row residual), each alpha boxed to the neighbouring
-// grid cells [alpha* - step, alpha* + step] and to its segment; a step is kept only if it
-// lowers the cost.
+// prunes about three quarters of the rim and removes unphysical minimisers). Refinement:
+// Levenberg-Marquardt on all stance alphas jointly (forward-difference Jacobian of the 4-row
+// residual), each alpha boxed to the neighbouring grid cells [alpha* - step, alpha* + step] and to
+// its segment; a step is kept only if it lowers the cost.
 #pragma once
 
 #include <array>
@@ -60,32 +60,32 @@ namespace legwheel {
 /// Candidate contributions of one leg, scaled rows. Fixed capacity.
 struct CandidateSet {
   int size = 0;
-  std::array<Vec4, kMaxRimCandidates> w;         ///< scaled W_i of each valid candidate
-  std::array<double, kMaxRimCandidates> penalty;  ///< kappa F_t^2 of each (tangential prior)
+  std::array<Vec4, kMaxRimCandidates> w;              ///< scaled W_i of each valid candidate
+  std::array<double, kMaxRimCandidates> penalty;      ///< kappa F_t^2 of each (tangential prior)
   std::array<int16_t, kMaxRimCandidates> grid_index;  ///< index into the leg's RimGrid
 };
 
 /// Scratch of the exact searches (no allocation per call).
 struct SearchScratch {
   struct Node {
-    Vec4 bmin, bmax;             // bounding box of the node's candidates (scaled W_i)
-    int lo = 0, hi = 0;          // candidate index range [lo, hi)
-    int left = -1, right = -1;   // children (-1: leaf)
-    double width = 0.0;          // largest box extent
-    double pmin = 0.0;           // smallest penalty of the node's candidates
+    Vec4 bmin, bmax;            // bounding box of the node's candidates (scaled W_i)
+    int lo = 0, hi = 0;         // candidate index range [lo, hi)
+    int left = -1, right = -1;  // children (-1: leaf)
+    double width = 0.0;         // largest box extent
+    double pmin = 0.0;          // smallest penalty of the node's candidates
   };
   static constexpr int kMaxNodes = 2 * kMaxRimCandidates;
   std::array<std::array<Node, kMaxNodes>, kNumLegs> tree;
   std::array<int, kNumLegs> num_nodes{};
   struct Entry {
-    Vec4 sum_lo, sum_hi;         // Minkowski sum of the boxes
+    Vec4 sum_lo, sum_hi;  // Minkowski sum of the boxes
     std::array<int16_t, kNumLegs> node;
-    double pen;                  // sum of the nodes' smallest penalties
+    double pen;  // sum of the nodes' smallest penalties
     double lb;
   };
   static constexpr int kMaxStack = 256;  // depth-first: <= sum of tree depths + 1 entries
   std::array<Entry, kMaxStack> stack;
-  std::array<CandidateSet, kNumLegs> filtered;     // candidates surviving the pre-pass
+  std::array<CandidateSet, kNumLegs> filtered;  // candidates surviving the pre-pass
   std::array<std::array<int16_t, kMaxRimCandidates>, kNumLegs> original;  // their indices
   /// Orthogonal map into the frame the boxes are built in (distances are the same in every
   /// such frame; a frame aligned with the candidates' spread gives tighter boxes). Leaf costs
@@ -128,17 +128,17 @@ struct StanceLegInput {
 struct LegContactPoint {
   RimSegment segment = RimSegment::kNone;
   double alpha_rad = 0.0;
-  Eigen::Vector2d p_HoC_H{0, 0};  ///< contact point, hip frame (x, z), m
-  Eigen::Vector3d p_BoC_B{0, 0, 0};  ///< contact point from the body COM, {B}, m
+  Eigen::Vector2d p_HoC_H{0, 0};      ///< contact point, hip frame (x, z), m
+  Eigen::Vector3d p_BoC_B{0, 0, 0};   ///< contact point from the body COM, {B}, m
   Eigen::Vector2d f_contact_H{0, 0};  ///< contact force on the leg (F_x, F_z), hip axes, N
   bool valid = false;
 };
 
 struct LocalisationResult {
   std::array<LegContactPoint, kNumLegs> legs;  ///< indexed by leg, valid only for stance legs
-  double grid_cost = 0.0;   ///< weighted residual (eq. 18) at the grid minimiser
-  double cost = 0.0;        ///< after refinement
-  bool ok = false;          ///< every stance leg had at least one valid candidate
+  double grid_cost = 0.0;                      ///< weighted residual (eq. 18) at the grid minimiser
+  double cost = 0.0;                           ///< after refinement
+  bool ok = false;  ///< every stance leg had at least one valid candidate
 };
 
 /// Localiser: owns the per-leg grids and the search scratch. Construct once.
@@ -178,24 +178,24 @@ class Localiser {
   LocalisationConfig config_;
   double step_rad_ = 0.0, upper_max_rad_ = 0.0;
   double sqrt_w_roll_ = 1.0, sqrt_w_pitch_ = 1.0;  // sqrt of W's torque entries
-  double cond_ratio_ = 0.0;  // threshold on |det J| / |J|_F^2
-  double cone_cos_ = 0.0;    // cos of the friction cone half-angle (0: no cone test)
-  double cone_cos2_ = 0.0;   // its square
-  double sqrt_kt_ = 0.0;     // sqrt of the tangential-force weight
-  double sqrt_kh_ = 0.0;     // sqrt of the height weight
-  double sqrt_kp_ = 0.0;     // sqrt of the continuity weight
+  double cond_ratio_ = 0.0;                        // threshold on |det J| / |J|_F^2
+  double cone_cos_ = 0.0;                // cos of the friction cone half-angle (0: no cone test)
+  double cone_cos2_ = 0.0;               // its square
+  double sqrt_kt_ = 0.0;                 // sqrt of the tangential-force weight
+  double sqrt_kh_ = 0.0;                 // sqrt of the height weight
+  double sqrt_kp_ = 0.0;                 // sqrt of the continuity weight
   std::array<double, kNumLegs> zmin_{};  // lowest grid point of each stance slot, world z
   std::array<std::array<RimPoint, kMaxRimCandidates>, kNumLegs> points_;
   std::array<bool, kNumLegs> prev_valid_{};          // by leg: in stance at the last Solve
   std::array<Eigen::Vector2d, kNumLegs> prev_p_;     // by leg: last contact point, hip frame
   std::array<RimSegment, kNumLegs> prev_seg_leg_{};  // by leg: last segment
   std::array<double, kNumLegs> prev_alpha_leg_{};    // by leg: last alpha
-  double cr_ = 1, sr_ = 0, cp_ = 1, sp_ = 0;  // attitude of the current Solve
+  double cr_ = 1, sr_ = 0, cp_ = 1, sp_ = 0;         // attitude of the current Solve
   std::array<StanceLegInput, kNumLegs> in_;
   std::array<RimGeometry, kNumLegs> geom_;
   std::array<RimGrid, kNumLegs> grids_;
   std::array<CandidateSet, kNumLegs> sets_;
-  std::array<double, kNumLegs> alpha_;      // current alpha per stance slot
+  std::array<double, kNumLegs> alpha_;  // current alpha per stance slot
   std::array<RimSegment, kNumLegs> seg_;
   SearchScratch scratch_;
   std::array<int, kNumLegs> pick_{};  // incumbent candidate per stance slot (fast search)

@@ -17,7 +17,10 @@ class MomentumObserver {
   /// Next output for momentum p_k (12) and known rate h_k (12). The first call after
   /// construction or Reset() initialises y so that tau_hat starts at zero.
   const VecQ& Update(const VecQ& p, const VecQ& h);
-  void Reset() { initialised_ = false; tau_hat_.setZero(); }
+  void Reset() {
+    initialised_ = false;
+    tau_hat_.setZero();
+  }
   const VecQ& tau_hat() const { return tau_hat_; }
   double gamma() const { return gamma_; }
   double beta() const { return beta_; }
@@ -37,10 +40,10 @@ class MomentumObserver {
 /// acceleration a by about a * (2 / omega_n^2) where omega_n ~ sqrt(sigma_a / sigma_z * ...);
 /// see VelocityFilterGains::bandwidth_hz.
 struct VelocityFilterGains {
-  double k_pos = 0.0;        ///< position gain
-  double k_vel = 0.0;        ///< velocity gain, 1/s
+  double k_pos = 0.0;  ///< position gain
+  double k_vel = 0.0;  ///< velocity gain, 1/s
   double dt = 0.001;
-  double bandwidth_hz = 0.0; ///< -3 dB bandwidth of the rate estimate (computed numerically)
+  double bandwidth_hz = 0.0;  ///< -3 dB bandwidth of the rate estimate (computed numerically)
 };
 /// Gains for measurement noise std sigma_z (rad), white acceleration std sigma_a (rad/s^2 per
 /// sample, i.e. a discrete acceleration noise), period dt (s).

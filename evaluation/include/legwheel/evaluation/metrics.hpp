@@ -11,10 +11,10 @@
 namespace legwheel {
 
 struct EvaluationOptions {
-  double settle_time_s = 1.0;   ///< samples with stamp < this are excluded (start-up, drop)
-  double cycle_period_s = 0.0;  ///< > 0: trim the evaluated span to whole gait cycles
-  double event_window_s = 0.15; ///< an estimated edge within +-this of a true one matches it
-  bool skip_warm_up = true;     ///< also exclude estimates flagged kEstimateWarmUp
+  double settle_time_s = 1.0;    ///< samples with stamp < this are excluded (start-up, drop)
+  double cycle_period_s = 0.0;   ///< > 0: trim the evaluated span to whole gait cycles
+  double event_window_s = 0.15;  ///< an estimated edge within +-this of a true one matches it
+  bool skip_warm_up = true;      ///< also exclude estimates flagged kEstimateWarmUp
 };
 
 /// Summary of a distribution.
@@ -32,21 +32,21 @@ struct EventDelays {
 };
 
 struct EvaluationResult {
-  long samples = 0;                           ///< evaluated samples
-  double t_begin_s = 0.0, t_end_s = 0.0;      ///< evaluated span
+  long samples = 0;                             ///< evaluated samples
+  double t_begin_s = 0.0, t_end_s = 0.0;        ///< evaluated span
   std::array<double, kNumLegs> leg_accuracy{};  ///< per leg
-  double single_leg_accuracy = 0.0;           ///< mean of leg_accuracy
-  double overall_accuracy = 0.0;              ///< all four legs right
-  double precision = 0.0, recall = 0.0;       ///< of stance, all legs pooled
+  double single_leg_accuracy = 0.0;             ///< mean of leg_accuracy
+  double overall_accuracy = 0.0;                ///< all four legs right
+  double precision = 0.0, recall = 0.0;         ///< of stance, all legs pooled
   EventDelays touchdown, liftoff;
   // Contact point (leg plane, hip frame), over samples where truth and estimate both say stance.
-  Stats point_error_m;                        ///< all such samples; .rms is the headline RMS
-  double point_coverage = 0.0;                ///< those samples / true-stance samples
-  Stats point_error_all_correct_m;            ///< ... where every leg's state is right
-  Stats point_error_misdetected_m;            ///< ... where some other leg is misdetected
+  Stats point_error_m;              ///< all such samples; .rms is the headline RMS
+  double point_coverage = 0.0;      ///< those samples / true-stance samples
+  Stats point_error_all_correct_m;  ///< ... where every leg's state is right
+  Stats point_error_misdetected_m;  ///< ... where some other leg is misdetected
   std::array<Stats, kNumLegs> point_error_leg_m;
-  double segment_agreement = 0.0;             ///< fraction of both-stance samples, same segment
-  Stats compute_time_us;                      ///< per-sample estimator time
+  double segment_agreement = 0.0;  ///< fraction of both-stance samples, same segment
+  Stats compute_time_us;           ///< per-sample estimator time
 };
 
 /// Metrics of `estimates` against `truth` (matched by seq; samples without a partner are

@@ -16,7 +16,7 @@ enum class TerrainType : int { kFlat = 0, kStairs = 1 };
 struct PhysicsConfig {
   double control_rate_hz = 1000.0;  ///< one Step() per control tick
   int substeps = 1;                 ///< physics steps (and motor PID updates) per control tick
-  int solver_iterations = 20;  ///< PGS iterations (the maximum when adaptive)
+  int solver_iterations = 20;       ///< PGS iterations (the maximum when adaptive)
   /// Adaptive iterations: with min_solver_iterations < solver_iterations the solver runs the
   /// minimum while the largest loop-closure error after a step stays below
   /// adaptive_closure_threshold_m, and the full count for adaptive_hold_steps steps after it
@@ -24,12 +24,12 @@ struct PhysicsConfig {
   int min_solver_iterations = 20;
   double adaptive_closure_threshold_m = 3e-5;
   int adaptive_hold_steps = 50;
-  double erp_closure = 0.9;          ///< Bullet m_erp: loop closures and hip mounts
-  double erp_contact = 0.2;          ///< Bullet m_erp2: contacts
-  double erp_friction = 0.2;         ///< Bullet m_frictionERP
+  double erp_closure = 0.9;   ///< Bullet m_erp: loop closures and hip mounts
+  double erp_contact = 0.2;   ///< Bullet m_erp2: contacts
+  double erp_friction = 0.2;  ///< Bullet m_frictionERP
   bool two_friction_directions = true;
   double closure_max_impulse_ns = 1.0;  ///< per-row impulse guard, N s
-  double warmstart = 0.85;  ///< Bullet articulated warm-starting factor (0: off)
+  double warmstart = 0.85;              ///< Bullet articulated warm-starting factor (0: off)
   /// Articulated warm-starting factor while a leg rests on its theta_min stop (wheel mode).
   /// Re-applying last step's closure impulses while the load path turns through the rolling
   /// linkage pumps energy into it (contact chatter at 25-80 Hz); 0 turns it off there.
@@ -54,8 +54,8 @@ struct PhysicsConfig {
   /// PGS stops early once no row's impulse changed by more than this in an iteration, N s
   /// (0: always run solver_iterations).
   double residual_threshold_ns = 0.0;
-  double hip_mount_mass_kg = 0.5;       ///< body mass carried by each leg's hip mount
-  bool fixed_body = false;  ///< tests: the body is held in space (huge mass, no gravity)
+  double hip_mount_mass_kg = 0.5;  ///< body mass carried by each leg's hip mount
+  bool fixed_body = false;         ///< tests: the body is held in space (huge mass, no gravity)
   double PhysicsDt() const { return 1.0 / (control_rate_hz * substeps); }
   double ControlDt() const { return 1.0 / control_rate_hz; }
 };
