@@ -9,6 +9,7 @@
 
 #include "legwheel/config_reader.hpp"
 #include "legwheel/gaits/cli_options.hpp"
+#include "legwheel/leg_points_recording.hpp"
 #include "legwheel/logging.hpp"
 #include "legwheel/recording.hpp"
 #include "legwheel/sim/run_summary.hpp"
@@ -16,6 +17,45 @@
 #ifdef LEGWHEEL_WITH_DDS
 #include "legwheel/transport/sim_loop.hpp"
 #endif
+
+namespace {
+
+// What a viewer needs besides legs.csv to draw the robot and the terrain (scene.json).
+legwheel::SceneInfo SceneInfoOf(const legwheel::RobotDescription& robot,
+                                const legwheel::sim::SimConfig& config) {
+  legwheel::SceneInfo info;
+  for (int leg = 0; leg < legwheel::kNumLegs; ++leg) {
+    for (int i = 0; i < 3; ++i) info.p_BoH_B[leg][i] = robot.p_BoH_B[leg][i];
+  }
+  info.rim_radius_m = robot.linkage.R;
+  info.tyre_radius_m = robot.linkage.r;
+  info.rim_width_m = robot.linkage.rim_width;
+  for (int i = 0; i < 3; ++i) info.body_size_m[i] = robot.body.size_m[i];
+  const legwheel::sim::StairsConfig& s = config.terrain.stairs;
+  info.terrain = {config.terrain.type == legwheel::sim::TerrainType::kStairs, s.count, s.height_m,
+                  s.depth_m, s.start_x_m};
+  return info;
+}
+
+// The simulator's joint points of every leg at the end of this tick, hip frame (no allocation).
+void RecordLegPoints(const legwheel::sim::Simulation& sim, const legwheel::GroundTruth& truth,
+                     legwheel::LegPointsSample* row) {
+  row->seq = truth.seq;
+  row->stamp_s = truth.stamp_s;
+  for (int leg = 0; leg < legwheel::kNumLegs; ++leg) {
+    const legwheel::LegPoints p = sim.SimulatedLegPointsH(leg);
+    for (int side = 0; side < legwheel::kNumLegSides; ++side) {
+      const legwheel::SidePoints& s = p.side[side];
+      const std::array<const legwheel::Vec2*, legwheel::kNumJointPoints> pts = {
+          &s.A, &s.B, &s.C, &s.D, &s.E, &s.F, &s.G, &s.H, &s.U, &s.L};
+      for (int i = 0; i < legwheel::kNumJointPoints; ++i) {
+        row->p_H[leg][side][i] = {pts[i]->x(), pts[i]->y()};
+      }
+    }
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace legwheel;
@@ -27,8 +67,9 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario, "stand, walk, hybrid, trot, climb, wheel");
   app.add_option("--duration", duration_s, "sim seconds to run")->check(CLI::Range(0.001, 1e6));
   app.add_option("--seed", seed, "sensor noise seed (default: sim.yaml sensors.seed)");
-  app.add_option("--record", record_dir,
-                 "folder for sensors.csv, truth.csv, commands.csv, summary.json");
+  app.add_option(
+      "--record", record_dir,
+      "folder for sensors.csv, truth.csv, commands.csv, legs.csv, scene.json, summary.json");
   app.add_option("--config", robot_path, "robot description YAML");
   app.add_option("--sim-config", sim_path, "simulation YAML");
   app.add_option("--terrain", terrain, "override terrain.type")
@@ -95,6 +136,8 @@ int main(int argc, char** argv) {
     std::optional<CsvWriter<GroundTruth>> truth_csv;
     std::optional<CsvWriter<MotorCommand>> commands_csv;
     std::optional<CsvWriter<ContactEstimate>> estimates_csv;
+    std::optional<LegPointsCsvWriter> legs_csv;  // the simulated joint points, for viewers
+    LegPointsSample leg_points;
 #ifdef LEGWHEEL_WITH_DDS
     std::unique_ptr<transport::SimLoop> loop;
     if (mode != "offline") {
@@ -111,6 +154,8 @@ int main(int argc, char** argv) {
       sensors_csv.emplace((dir / kSensorsCsv).string());
       truth_csv.emplace((dir / kTruthCsv).string());
       commands_csv.emplace((dir / kCommandsCsv).string());
+      legs_csv.emplace((dir / kLegsCsv).string());
+      WriteSceneJson((dir / kSceneJson).string(), SceneInfoOf(robot, config));
 #ifdef LEGWHEEL_WITH_DDS
       if (loop) estimates_csv.emplace((dir / kEstimatesCsv).string());
 #endif
@@ -138,6 +183,8 @@ int main(int argc, char** argv) {
         sensors_csv->Write(out.sensors);
         truth_csv->Write(out.truth);
         commands_csv->Write(out.command);
+        RecordLegPoints(runner.simulation(), out.truth, &leg_points);
+        legs_csv->Write(leg_points);
       }
 #ifdef LEGWHEEL_WITH_DDS
       if (loop) {
