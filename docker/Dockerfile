@@ -23,12 +23,16 @@ COPY estimator_service estimator_service/
 COPY evaluation evaluation/
 COPY gaits gaits/
 COPY sim_server sim_server/
+COPY foxglove_bridge foxglove_bridge/
+COPY web/msg web/msg/
 COPY config config/
 RUN cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DLEGWHEEL_BUILD_TESTS=OFF \
       -DLEGWHEEL_BUILD_BENCH=OFF \
  && cmake --build build -j"$(nproc)" --target sim_server estimator_service estimator_replay \
+      foxglove_bridge \
  && install -D -s -t /opt/legwheel/bin build/sim_server/sim_server \
       build/estimator_service/estimator_service build/estimator_service/estimator_replay \
+      build/foxglove_bridge/foxglove_bridge \
  && mkdir -p /opt/legwheel/gaits \
  && cp -r config /opt/legwheel/config && cp -r gaits/data/. /opt/legwheel/gaits/
 

@@ -6,6 +6,7 @@
 # truth.csv, commands.csv, estimates.csv) and summary.json land in $LEGWHEEL_RUNS/<scenario>
 # (default docker/runs/<scenario>). LEGWHEEL_SCENARIO (trot), LEGWHEEL_DURATION (20 simulated s)
 # and ROS_DOMAIN_ID (0) come from the environment.
+# Optional live view in Foxglove: add --profile foxglove (foxglove_bridge on ws://127.0.0.1:8765).
 services:
   estimator:
     image: legwheel:latest
@@ -29,6 +30,19 @@ services:
     volumes:
       - ${LEGWHEEL_RUNS:-./runs}:/runs
     networks: [dds]
+
+  foxglove-bridge:          # optional: docker-compose --profile foxglove -f docker/compose.yaml up
+    image: legwheel:latest
+    hostname: foxglove-bridge
+    profiles: [foxglove]
+    depends_on: [estimator]
+    # Subscribes to rt/corgi/... and rt/clock; Foxglove connects to ws://127.0.0.1:8765.
+    command: >
+      foxglove_bridge --address 0.0.0.0 --port 8765 --domain ${ROS_DOMAIN_ID:-0} --namespace corgi
+    ports:
+      - "127.0.0.1:8765:8765"
+    networks: [dds]
+    stop_signal: SIGINT
 
 networks:
   dds:

@@ -22,6 +22,7 @@ BUILD_PACKAGES=(
   libbullet-dev                                 # the -float64 libraries and bullet-float64.pc
   cyclonedds-dev cyclonedds-tools               # C API and idlc
   libeigen3-dev libspdlog-dev libyaml-cpp-dev libcli11-dev
+  libwebsocketpp-dev libasio-dev nlohmann-json3-dev  # foxglove_bridge (header-only)
 )
 [ "$(id -u)" -eq 0 ] || { echo "make_base_image.sh: run as root (debootstrap needs it)" >&2; exit 1; }
 command -v debootstrap >/dev/null || { echo "make_base_image.sh: install debootstrap first" >&2; exit 1; }

@@ -14,7 +14,12 @@ PACKAGES=(
   python3 python3-numpy python3-matplotlib python3-yaml  # report plots and configs
   tshark                                     # independent RTPS dissector for the wire-name test
   libfastrtps-dev                            # Fast DDS: a second DDS implementation for the interop test
+  libwebsocketpp-dev libasio-dev nlohmann-json3-dev  # foxglove_bridge: WebSocket server, JSON
+  chromium                                   # headless browser for the replay-page test and picture
 )
+# node + npm (web/: MCAP export, replay page, Foxglove client tests); any installed node will do.
+command -v node > /dev/null || PACKAGES+=(nodejs)
+command -v npm > /dev/null || PACKAGES+=(npm)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -27,6 +32,13 @@ if ((${#missing[@]})); then
   export DEBIAN_FRONTEND=noninteractive
   $SUDO apt-get update -q
   $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# The npm packages of web/, exactly as pinned in web/package-lock.json (again only when the lock
+# file changed). --ignore-scripts: no install step may fetch anything (browsers, binaries).
+if [ ! -f web/node_modules/.package-lock.json ] || [ web/package-lock.json -nt web/node_modules/.package-lock.json ]; then
+  echo "setup: npm ci in web/"
+  (cd web && npm ci --ignore-scripts --no-audit --no-fund)
 fi
 
 BUILD_DIR=${BUILD_DIR:-build}

@@ -17,6 +17,10 @@
 namespace legwheel::foxglove {
 namespace {
 
+// Reader history per topic: 1 s at 1 kHz absorbs a slow bridge thread; the robot's writers
+// are keep-last, so a reader that falls further behind loses samples, never blocks the robot.
+constexpr int32_t kReaderDepth = 1000;
+
 // The generated topic descriptor of a ROS 2 type (type name and key layout for matching).
 const dds_topic_descriptor_t* Descriptor(const std::string& type) {
   if (type == "legwheel_msgs/msg/SensorSample") return &legwheel_msgs_msg_dds__SensorSample__desc;
@@ -72,7 +76,7 @@ DdsTap::DdsTap(uint32_t domain, std::vector<TopicSpec> topics, Callback callback
     Check(dds_waitset_attach(waitset_, guard_, 0), "attach guard condition");
     dds_qos_t* qos = dds_create_qos();
     dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-    dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 100);
+    dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, kReaderDepth);
     dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
     const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
     dds_qset_data_representation(qos, 1, &xcdr1);

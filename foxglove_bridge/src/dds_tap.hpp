@@ -28,7 +28,7 @@ class DdsTap {
  public:
   using Callback =
       std::function<void(size_t topic, uint64_t receive_time_ns, const uint8_t* cdr, size_t size)>;
-  /// Creates the participant and readers (reliable, keep-last 100, volatile, XCDR1) and starts
+  /// Creates the participant and readers (reliable, keep-last 1000, volatile, XCDR1) and starts
   /// the reading thread. Throws std::runtime_error naming the topic or call that failed.
   DdsTap(uint32_t domain, std::vector<TopicSpec> topics, Callback callback);
   ~DdsTap();

@@ -137,8 +137,8 @@ FoxgloveServer::FoxgloveServer(std::string name, std::vector<ChannelInfo> channe
   m.max_buffered_bytes = max_buffered_bytes;
   m.counters = &counters_;
   m.server.clear_access_channels(websocketpp::log::alevel::all);
+  // A client vanishing mid-write is routine here (websocketpp logs it as "fatal"): silent.
   m.server.clear_error_channels(websocketpp::log::elevel::all);
-  m.server.set_error_channels(websocketpp::log::elevel::fatal);
   m.server.init_asio();
   m.server.set_reuse_addr(true);
   m.server.set_validate_handler([&m](Hdl h) { return m.Validate(h); });

@@ -11,6 +11,7 @@ import numpy as np
 import yaml
 
 import plots
+import replay_page
 
 # Paper Table II (single-leg average, overall) and Sec. IV-C contact point RMS.
 PAPER = {"walk": (0.9916, 0.9676), "hybrid": (0.9504, 0.8028), "trot": (0.9730, 0.8920),
@@ -153,6 +154,8 @@ def write_report(out_dir, folders, model_info, robot_yaml, estimator_yaml, seed)
     path = os.path.join(out_dir, "report.md")
     with open(path, "w") as f:
         f.write(_markdown(summary, rows, figures, folders, thresholds, out_dir))
+    with open(path, "a") as f:  # the 3D replay page beside the report, linked at its end
+        f.write("\n".join(replay_page.write_replay_page(out_dir, folders)) + "\n")
     return path
 
 

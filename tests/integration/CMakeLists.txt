@@ -84,3 +84,35 @@ if(TARGET sim_server AND TARGET estimator_replay)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_check.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(install_uses_installed_data PROPERTIES LABELS integration TIMEOUT 120)
 endif()
+
+# Robotics viewers (web/): real clients written by others, run by node (web/tests, packages
+# pinned by web/package-lock.json). The .msg files against the IDL; then a 20 s lockstep trot is
+# recorded once (fixture) for the MCAP read-back (@mcap/core + @foxglove/rosmsg2-serialization)
+# and the replay page in headless Chromium (playwright-core); the live bridge is tested with
+# @foxglove/ws-protocol's client during its own lockstep run. Exit 77 = node not installed.
+set(NODE_TEST ${CMAKE_CURRENT_SOURCE_DIR}/node_test.sh)
+add_test(NAME web_msg_files_match_idl
+  COMMAND ${NODE_TEST} msg_vs_idl.test.mjs ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(web_msg_files_match_idl PROPERTIES LABELS integration SKIP_RETURN_CODE 77
+  TIMEOUT 60)
+if(HAVE_DDS AND TARGET sim_server AND TARGET estimator_service)
+  set(WEB_TROT_DIR ${CMAKE_CURRENT_BINARY_DIR}/web_trot)
+  add_test(NAME web_record_trot_fixture
+    COMMAND ${NODE_TEST} record_fixture.mjs ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${WEB_TROT_DIR} 20)
+  set_tests_properties(web_record_trot_fixture PROPERTIES LABELS "dds;integration"
+    SKIP_RETURN_CODE 77 TIMEOUT 300 FIXTURES_SETUP web_trot)
+  add_test(NAME web_mcap_export_reads_back_equal
+    COMMAND ${NODE_TEST} mcap_export.test.mjs ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${WEB_TROT_DIR})
+  add_test(NAME web_replay_page_in_chromium
+    COMMAND ${NODE_TEST} page.test.mjs ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${WEB_TROT_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/web_page)
+  set_tests_properties(web_mcap_export_reads_back_equal web_replay_page_in_chromium PROPERTIES
+    LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300 FIXTURES_REQUIRED web_trot)
+  if(TARGET foxglove_bridge)
+    add_test(NAME foxglove_bridge_serves_ws_protocol_client
+      COMMAND ${NODE_TEST} bridge.test.mjs ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+              ${CMAKE_CURRENT_BINARY_DIR}/foxglove_bridge_run)
+    set_tests_properties(foxglove_bridge_serves_ws_protocol_client PROPERTIES
+      LABELS "dds;integration" SKIP_RETURN_CODE 77 TIMEOUT 180)
+  endif()
+endif()
