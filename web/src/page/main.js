@@ -36,8 +36,17 @@ const runs = JSON.parse($("replay-data").textContent).runs;
 
 // --- three.js scene --------------------------------------------------------------------------
 const viewport = $("viewport");
-const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-renderer.setPixelRatio(window.devicePixelRatio || 1);
+// A software rasteriser (SwiftShader: no GPU, headless) gets no MSAA and one pixel per CSS pixel.
+function softwareWebGL() {
+  const gl = document.createElement("canvas").getContext("webgl2");
+  const info = gl?.getExtension("WEBGL_debug_renderer_info");
+  const name = gl ? String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER)) : "";
+  gl?.getExtension("WEBGL_lose_context")?.loseContext();
+  return /swiftshader|llvmpipe|software/i.test(name);
+}
+const software = softwareWebGL();
+const renderer = new THREE.WebGLRenderer({ antialias: !software, preserveDrawingBuffer: true });
+renderer.setPixelRatio(software ? 1 : window.devicePixelRatio || 1);
 viewport.appendChild(renderer.domElement);
 const scene3 = new THREE.Scene();
 scene3.background = new THREE.Color(0x14171c);
