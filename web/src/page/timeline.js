@@ -1,6 +1,6 @@
 // The stance timeline: per leg a truth row and an estimate row (stance filled), the
 // misdetections in red between them, and the current time as a cursor. 2-D canvas.
-const ROW_H = 0.25; // of the canvas height per leg
+const AXIS_H = 14; // px (CSS) for the seconds axis at the top
 const LABEL_W = 44; // px (CSS) for the leg names
 
 function xOf(run, t, w) {
@@ -26,7 +26,7 @@ export function drawTimeline(canvas, run, t) {
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.fillStyle = "#101318";
   ctx.fillRect(0, 0, w, h);
-  const rowH = h * ROW_H;
+  const rowH = (h - AXIS_H) / run.timeline.length;
   ctx.font = "11px ui-monospace, monospace";
   ctx.textBaseline = "middle";
   // Seconds grid.
@@ -35,14 +35,22 @@ export function drawTimeline(canvas, run, t) {
   ctx.strokeStyle = "#232a33";
   ctx.fillStyle = "#5d6877";
   const step = t1 - t0 > 30 ? 5 : t1 - t0 > 8 ? 1 : 0.5;
+  ctx.textAlign = "center";
   for (let s = Math.ceil(t0 / step) * step; s <= t1; s += step) {
     const x = xOf(run, s, w);
-    ctx.beginPath(); ctx.moveTo(x, 0); ctx.lineTo(x, h); ctx.stroke();
+    ctx.beginPath(); ctx.moveTo(x, AXIS_H); ctx.lineTo(x, h); ctx.stroke();
+    ctx.fillText(`${+s.toFixed(1)}`, x, AXIS_H / 2);
   }
+  ctx.textAlign = "left";
   run.timeline.forEach((row, k) => {
-    const y = k * rowH;
+    const y = AXIS_H + k * rowH;
     ctx.fillStyle = "#c8ccd4";
-    ctx.fillText(row.leg, 8, y + rowH / 2);
+    ctx.fillText(row.leg, 6, y + rowH * 0.3);
+    ctx.fillStyle = "#5d6877";
+    ctx.font = "9px ui-monospace, monospace";
+    ctx.fillText("true", 22, y + rowH * 0.28);
+    ctx.fillText("est", 22, y + rowH * 0.72);
+    ctx.font = "11px ui-monospace, monospace";
     const bar = (list, yy, hh, color) => {
       ctx.fillStyle = color;
       for (const [a, b] of list) {
