@@ -9,7 +9,16 @@ add_library(legwheel_sim
   src/planar_point_constraint.cpp
   src/weld_constraint.cpp
   src/theta_stop_constraint.cpp
+  src/bullet_world.cpp
+  src/solver_schedule.cpp
+  src/terrain.cpp
+  src/robot_builder.cpp
+  src/robot_parts.cpp
+  src/motors.cpp
+  src/sensors.cpp
+  src/ground_truth.cpp
   src/simulation.cpp
+  src/sim_runner.cpp
   src/run_summary.cpp)
 target_include_directories(legwheel_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -20,8 +29,8 @@ target_compile_options(legwheel_sim PRIVATE -O3)
 add_executable(sim_server main.cpp)
 target_link_libraries(sim_server PRIVATE legwheel_sim CLI11::CLI11)
 install(TARGETS sim_server RUNTIME DESTINATION bin)
-# DDS clock modes (issue 6): SimLoop/SimBridge from legwheel_transport. (transport/ is added after
-# sim_server/, so test LEGWHEEL_WITH_DDS, not TARGET legwheel_transport.)
+# DDS clock modes: SimLoop/SimBridge from legwheel_transport (built whenever LEGWHEEL_WITH_DDS
+# is on; the top-level CMakeLists.txt adds transport/ before sim_server/).
 if(LEGWHEEL_WITH_DDS)
   target_link_libraries(sim_server PRIVATE legwheel_transport)
   target_compile_definitions(sim_server PRIVATE LEGWHEEL_WITH_DDS)

@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
                  "log progress every this many simulated seconds (0: off)")
       ->check(CLI::Range(0.0, 1e6));
 #ifdef LEGWHEEL_WITH_DDS
-  // DDS (issue 6): clock mode and where to talk; "offline" runs without DDS.
+  // DDS: clock mode and where to talk; "offline" runs without DDS.
   std::string mode = "offline";
   transport::TransportOptions dds;
   dds.domain_id = transport::DefaultDomainId();

@@ -1,5 +1,5 @@
 // End-to-end over DDS with both real processes: sim_server (clock modes, SimLoop) and
-// estimator_service. Skipped until sim_server has the DDS options (--mode ...).
+// estimator_service.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -44,11 +44,6 @@ class SimServerDdsTest : public ::testing::Test {
     domain_ = 10u + (static_cast<uint32_t>(getpid()) * 31u + info->line() * 7u) % 220u;
     ns_ = "it_sim_" + name_;
     dir_ = ::testing::TempDir() + "sim_dds_" + name_ + "_" + std::to_string(getpid());
-    test::ChildProcess help({SimServerPath(), "--help"}, dir_ + "_help.log");
-    help.Wait(30.0);
-    if (help.Log().find("--mode") == std::string::npos) {
-      GTEST_SKIP() << "sim_server has no --mode option yet (DDS clock modes not wired)";
-    }
   }
   std::unique_ptr<test::ChildProcess> Service(const std::string& tag) {
     return std::make_unique<test::ChildProcess>(

@@ -1,4 +1,4 @@
-// Physical checks of the full-robot Bullet simulation (issue 3). Each test runs the real
+// Physical checks of the full-robot Bullet simulation. Each test runs the real
 // simulation; none of them mocks the physics.
 #include <gtest/gtest.h>
 

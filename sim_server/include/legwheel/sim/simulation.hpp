@@ -1,4 +1,4 @@
-// The Bullet simulation of the whole robot (issue 3): a floating 19 kg body and four 11-bar
+// The Bullet simulation of the whole robot: a floating 19 kg body and four 11-bar
 // leg-wheel linkages in which every bar is its own rigid body, the loop closures enforced, the
 // rims smooth tyred arcs; torque-controlled motors with a position PID; 1 kHz sensors with
 // seeded Gaussian noise; ground truth from the contact manifolds.
@@ -18,6 +18,11 @@
 // physics.wheel_solver_iterations is its fallback), elsewhere PGS (physics.solver).
 // Ground truth sums every rim-terrain manifold point (impulse / dt); contacts of the body box
 // with the terrain are simulated but not part of the legs' truth.
+//
+// The pieces, one file each in sim_server/src: bullet_world (world, solvers, rim contact
+// filter), terrain, robot_builder (body and legs) and robot_parts (what is read off them),
+// solver_schedule, motors, sensors, ground_truth; simulation.cpp wires them and steps them,
+// sim_runner.cpp drives them from a command source.
 #pragma once
 
 #include <memory>
@@ -60,10 +65,7 @@ class Simulation {
   LegPoints SimulatedLegPointsH(int leg) const;
   /// Kinetic + gravitational potential energy of one leg's ten bars (hip mount excluded), J.
   double LegEnergyJ(int leg) const;
-  /// Switches the motor torques on or off (off: zero torque, no PID state update).
-  void SetMotorsEnabled(bool enabled);
-  /// Mass of everything simulated, kg (body + 4 legs), and its weight, N.
-  double TotalMassKg() const;
+  /// Weight of everything simulated (body + 4 legs of the description), N.
   double TotalWeightN() const;
   const RobotDescription& robot() const;
   const SimConfig& config() const;
