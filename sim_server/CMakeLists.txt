@@ -13,6 +13,7 @@ add_library(legwheel_sim
   src/solver_schedule.cpp
   src/terrain.cpp
   src/robot_builder.cpp
+  src/leg_builder.cpp
   src/robot_parts.cpp
   src/motors.cpp
   src/sensors.cpp

@@ -5,7 +5,8 @@
 // axes), arc-shaped rim colliders (the other bars get inert colliders), four planar loop
 // closures (C on each side, E, G) and the theta stops (theta_max always, theta_min with
 // motor.mechanical_stop). Every Bullet object goes to the world's ownership; `parts` gets the
-// handles and must stay where it is (the rim colliders point into it).
+// handles and must stay where it is (the rim colliders point into it). The body:
+// robot_builder.cpp, the legs: leg_builder.cpp.
 #pragma once
 
 #include "bullet_world.hpp"
