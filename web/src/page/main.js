@@ -285,6 +285,7 @@ function tick(now) {
 
 function selectRun(i) {
   state.run = unpack(runs[i]);
+  $("run").value = String(i);
   const run = state.run;
   buildTerrain(run);
   buildBody(run);
