@@ -23,7 +23,8 @@ export async function bundlePage() {
 
 /** Writes the page for runs [{name, dir}] to `out`; returns its size in bytes. */
 export async function buildPage({ out, runs, rateHz = 100 }) {
-  const data = runs.map(({ name, dir }) => pageData(name, loadRecording(dir), { rateHz }));
+  const legsEvery = Math.max(1, Math.round(1000 / rateHz)); // 1 kHz recordings
+  const data = runs.map(({ name, dir }) => pageData(name, loadRecording(dir, { legsEvery }), { rateHz }));
   const template = fs.readFileSync(path.join(HERE, "page", "template.html"), "utf8");
   // "</" never appears inside the inlined script blocks.
   const json = JSON.stringify({ runs: data }).replace(/<\//g, "<\\/");

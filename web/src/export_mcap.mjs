@@ -73,7 +73,9 @@ function parseArgs(argv) {
 /** Writes the MCAP file of recording folder `dir`; returns {file, messages, channels, seconds}. */
 export async function exportMcap({ dir, out, ns = "corgi", sceneRateHz = 100 }) {
   const t0 = performance.now();
-  const rec = loadRecording(dir);
+  // The scene needs the joint points at its own rate only (recordings are 1 kHz): one scene
+  // update per row of legs.csv kept.
+  const rec = loadRecording(dir, { legsEvery: Math.max(1, Math.round(1000 / sceneRateHz)) });
   const { sensors, truth, estimates, legs } = rec;
   const topic = (leaf) => (ns ? `/${ns}/${leaf}` : `/${leaf}`);
   const writable = new FileWritable(out);
@@ -127,8 +129,6 @@ export async function exportMcap({ dir, out, ns = "corgi", sceneRateHz = 100 }) 
   const estMsg = estimates
     ? projectMessageBuilder(parsedDefinition("legwheel_msgs/msg/ContactEstimate"), estimates)
     : null;
-  const dt = sensors.rows > 1 ? (sensors.col.stamp_s[sensors.rows - 1] - sensors.col.stamp_s[0]) / (sensors.rows - 1) : 0.001;
-  const sceneEvery = Math.max(1, Math.round(1 / (sceneRateHz * dt)));
   const xs = truth.col.p_WB_x;
   let xMin = Infinity, xMax = -Infinity;
   for (let i = 0; i < truth.rows; i++) { xMin = Math.min(xMin, xs[i]); xMax = Math.max(xMax, xs[i]); }
@@ -149,7 +149,7 @@ export async function exportMcap({ dir, out, ns = "corgi", sceneRateHz = 100 }) 
     const ie = estRow.get(seq);
     if (ie !== undefined) await put("estimate", t, estMsg(ie));
     const il = legsRow.get(seq);
-    if (i % sceneEvery === 0 && it !== undefined && il !== undefined) {
+    if (it !== undefined && il !== undefined) {
       await put("scene", t, sceneUpdateMessage(rec, it, il, ie ?? -1, stamp, { xMin, xMax }));
     }
   }

@@ -9,8 +9,11 @@ export const MOTORS = ["LF_R", "LF_L", "RF_R", "RF_L", "RH_R", "RH_L", "LH_R", "
 
 export class RecordingError extends Error {}
 
-/** Parses one CSV recording; throws RecordingError naming the file and line on a bad row. */
-export function readCsv(file) {
+/**
+ * Parses one CSV recording (every `every`-th data row from the first, default all); throws
+ * RecordingError naming the file and line on a bad row.
+ */
+export function readCsv(file, { every = 1 } = {}) {
   let text;
   try {
     text = fs.readFileSync(file, "utf8");
@@ -20,12 +23,13 @@ export function readCsv(file) {
   const lines = text.split("\n");
   const columns = lines[0].trim().split(",");
   if (columns.length < 2) throw new RecordingError(`${file}: no header row`);
-  let n = lines.length - 1;
-  while (n > 0 && lines[n].trim() === "") n--;
+  let last = lines.length - 1;
+  while (last > 0 && lines[last].trim() === "") last--;
+  const n = Math.ceil(last / every);
   const col = {};
   for (const c of columns) col[c] = new Float64Array(n);
   const arrays = columns.map((c) => col[c]);
-  for (let i = 1; i <= n; i++) {
+  for (let i = 1, r = 0; i <= last; i += every, r++) {
     const cells = lines[i].split(",");
     if (cells.length !== columns.length) {
       throw new RecordingError(`${file}:${i + 1}: ${cells.length} columns, expected ${columns.length}`);
@@ -35,14 +39,17 @@ export function readCsv(file) {
       if (Number.isNaN(v) && cells[j].trim() !== "nan") {
         throw new RecordingError(`${file}:${i + 1}: column '${columns[j]}': cannot parse '${cells[j]}'`);
       }
-      arrays[j][i - 1] = v;
+      arrays[j][r] = v;
     }
   }
   return { file, columns, col, rows: n };
 }
 
-/** The folder's files; estimates and legs are null when the recording lacks them. */
-export function loadRecording(dir, { needLegs = true } = {}) {
+/**
+ * The folder's files; estimates and legs are null when the recording lacks them. legs.csv is
+ * large (the joint points of every sample): `legsEvery` keeps every n-th of its rows.
+ */
+export function loadRecording(dir, { needLegs = true, legsEvery = 1 } = {}) {
   const p = (f) => path.join(dir, f);
   if (!fs.existsSync(dir)) throw new RecordingError(`${dir}: no such recording folder`);
   const rec = {
@@ -50,7 +57,7 @@ export function loadRecording(dir, { needLegs = true } = {}) {
     sensors: readCsv(p("sensors.csv")),
     truth: readCsv(p("truth.csv")),
     estimates: fs.existsSync(p("estimates.csv")) ? readCsv(p("estimates.csv")) : null,
-    legs: fs.existsSync(p("legs.csv")) ? readCsv(p("legs.csv")) : null,
+    legs: fs.existsSync(p("legs.csv")) ? readCsv(p("legs.csv"), { every: legsEvery }) : null,
     scene: fs.existsSync(p("scene.json")) ? JSON.parse(fs.readFileSync(p("scene.json"), "utf8")) : null,
     summary: fs.existsSync(p("summary.json")) ? JSON.parse(fs.readFileSync(p("summary.json"), "utf8")) : {},
   };
