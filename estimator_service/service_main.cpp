@@ -22,16 +22,6 @@ namespace {
 volatile std::sig_atomic_t g_stop = 0;
 void OnSignal(int) { g_stop = 1; }
 
-// The transport's input limits, from the estimator's (so both reject the same samples).
-legwheel::transport::SampleLimits LimitsFrom(const legwheel::EstimatorConfig& config) {
-  legwheel::transport::SampleLimits limits;
-  limits.max_abs_angle_rad = 100.0;  // the estimator's own encoder-angle bound
-  limits.max_abs_torque_nm = config.limits.max_abs_torque_nm;
-  limits.max_abs_gyro_radps = config.limits.max_abs_gyro_radps;
-  limits.max_abs_accel_mps2 = config.limits.max_abs_accel_mps2;
-  return limits;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -63,7 +53,8 @@ int main(int argc, char** argv) {
     const legwheel::RobotDescription robot = legwheel::LoadRobotDescription(robot_path);
     const legwheel::EstimatorConfig config = legwheel::LoadEstimatorConfig(config_path);
     legwheel::Estimator estimator(robot, config);
-    legwheel::transport::EstimatorLink link(options, LimitsFrom(config));
+    // The estimator's own sample limits, so that both reject the same samples.
+    legwheel::transport::EstimatorLink link(options, estimator.sample_limits());
 
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);

@@ -1,52 +1,75 @@
-// The estimator pipeline per 1 kHz sample (estimator_math.md):
-//   1. input check (finite, in range) -> kEstimateBadInput, state kept
-//   2. attitude: roll/pitch from q_WB (ZYX, yaw dropped), complementary-filtered with the gyro;
-//      roll/pitch rates from the gyro (Euler-rate kinematics)
-//   3. encoder angles -> (theta, beta) -> steady-state Kalman filter -> angles and rates
-//   4. simplified model: M(q), dT_r/dq (qd_x = qd_z = 0), g(q), S^T tau
-//   5. accelerometer formulation of the GMO (estimator_math.md sec. 3): the base's linear
-//      velocity is never needed. p~ = M [0, 0, qd_r], h~ = dT_r/dq - g + S^T tau - M[:, t] a,
-//      a = R_W'B f_B - g e_z (IMU at the body COM), then the discrete GMO (eq. 11)
-//   6. per-leg wrench -> detector (paper eq. 12 or the HMM)
-//   7. stance legs -> localisation (eqs. 13-18), fast exact grid search + refinement
+// The estimator pipeline per 1 kHz sample (estimator_math.md), one stage function each, in
+// the paper's order (Step reads as the list):
+//   1. CheckInput: ValidateSample (NaN/inf/out of range -> kEstimateBadInput, state kept),
+//      stamp gaps -> reset
+//   2. UpdateAttitude: roll/pitch from q_WB (ZYX, yaw dropped), complementary-filtered with
+//      the gyro; roll/pitch rates from the gyro (Euler-rate kinematics)
+//   3. UpdateVelocities: encoder angles -> (theta, beta) -> steady-state Kalman filter ->
+//      angles and rates
+//   4. ComputeModelTerms: simplified model M(q), dT_r/dq (qd_x = qd_z = 0), g(q), S^T tau
+//   5. UpdateObservers: accelerometer formulation of the GMO (estimator_math.md sec. 3): the
+//      base's linear velocity is never needed. p~ = M [0, 0, qd_r], h~ = dT_r/dq - g + S^T tau
+//      - M[:, t] a, a = R_W'B f_B - g e_z (IMU at the body COM), then the discrete GMO (eq. 11)
+//   6. DetectContacts: per-leg wrench -> detector (paper eq. 12 or the HMM), wheel-mode
+//      fallback at the theta0 stop
+//   7. Localise: stance legs -> localisation (eqs. 13-18), fast exact grid search + refinement
 #include "legwheel/estimator/estimator.hpp"
 
-#include <Eigen/Cholesky>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
+#include "attitude_filter.hpp"
 #include "legwheel/estimator/detector.hpp"
 #include "legwheel/estimator/dynamics.hpp"
 #include "legwheel/estimator/localisation.hpp"
 #include "legwheel/estimator/observer.hpp"
 #include "legwheel/linkage.hpp"
-#include "legwheel/rim.hpp"
+#include "stop_fallback.hpp"
 
 namespace legwheel {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Cut-off of the detector channel, rad/s (detector_cutoff_hz, or cutoff_hz when 0).
+double DetectorLambdaRadps(const ObserverConfig& c) {
+  return 2.0 * M_PI * (c.detector_cutoff_hz > 0.0 ? c.detector_cutoff_hz : c.cutoff_hz);
+}
+
+/// The limits every sample is validated against: the config's, with the robot's theta range
+/// (joint limits widened by 5 deg: encoder noise and the stops' compliance).
+SampleLimits EstimatorSampleLimits(const RobotDescription& robot, const InputLimits& limits) {
+  const double margin_rad = 5.0 * M_PI / 180.0;
+  SampleLimits s = limits;
+  s.theta0_rad = robot.linkage.theta0;
+  s.theta_min_rad = robot.theta_min - margin_rad;
+  s.theta_max_rad = robot.theta_max + margin_rad;
+  return s;
+}
+
+}  // namespace
 
 struct Estimator::Impl {
   Impl(const RobotDescription& r, const EstimatorConfig& c)
       : robot(r),
         config(c),
+        sample_limits(EstimatorSampleLimits(r, c.limits)),
         model(MakeDynamicsModel(r)),
+        attitude(c.attitude.time_constant_s, c.sample_period_s),
+        lambda_det(DetectorLambdaRadps(c.observer)),
         observer(2.0 * M_PI * c.observer.cutoff_hz, c.sample_period_s),
-        det_observer(2.0 * M_PI *
-                         (c.observer.detector_cutoff_hz > 0.0 ? c.observer.detector_cutoff_hz
-                                                              : c.observer.cutoff_hz),
-                     c.sample_period_s),
+        det_observer(lambda_det, c.sample_period_s),
         localiser(r, model, c.localisation),
         localiser_light(r, model, c.localisation) {
     // theta and beta are half-sums of two encoders: their noise is sigma / sqrt(2).
     gains = MakeVelocityFilterGains(c.velocity.encoder_noise_rad / std::sqrt(2.0),
                                     c.velocity.accel_noise_radps2, c.sample_period_s);
-    const double lambda_det = 2.0 * M_PI *
-                              (c.observer.detector_cutoff_hz > 0.0 ? c.observer.detector_cutoff_hz
-                                                                   : c.observer.cutoff_hz);
     for (auto& d : detectors) d = LegContactDetector(c.detector, c.sample_period_s, lambda_det);
     const double lambda = 2.0 * M_PI * c.observer.cutoff_hz;
     warmup_samples =
         static_cast<long>(std::ceil(c.observer.warmup_time_constants / lambda / c.sample_period_s));
-    theta_margin = 5.0 * M_PI / 180.0;
+    stop_tol_rad = c.detector.stop_theta_tol_deg * M_PI / 180.0;
     Reset();
   }
 
@@ -55,7 +78,7 @@ struct Estimator::Impl {
     det_observer.Reset();
     for (auto& f : leg_filters) f = AngleRateFilter{};
     for (auto& d : detectors) d.Reset();
-    attitude_init = false;
+    attitude.Reset();
     samples = 0;
     have_prev_stamp = false;
     reset_pending = true;
@@ -63,46 +86,44 @@ struct Estimator::Impl {
     for (auto& l : last.legs) l = LegEstimate{};
   }
 
-  bool InputOk(const SensorSample& s) const {
-    const InputLimits& lim = config.limits;
-    if (!std::isfinite(s.stamp_s)) return false;
-    for (double v : s.motor_angle_rad)
-      if (!std::isfinite(v) || std::abs(v) > 100.0) return false;
-    for (double v : s.motor_torque_nm)
-      if (!std::isfinite(v) || std::abs(v) > lim.max_abs_torque_nm) return false;
-    for (double v : s.gyro_B)
-      if (!std::isfinite(v) || std::abs(v) > lim.max_abs_gyro_radps) return false;
-    for (double v : s.accel_B)
-      if (!std::isfinite(v) || std::abs(v) > lim.max_abs_accel_mps2) return false;
-    double n2 = 0.0;
-    for (double v : s.q_WB) {
-      if (!std::isfinite(v)) return false;
-      n2 += v * v;
-    }
-    if (n2 < 0.25 || n2 > 2.25) return false;
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      const double th =
-          0.5 * (s.motor_angle_rad[2 * leg] - s.motor_angle_rad[2 * leg + 1]) + model.theta0;
-      if (th < model.theta_min - theta_margin || th > model.theta_max + theta_margin) return false;
-    }
-    return true;
+  uint32_t Step(const SensorSample& s, ContactEstimate* out) {
+    const auto t0 = Clock::now();
+    if (!ValidateSample(s, sample_limits).ok) return RejectSample(s, t0, out);
+    uint32_t status = CheckStream(s);
+    UpdateAttitude(s);
+    UpdateVelocities(s);
+    ComputeModelTerms(s);
+    status |= UpdateObservers(s, out);
+    DetectContacts(out);
+    status |= Localise(out);
+    out->seq = s.seq;
+    out->stamp_s = s.stamp_s;
+    out->robot_id = s.robot_id;
+    out->status = status;
+    out->compute_time_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+    last = *out;
+    return status;
   }
 
-  uint32_t Step(const SensorSample& s, ContactEstimate* out) {
-    const auto t0 = std::chrono::steady_clock::now();
+  /// Stage 1, a rejected sample (ValidateSample failed). Reads last (the last good estimate);
+  /// writes *out = last with the sample's seq, stamp and robot id, status | kEstimateBadInput.
+  /// The internal state is not touched.
+  uint32_t RejectSample(const SensorSample& s, Clock::time_point t0, ContactEstimate* out) {
+    *out = last;
+    out->seq = s.seq;
+    out->stamp_s = s.stamp_s;
+    out->robot_id = s.robot_id;
+    const uint32_t status = last.status | kEstimateBadInput;
+    out->status = status;
+    out->compute_time_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+    return status;
+  }
+
+  /// Stage 1, an accepted sample. Reads s.stamp_s and the previous stamp; a jump beyond
+  /// limits.max_stamp_gap_s (or backwards) resets every filter (Reset). Returns
+  /// kEstimateReset on the first sample after a reset.
+  uint32_t CheckStream(const SensorSample& s) {
     uint32_t status = kEstimateOk;
-    if (!InputOk(s)) {
-      *out = last;
-      out->seq = s.seq;
-      out->stamp_s = s.stamp_s;
-      out->robot_id = s.robot_id;
-      status = last.status | kEstimateBadInput;
-      out->status = status;
-      out->compute_time_us =
-          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-      return status;
-    }
-    const double dt = config.sample_period_s;
     if (have_prev_stamp) {
       const double gap = s.stamp_s - prev_stamp;
       if (gap > config.limits.max_stamp_gap_s || gap < -1e-9) Reset();
@@ -113,34 +134,25 @@ struct Estimator::Impl {
     }
     prev_stamp = s.stamp_s;
     have_prev_stamp = true;
+    return status;
+  }
 
-    // 2. Attitude.
-    const double qw = s.q_WB[0], qx = s.q_WB[1], qy = s.q_WB[2], qz = s.q_WB[3];
-    const double qn = std::sqrt(qw * qw + qx * qx + qy * qy + qz * qz);
-    const double w = qw / qn, x = qx / qn, y = qy / qn, z = qz / qn;
-    const double roll_meas = std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
-    const double sp = std::max(-1.0, std::min(1.0, 2.0 * (w * y - z * x)));
-    const double pitch_meas = std::asin(sp);
-    const Eigen::Vector3d w_B(s.gyro_B[0], s.gyro_B[1], s.gyro_B[2]);
-    if (!attitude_init) {
-      roll = roll_meas;
-      pitch = pitch_meas;
-      attitude_init = true;
-    } else {
-      const Eigen::Vector2d rates = EulerRatesFromGyro(roll, pitch, w_B);
-      const double k = dt / (config.attitude.time_constant_s + dt);
-      const double r_pred = roll + dt * rates.x(), p_pred = pitch + dt * rates.y();
-      roll = r_pred + k * std::remainder(roll_meas - r_pred, 2.0 * M_PI);
-      pitch = p_pred + k * (pitch_meas - p_pred);
-    }
-    const Eigen::Vector2d euler_rates = EulerRatesFromGyro(roll, pitch, w_B);
+  /// Stage 2. Reads s.q_WB, s.gyro_B; writes the attitude filter, then q[roll, pitch] (rad)
+  /// and qd[roll, pitch] (rad/s) after zeroing q and qd.
+  void UpdateAttitude(const SensorSample& s) {
+    attitude.Update(s.q_WB, s.gyro_B);
+    q = VecQ::Zero();
+    qd = VecQ::Zero();
+    q[kIdxRoll] = attitude.roll_rad();
+    q[kIdxPitch] = attitude.pitch_rad();
+    qd[kIdxRoll] = attitude.euler_rates().x();
+    qd[kIdxPitch] = attitude.euler_rates().y();
+  }
 
-    // 3. Encoders -> (theta, beta), filtered.
-    VecQ q = VecQ::Zero(), qd = VecQ::Zero();
-    q[kIdxRoll] = roll;
-    q[kIdxPitch] = pitch;
-    qd[kIdxRoll] = euler_rates.x();
-    qd[kIdxPitch] = euler_rates.y();
+  /// Stage 3. Reads s.motor_angle_rad; writes leg_filters, then q[theta_i, beta_i] (theta
+  /// clamped to the joint limits, rad) and qd[theta_i, beta_i] (rad/s). q[x, z], qd[x, z]
+  /// stay 0: the observer never needs the base translation or its velocity.
+  void UpdateVelocities(const SensorSample& s) {
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const LegAngles a =
           ToLegAngles({s.motor_angle_rad[2 * leg], s.motor_angle_rad[2 * leg + 1]}, model.theta0);
@@ -153,255 +165,158 @@ struct Estimator::Impl {
       qd[ThetaIndex(leg)] = ft.rate;
       qd[BetaIndex(leg)] = fb.rate;
     }
+  }
 
-    // 4. Model terms.
+  /// Stage 4. Reads q, qd, s.motor_torque_nm; writes M (mass matrix), dT (dT/dq at qd, with
+  /// qd_x = qd_z = 0), g (gravity vector), tau (S^T tau, motor torques on the leg rows).
+  void ComputeModelTerms(const SensorSample& s) {
     ComputeMassMatrix(model, q, &M);
     KineticEnergyGradient(model, q, qd, &dT);
     GravityVector(model, q, &g);
     MotorGeneralizedForces(s.motor_torque_nm, &tau);
+  }
 
-    // 5. Accelerometer formulation.
-    const Eigen::Matrix3d R = BaseRotation(roll, pitch);
+  /// Stage 5. Reads s.accel_B (specific force in {B}), the attitude, M, qd, dT, g, tau; writes
+  /// p, h, both observers (observer.tau_hat(): localisation channel, det_observer.tau_hat():
+  /// detector channel), samples and out->w_body (the body rows of tau_hat). Returns
+  /// kEstimateWarmUp while within the warm-up.
+  uint32_t UpdateObservers(const SensorSample& s, ContactEstimate* out) {
+    const Eigen::Matrix3d R = BaseRotation(attitude.roll_rad(), attitude.pitch_rad());
     const Eigen::Vector3d f_W = R * Eigen::Vector3d(s.accel_B[0], s.accel_B[1], s.accel_B[2]);
     const double ax = f_W.x(), az = f_W.z() - model.gravity;
     p.noalias() = M * qd;
     h = dT - g + tau - M.col(kIdxX) * ax - M.col(kIdxZ) * az;
     const VecQ& tau_hat = observer.Update(p, h);
-    const VecQ& tau_det = det_observer.Update(p, h);
+    det_observer.Update(p, h);
+    for (int i = 0; i < 4; ++i) out->w_body[i] = tau_hat[i];
     ++samples;
-    if (samples <= warmup_samples) status |= kEstimateWarmUp;
+    return samples <= warmup_samples ? kEstimateWarmUp : kEstimateOk;
+  }
 
-    // 6. Detection.
-    // Legs at the theta0 stop and their lowest tyre point (wheel mode: the stop carries the
-    // theta row, so the motor torques say little about the contact there).
-    const double stop_tol = config.detector.stop_theta_tol_deg * M_PI / 180.0;
-    std::array<bool, kNumLegs> at_stop{};
-    bool any_stop = false;
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      at_stop[leg] = q[ThetaIndex(leg)] <= model.theta0 + stop_tol;
-      any_stop = any_stop || at_stop[leg];
-    }
-    std::array<TyrePoint, kNumLegs> lowest;
-    if (any_stop) {
-      for (int leg = 0; leg < kNumLegs; ++leg)
-        lowest[leg] = LowestTyrePoint(leg, q[ThetaIndex(leg)], q[BetaIndex(leg)], roll, pitch);
-    }
-    // Wheel-mode fallback of the final detector (DetectorConfig::stop_weight_fraction): legs
-    // at the theta0 stop, held in stance when the body carries the weight and their lowest
-    // tyre point is on the common ground plane (within the band of the lowest of all legs).
-    std::array<bool, kNumLegs> stop_stance{};
-    if (any_stop && config.detector.mode == DetectorMode::kFinal &&
-        config.detector.stop_weight_fraction > 0.0 &&
-        tau_hat[kIdxZ] > config.detector.stop_weight_fraction * model.m_total * model.gravity) {
-      double z_min = 1e300;
-      for (int leg = 0; leg < kNumLegs; ++leg) z_min = std::min(z_min, lowest[leg].z_W);
-      for (int leg = 0; leg < kNumLegs; ++leg)
-        stop_stance[leg] =
-            at_stop[leg] && lowest[leg].z_W - z_min <= config.detector.stop_height_band_m;
-    }
-    int num_stance = 0, num_light = 0;
+  /// Stage 6. Reads q (theta, beta), both observers' tau_hat; writes stop (legs at the theta0
+  /// stop), paper_score (per leg, eq. 12 score on the localisation channel), the detectors,
+  /// and per leg out->legs: tau_beta_nm, f_theta_nm, f_rm_n, f_rm_valid, state,
+  /// stance_probability. Paper detector (eq. 12): the paper's observer channel (cutoff_hz) and
+  /// thresholds. Final detector: the detector channel (detector_cutoff_hz, the same observer
+  /// when 0), lag-compensated and normalised by its own thresholds
+  /// (LegContactDetector::FinalScore), then the wheel-mode fallback (StopStance).
+  void DetectContacts(ContactEstimate* out) {
+    const VecQ& tau_hat = observer.tau_hat();
+    const VecQ& tau_det = det_observer.tau_hat();
+    FindStopLegs(robot.linkage, model, q, stop_tol_rad, &stop);
+    const std::array<bool, kNumLegs> stop_stance =
+        StopStance(config.detector, model, stop, tau_hat[kIdxZ]);
     for (int leg = 0; leg < kNumLegs; ++leg) {
       LegEstimate& le = out->legs[leg];
-      const double th = q[ThetaIndex(leg)];
       le.tau_beta_nm = tau_hat[BetaIndex(leg)];
       le.f_theta_nm = tau_hat[ThetaIndex(leg)];
       bool valid = false;
-      const double drm = model.dR_m.Eval(th);
+      const double drm = model.dR_m.Eval(q[ThetaIndex(leg)]);
       const double F = DetectorForce(le.f_theta_nm, drm, config.detector.min_drm_dtheta_m, &valid);
       le.f_rm_valid = valid;
       le.f_rm_n = valid ? F : 0.0;
-      // Paper detector (eq. 12): the paper's observer channel (cutoff_hz) and thresholds.
-      // Final detector: the detector channel (detector_cutoff_hz, the same observer when 0),
-      // lag-compensated and normalised by its own thresholds (LegContactDetector::FinalScore).
       bool valid_det = false;
       const double F_det = DetectorForce(tau_det[ThetaIndex(leg)], drm,
                                          config.detector.min_drm_dtheta_m, &valid_det);
-      const double s_paper = DetectorScore(config.detector, le.tau_beta_nm, F);
+      paper_score[leg] = DetectorScore(config.detector, le.tau_beta_nm, F);
       const double s_final = detectors[leg].FinalScore(tau_det[BetaIndex(leg)], F_det);
       double prob = 0.0;
-      bool st = detectors[leg].Update(s_paper, s_final, config.detector.mode, &prob);
+      bool st = detectors[leg].Update(paper_score[leg], s_final, config.detector.mode, &prob);
       if (stop_stance[leg] && !st) {
         st = true;
         prob = 1.0;  // held by the wheel-mode fallback, not by the HMM
       }
       le.state = st ? ContactState::kStance : ContactState::kSwing;
       le.stance_probability = prob;
+    }
+  }
+
+  /// Stage 7. Reads out->legs (state, wrench), paper_score, stop, q, the attitude and
+  /// observer.tau_hat() (body rows); writes the localisers and per leg out->legs: segment,
+  /// alpha_rad, p_contact_H, p_contact_B, f_contact_H (cleared, then set for detected stance
+  /// legs only), and out->residual. Returns kEstimateNotLocalised when there was nothing to
+  /// localise, localisation is off, or a solve failed.
+  uint32_t Localise(ContactEstimate* out) {
+    // Localisation sets. `loaded`: the legs whose wrench on the localisation channel passes
+    // the paper thresholds (paper score > 1); they are solved alone, because a detected
+    // stance leg with little load on the 30 Hz channel (just after a touchdown the 55 Hz
+    // channel saw first, or held by the HMM) adds freedom that absorbs the body rows and
+    // biases the loaded legs' points (trot RMS 8 -> 14 mm when localised together). Detected
+    // stance legs outside `loaded` get their points from a second solve of those legs alone
+    // against the body wrench the loaded legs' solution leaves (own Localiser: its continuity
+    // state stays separate; a joint solve of loaded + light legs gave the same RMS within 0.1
+    // mm and cost up to 4x more). Points are output only for detected stance legs.
+    int num_stance = 0, num_light = 0;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      LegEstimate& le = out->legs[leg];
       le.segment = RimSegment::kNone;
       le.alpha_rad = 0.0;
       le.p_contact_H = {0.0, 0.0};
       le.p_contact_B = {0.0, 0.0, 0.0};
       le.f_contact_H = {0.0, 0.0};
-      // Localisation sets. `loaded`: the legs whose wrench on the localisation channel passes
-      // the paper thresholds (s_paper > 1); they are solved alone, because a detected stance
-      // leg with little load on the 30 Hz channel (just after a touchdown the 55 Hz channel saw
-      // first, or held by the HMM) adds freedom that absorbs the body rows and biases the
-      // loaded legs' points (trot RMS 8 -> 14 mm when localised together). Detected stance
-      // legs outside `loaded` get their points from a second solve of those legs alone
-      // against the body wrench the loaded legs' solution leaves (own Localiser: its
-      // continuity state stays separate; a joint solve of loaded + light legs gave the same
-      // RMS within 0.1 mm and cost up to 4x more). Points are output only for detected stance
-      // legs.
+      const bool st = le.state == ContactState::kStance;
       loc_output[leg] = st;
-      const StanceLegInput in{leg, th, q[BetaIndex(leg)], le.f_theta_nm, le.tau_beta_nm};
-      if (s_paper > 1.0) {
+      const StanceLegInput in{leg, q[ThetaIndex(leg)], q[BetaIndex(leg)], le.f_theta_nm,
+                              le.tau_beta_nm};
+      if (paper_score[leg] > 1.0) {
         stance[num_stance++] = in;
       } else if (st) {
         light[num_light++] = in;
       }
     }
-    for (int i = 0; i < 4; ++i) out->w_body[i] = tau_hat[i];
-
-    // 7. Localisation.
     out->residual = 0.0;
+    const Vec4 w_body = observer.tau_hat().head<4>();
+    const double roll = attitude.roll_rad(), pitch = attitude.pitch_rad();
     // Every leg to localise at the theta0 stop (wheel mode): their torques cannot place the
     // contacts; the geometric assignment gives all of them, no torque search.
-    bool geometric_only = config.localisation.stop_point_from_geometry && any_stop;
-    for (int k = 0; k < num_stance && geometric_only; ++k) geometric_only = at_stop[stance[k].leg];
-    for (int k = 0; k < num_light && geometric_only; ++k) geometric_only = at_stop[light[k].leg];
+    bool geometric_only = config.localisation.stop_point_from_geometry && stop.any;
+    for (int k = 0; k < num_stance && geometric_only; ++k)
+      geometric_only = stop.at_stop[stance[k].leg];
+    for (int k = 0; k < num_light && geometric_only; ++k)
+      geometric_only = stop.at_stop[light[k].leg];
     if (!config.localisation.enabled || num_stance + num_light == 0) {
-      status |= kEstimateNotLocalised;
-    } else if (geometric_only) {
-      if (!AssignStopContacts(at_stop, lowest, tau_hat.head<4>(), out))
-        status |= kEstimateNotLocalised;
-    } else {
-      const Vec4 w_body = tau_hat.head<4>();
-      bool ok = true;
-      if (num_stance > 0) {
-        ok = localiser.Solve(stance.data(), num_stance, w_body, roll, pitch,
-                             config.localisation.search, &loc);
-        if (ok) {
-          for (int k = 0; k < num_stance; ++k) Output(loc, stance[k].leg, out);
-          out->residual = loc.cost;
-        }
-      }
-      if (num_light > 0) {
-        // The detected, lightly loaded legs against what the loaded legs leave of the body
-        // wrench (their solution fixed).
-        Vec4 rest = w_body;
-        if (num_stance > 0 && ok) {
-          for (int k = 0; k < num_stance; ++k) {
-            const LegContactPoint& c = loc.legs[stance[k].leg];
-            rest -= localiser.LegWrench(stance[k].leg, c.p_HoC_H, c.f_contact_H);
-          }
-        }
-        const bool ok2 = localiser_light.Solve(light.data(), num_light, rest, roll, pitch,
-                                               config.localisation.search, &loc_light);
-        if (ok2) {
-          for (int k = 0; k < num_light; ++k) Output(loc_light, light[k].leg, out);
-          if (num_stance == 0) out->residual = loc_light.cost;
-        }
-        ok = ok && ok2;
-      }
-      // Mixed case: the legs at the stop are re-assigned geometrically (their torque-search
-      // points are not informative), the others keep theirs.
-      if (any_stop && config.localisation.stop_point_from_geometry)
-        AssignStopContacts(at_stop, lowest, w_body, out);
-      if (!ok) status |= kEstimateNotLocalised;
+      return kEstimateNotLocalised;
     }
-    out->seq = s.seq;
-    out->stamp_s = s.stamp_s;
-    out->robot_id = s.robot_id;
-    out->status = status;
-    out->compute_time_us =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-    last = *out;
-    return status;
-  }
-
-  /// A leg's tyre point lowest in {W'} (world-aligned, from the estimated roll/pitch): the rim
-  /// point nearest a far point straight below the hip (ProjectOntoRim). z_W: its height
-  /// relative to the body COM, m. No allocation.
-  struct TyrePoint {
-    RimSegment segment = RimSegment::kNone;
-    double alpha_rad = 0.0;
-    RimPoint rp;
-    double z_W = 0.0;
-  };
-  TyrePoint LowestTyrePoint(int leg, double theta, double beta, double r, double p) const {
-    const double sr = std::sin(r), cr = std::cos(r), sp = std::sin(p), cp = std::cos(p);
-    // World down (0, 0, -1) in {B} is -(third row of R_W'B) = (sp, -cp sr, -cp cr); the hip
-    // frame's (x, z) are the body's x and z.
-    Vec2 down(sp, -cp * cr);
-    const double n = down.norm();
-    down = n > 1e-9 ? Vec2(down / n) : Vec2(0.0, -1.0);
-    const RimGeometry geom = ComputeRimGeometry(robot.linkage, theta);
-    const RimProjection pr = ProjectOntoRim(geom, beta, Vec2(10.0 * down));
-    TyrePoint tp;
-    tp.segment = pr.segment;
-    tp.alpha_rad = pr.alpha_rad;
-    tp.rp = EvaluateRimPoint(geom, pr.segment, pr.alpha_rad, beta);
-    const Eigen::Vector3d& h = model.p_BoH_B[leg];
-    const double cx = h.x() + tp.rp.p_H.x(), cy = h.y(), cz = h.z() + tp.rp.p_H.y();
-    tp.z_W = -sp * cx + cp * (sr * cy + cr * cz);
-    return tp;
-  }
-
-  /// Contacts of the stance legs at the theta0 stop (LocalisationConfig::
-  /// stop_point_from_geometry): point = the lowest tyre point; forces = least squares of the
-  /// body rows left by the other stance legs' localised forces, weighted diag(1, 1, w_roll,
-  /// w_pitch), plus each stop leg's beta row (tau_beta = -z F_x + x F_z in the hip frame, a
-  /// torque about y like pitch: weight w_pitch; the stop does not act on beta). Writes the legs'
-  /// outputs; returns true if any leg was assigned.
-  bool AssignStopContacts(const std::array<bool, kNumLegs>& at_stop,
-                          const std::array<TyrePoint, kNumLegs>& lowest, const Vec4& w_body,
-                          ContactEstimate* out) const {
-    const double sr = std::sin(roll), cr = std::cos(roll), sp = std::sin(pitch),
-                 cp = std::cos(pitch);
-    // Unscaled base rows of a unit force along hip-frame x (col 0) and z (col 1) at p_H.
-    auto wrench_map = [&](int leg, const Vec2& p_H) {
-      const Eigen::Vector3d& h = model.p_BoH_B[leg];
-      const double x = h.x() + p_H.x(), y = h.y(), z = h.z() + p_H.y();
-      Eigen::Matrix<double, 4, 2> A;
-      A << cp, sp * cr, -sp, cp * cr, 0.0, y, cr * z + sr * y, -cr * x;
-      return A;
-    };
-    std::array<int, kNumLegs> legs{};
-    int m = 0;
-    Vec4 target = w_body;
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      const LegEstimate& le = out->legs[leg];
-      if (le.state != ContactState::kStance) continue;
-      if (at_stop[leg]) {
-        legs[m++] = leg;
-      } else if (le.segment != RimSegment::kNone) {
-        target -= wrench_map(leg, Vec2(le.p_contact_H[0], le.p_contact_H[1])) *
-                  Vec2(le.f_contact_H[0], le.f_contact_H[1]);
+    if (geometric_only) {
+      return AssignStopContacts(model, config.localisation, roll, pitch, stop, w_body, out)
+                 ? kEstimateOk
+                 : kEstimateNotLocalised;
+    }
+    bool ok = true;
+    if (num_stance > 0) {
+      ok = localiser.Solve(stance.data(), num_stance, w_body, roll, pitch,
+                           config.localisation.search, &loc);
+      if (ok) {
+        for (int k = 0; k < num_stance; ++k) Output(loc, stance[k].leg, out);
+        out->residual = loc.cost;
       }
     }
-    if (m == 0) return false;
-    const double s_roll = std::sqrt(config.localisation.roll_torque_weight);
-    const double sw = std::sqrt(config.localisation.pitch_torque_weight);  // beta: about y too
-    const Vec4 row_scale(1.0, 1.0, s_roll, sw);
-    // Rows: 4 base rows, then one beta row per stop leg; unknowns (F_x, F_z) per stop leg.
-    Eigen::Matrix<double, 4 + kNumLegs, 2 * kNumLegs> A =
-        Eigen::Matrix<double, 4 + kNumLegs, 2 * kNumLegs>::Zero();
-    Eigen::Matrix<double, 4 + kNumLegs, 1> b = Eigen::Matrix<double, 4 + kNumLegs, 1>::Zero();
-    b.head<4>() = row_scale.cwiseProduct(target);
-    for (int k = 0; k < m; ++k) {
-      const Vec2& p = lowest[legs[k]].rp.p_H;
-      A.block<4, 2>(0, 2 * k) = row_scale.asDiagonal() * wrench_map(legs[k], p);
-      A(4 + k, 2 * k) = -sw * p.y();
-      A(4 + k, 2 * k + 1) = sw * p.x();
-      b[4 + k] = sw * out->legs[legs[k]].tau_beta_nm;
+    if (num_light > 0) {
+      // The detected, lightly loaded legs against what the loaded legs leave of the body
+      // wrench (their solution fixed).
+      Vec4 rest = w_body;
+      if (num_stance > 0 && ok) {
+        for (int k = 0; k < num_stance; ++k) {
+          const LegContactPoint& c = loc.legs[stance[k].leg];
+          rest -= localiser.LegWrench(stance[k].leg, c.p_HoC_H, c.f_contact_H);
+        }
+      }
+      const bool ok2 = localiser_light.Solve(light.data(), num_light, rest, roll, pitch,
+                                             config.localisation.search, &loc_light);
+      if (ok2) {
+        for (int k = 0; k < num_light; ++k) Output(loc_light, light[k].leg, out);
+        if (num_stance == 0) out->residual = loc_light.cost;
+      }
+      ok = ok && ok2;
     }
-    Eigen::Matrix<double, 2 * kNumLegs, 2 * kNumLegs> N = A.transpose() * A;
-    for (int i = 0; i < 2 * kNumLegs; ++i) N(i, i) += i < 2 * m ? 1e-9 * (1.0 + N(i, i)) : 1.0;
-    const Eigen::Matrix<double, 2 * kNumLegs, 1> f = N.ldlt().solve(A.transpose() * b);
-    for (int k = 0; k < m; ++k) {
-      const int leg = legs[k];
-      const TyrePoint& tp = lowest[leg];
-      LegEstimate& le = out->legs[leg];
-      le.segment = tp.segment;
-      le.alpha_rad = tp.alpha_rad;
-      le.p_contact_H = {tp.rp.p_H.x(), tp.rp.p_H.y()};
-      const Eigen::Vector3d p_B =
-          model.p_BoH_B[leg] + Eigen::Vector3d(tp.rp.p_H.x(), 0.0, tp.rp.p_H.y());
-      le.p_contact_B = {p_B.x(), p_B.y(), p_B.z()};
-      le.f_contact_H = {f[2 * k], f[2 * k + 1]};
-    }
-    return true;
+    // Mixed case: the legs at the stop are re-assigned geometrically (their torque-search
+    // points are not informative), the others keep theirs.
+    if (stop.any && config.localisation.stop_point_from_geometry)
+      AssignStopContacts(model, config.localisation, roll, pitch, stop, w_body, out);
+    return ok ? kEstimateOk : kEstimateNotLocalised;
   }
 
+  /// Copies leg `leg` of a localisation result into out->legs, for detected stance legs only.
   void Output(const LocalisationResult& r, int leg, ContactEstimate* out) const {
     if (!loc_output[leg]) return;
     const LegContactPoint& cp = r.legs[leg];
@@ -413,28 +328,37 @@ struct Estimator::Impl {
     le.f_contact_H = {cp.f_contact_H.x(), cp.f_contact_H.y()};
   }
 
+  // Set up once.
   RobotDescription robot;
   EstimatorConfig config;
+  SampleLimits sample_limits;  // config.limits + the robot's theta range
   DynamicsModel model;
-  MomentumObserver observer;
-  MomentumObserver det_observer;
-  Localiser localiser;
-  Localiser localiser_light;
   VelocityFilterGains gains;
-  std::array<AngleRateFilter, 2 * kNumLegs> leg_filters;
-  std::array<LegContactDetector, kNumLegs> detectors;
-  std::array<StanceLegInput, kNumLegs> stance, light;
-  std::array<bool, kNumLegs> loc_output{};
-  LocalisationResult loc, loc_light;
-  MatQ M;
-  VecQ dT, g, tau, p, h;
-  double roll = 0.0, pitch = 0.0;
-  bool attitude_init = false;
-  long samples = 0, warmup_samples = 0;
+  long warmup_samples = 0;
+  double stop_tol_rad = 0.0;
+  // Filters and per-sample data, in stage order.
+  AttitudeFilter attitude;                                // stage 2
+  std::array<AngleRateFilter, 2 * kNumLegs> leg_filters;  // stage 3
+  VecQ q, qd;                                             // stages 2-3: coordinates, rates
+  MatQ M;                                                 // stage 4
+  VecQ dT, g, tau;                                        // stage 4
+  double lambda_det = 0.0;                                // detector channel cut-off, rad/s
+  MomentumObserver observer;                              // stage 5: localisation channel
+  MomentumObserver det_observer;                          // stage 5: detector channel
+  VecQ p, h;                                              // stage 5
+  long samples = 0;                                       // stage 5: since the last reset
+  StopLegs stop;                                          // stage 6
+  std::array<double, kNumLegs> paper_score{};             // stage 6
+  std::array<LegContactDetector, kNumLegs> detectors;     // stage 6
+  Localiser localiser;                                    // stage 7: the loaded legs
+  Localiser localiser_light;                              // stage 7: the lightly loaded legs
+  std::array<StanceLegInput, kNumLegs> stance, light;     // stage 7
+  std::array<bool, kNumLegs> loc_output{};                // stage 7
+  LocalisationResult loc, loc_light;                      // stage 7
+  // Stream state.
   double prev_stamp = 0.0;
   bool have_prev_stamp = false;
   bool reset_pending = true;
-  double theta_margin = 0.0;
   ContactEstimate last;
 };
 
@@ -451,5 +375,6 @@ uint32_t Estimator::Step(const SensorSample& sample, ContactEstimate* out) {
 }
 void Estimator::Reset() { impl_->Reset(); }
 const EstimatorConfig& Estimator::config() const { return impl_->config; }
+const SampleLimits& Estimator::sample_limits() const { return impl_->sample_limits; }
 
 }  // namespace legwheel

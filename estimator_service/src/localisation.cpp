@@ -1,4 +1,5 @@
-// Contact point localisation: candidate wrenches, exact grid searches, refinement.
+// Contact point localisation (localisation.hpp): candidate wrenches of each stance leg, the
+// incumbent of the fast search, refinement. The search itself: grid_search.hpp.
 #include "legwheel/estimator/localisation.hpp"
 
 #include <Eigen/Dense>
@@ -6,425 +7,68 @@
 #include <cmath>
 #include <limits>
 
+#include "grid_search.hpp"
+#include "legwheel/rim.hpp"
+#include "rim_grid_points.hpp"
+
 namespace legwheel {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// After the pre-pass, at most this many combinations are scanned directly (no trees).
-constexpr long kDirectScanCombos = 64;
-// The pre-pass's pairwise filter runs while the product of the candidate counts exceeds this.
-constexpr double kPairPassMinCombos = 1000.0;
-
-bool TupleLess(const std::array<int, kNumLegs>& a, const std::array<int, kNumLegs>& b, int n) {
-  for (int i = 0; i < n; ++i) {
-    if (a[i] != b[i]) return a[i] < b[i];
-  }
-  return false;
-}
-
-int BuildTree(const CandidateSet& set, int lo, int hi, SearchScratch::Node* nodes, int* count) {
-  const int id = (*count)++;
-  nodes[id].lo = lo;
-  nodes[id].hi = hi;
-  if (hi - lo == 1) {
-    nodes[id].left = nodes[id].right = -1;
-    nodes[id].bmin = nodes[id].bmax = set.w[lo];
-    nodes[id].pmin = set.penalty[lo];
-    nodes[id].width = 0.0;
-    return id;
-  }
-  const int mid = lo + (hi - lo) / 2;
-  const int l = BuildTree(set, lo, mid, nodes, count);
-  const int r = BuildTree(set, mid, hi, nodes, count);
-  SearchScratch::Node& nd = nodes[id];
-  nd.left = l;
-  nd.right = r;
-  nd.bmin = nodes[l].bmin.cwiseMin(nodes[r].bmin);
-  nd.bmax = nodes[l].bmax.cwiseMax(nodes[r].bmax);
-  nd.pmin = std::min(nodes[l].pmin, nodes[r].pmin);
-  nd.width = (nd.bmax - nd.bmin).maxCoeff();
-  return id;
-}
-
-inline double BoxGap(const Vec4& lo, const Vec4& hi, const Vec4& t) {
-  double lb = 0.0;
-  for (int d = 0; d < 4; ++d) {
-    const double g = std::max(0.0, std::max(lo[d] - t[d], t[d] - hi[d]));
-    lb += g * g;
-  }
-  return lb;
-}
-
-// Keeps, in order, the candidates c of *f (and their original indices) for which keep(c)
-// holds; keep may read f at c (entries below c are already compacted). Returns how many
-// were dropped.
-template <class Keep>
-int Compact(CandidateSet* f, std::array<int16_t, kMaxRimCandidates>* original, Keep&& keep) {
-  int m = 0;
-  for (int c = 0; c < f->size; ++c) {
-    if (!keep(c)) continue;
-    f->w[m] = f->w[c];
-    f->penalty[m] = f->penalty[c];
-    (*original)[m] = (*original)[c];
-    ++m;
-  }
-  const int dropped = f->size - m;
-  f->size = m;
-  return dropped;
-}
 
 }  // namespace
 
-void GridRimPoints(const RimGeometry& geom, const RimGrid& grid, double beta_rad, double step_rad,
-                   RimPoint* out) {
-  const double cb = std::cos(beta_rad), sb = std::sin(beta_rad);
-  const double cs = std::cos(step_rad), ss = std::sin(step_rad);
-  double c_psi = 0.0, s_psi = 0.0, prev_alpha = 0.0;
-  RimSegment prev_seg = RimSegment::kNone;
-  for (int i = 0; i < grid.size; ++i) {
-    const RimCandidate& g = grid.c[i];
-    const SegmentFrame& f = geom[g.segment];
-    if (g.segment == prev_seg && std::abs(g.alpha_rad - prev_alpha - step_rad) < 1e-12) {
-      const double c2 = c_psi * cs - s_psi * ss, s2 = s_psi * cs + c_psi * ss;
-      c_psi = c2;
-      s_psi = s2;
-    } else {
-      const double psi = g.alpha_rad + f.ref_angle;
-      c_psi = std::cos(psi);
-      s_psi = std::sin(psi);
-    }
-    prev_seg = g.segment;
-    prev_alpha = g.alpha_rad;
-    // Same formulas as EvaluateRimPoint (rim.cpp), with the trigonometry shared.
-    const double nx = s_psi, nz = -c_psi;  // DirectionFromDown(psi)
-    const double px = f.center.x() + f.radius * nx, pz = f.center.y() + f.radius * nz;
-    const double k = f.radius * f.dref_dtheta;
-    const double dx = f.dcenter_dtheta.x() + k * c_psi, dz = f.dcenter_dtheta.y() + k * s_psi;
-    RimPoint& r = out[i];
-    r.p_H = {cb * px - sb * pz, sb * px + cb * pz};
-    r.n_H = {cb * nx - sb * nz, sb * nx + cb * nz};
-    r.J_eta(0, 0) = cb * dx - sb * dz;
-    r.J_eta(1, 0) = sb * dx + cb * dz;
-    r.J_eta(0, 1) = -r.p_H.y();
-    r.J_eta(1, 1) = r.p_H.x();
-    // J_phi = J_eta * d(theta, beta)/d(phi_R, phi_L) = J_eta * [0.5 -0.5; 0.5 0.5].
-    r.J_phi(0, 0) = 0.5 * (r.J_eta(0, 0) + r.J_eta(0, 1));
-    r.J_phi(1, 0) = 0.5 * (r.J_eta(1, 0) + r.J_eta(1, 1));
-    r.J_phi(0, 1) = 0.5 * (r.J_eta(0, 1) - r.J_eta(0, 0));
-    r.J_phi(1, 1) = 0.5 * (r.J_eta(1, 1) - r.J_eta(1, 0));
-  }
-}
+struct Localiser::Impl {
+  Impl(const RobotDescription& robot, const DynamicsModel& model, const LocalisationConfig& config);
+  bool Solve(const StanceLegInput* legs, int num, const Vec4& w_body, double roll_rad,
+             double pitch_rad, SearchMode mode, LocalisationResult* result);
+  /// Unscaled W_i of a force f_H at hip-frame point p_H of `leg` (eq. 17 with attitude).
+  Vec4 LegWrench(int leg, const Eigen::Vector2d& p_H, const Eigen::Vector2d& f_H) const;
+  /// Force and scaled wrench of one candidate; false if J_p is near singular.
+  bool Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled, Eigen::Vector2d* f_H,
+                 RimPoint* rp, Vec4* prior) const;
+  bool CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eigen::Vector2d* f_H,
+                   Vec4* prior) const;
+  double HeightW(int k, const Eigen::Vector2d& p_H) const;  // world z above the body COM
+  /// Incumbent of the fast search in pick_ (candidate per stance slot): a seed per leg (the
+  /// candidate nearest the previous contact point when warm_ok and the leg was in stance,
+  /// else the lowest), improved by coordinate descent. False if a leg has no seed.
+  bool SeedIncumbent(int num, const Vec4& t, bool warm_ok);
+  double Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
+                std::array<Vec4, kNumLegs>* prior, double cost);
 
-double BruteForceSearch(const CandidateSet* const* sets, int n, const Vec4& t,
-                        std::array<int, kNumLegs>* best) {
-  double best_cost = kInf;
-  best->fill(-1);
-  const Vec4 zero = Vec4::Zero();
-  const CandidateSet& s0 = *sets[0];
-  for (int a = 0; a < s0.size; ++a) {
-    const Vec4 p1 = zero + s0.w[a];
-    const double q1 = 0.0 + s0.penalty[a];
-    if (n == 1) {
-      const double c = SearchCost(t, p1) + q1;
-      if (c < best_cost) {
-        best_cost = c;
-        *best = {a, -1, -1, -1};
-      }
-      continue;
-    }
-    const CandidateSet& s1 = *sets[1];
-    for (int b = 0; b < s1.size; ++b) {
-      const Vec4 p2 = p1 + s1.w[b];
-      const double q2 = q1 + s1.penalty[b];
-      if (n == 2) {
-        const double c = SearchCost(t, p2) + q2;
-        if (c < best_cost) {
-          best_cost = c;
-          *best = {a, b, -1, -1};
-        }
-        continue;
-      }
-      const CandidateSet& s2 = *sets[2];
-      for (int c2 = 0; c2 < s2.size; ++c2) {
-        const Vec4 p3 = p2 + s2.w[c2];
-        const double q3 = q2 + s2.penalty[c2];
-        if (n == 3) {
-          const double c = SearchCost(t, p3) + q3;
-          if (c < best_cost) {
-            best_cost = c;
-            *best = {a, b, c2, -1};
-          }
-          continue;
-        }
-        const CandidateSet& s3 = *sets[3];
-        for (int d = 0; d < s3.size; ++d) {
-          const Vec4 p4 = p3 + s3.w[d];
-          const double c = SearchCost(t, p4) + (q3 + s3.penalty[d]);
-          if (c < best_cost) {
-            best_cost = c;
-            *best = {a, b, c2, d};
-          }
-        }
-      }
-    }
-  }
-  return best_cost;
-}
+  LinkageGeometry linkage_;
+  DynamicsModel model_;
+  LocalisationConfig config_;
+  double step_rad_ = 0.0, upper_max_rad_ = 0.0;
+  double sqrt_w_roll_ = 1.0, sqrt_w_pitch_ = 1.0;  // sqrt of W's torque entries
+  double cond_ratio_ = 0.0;                        // threshold on |det J| / |J|_F^2
+  double cone_cos_ = 0.0;                // cos of the friction cone half-angle (0: no cone test)
+  double cone_cos2_ = 0.0;               // its square
+  double sqrt_kt_ = 0.0;                 // sqrt of the tangential-force weight
+  double sqrt_kh_ = 0.0;                 // sqrt of the height weight
+  double sqrt_kp_ = 0.0;                 // sqrt of the continuity weight
+  std::array<double, kNumLegs> zmin_{};  // lowest grid point of each stance slot, world z
+  std::array<std::array<RimPoint, kMaxRimCandidates>, kNumLegs> points_;
+  std::array<bool, kNumLegs> prev_valid_{};          // by leg: in stance at the last Solve
+  std::array<Eigen::Vector2d, kNumLegs> prev_p_;     // by leg: last contact point, hip frame
+  std::array<RimSegment, kNumLegs> prev_seg_leg_{};  // by leg: last segment
+  std::array<double, kNumLegs> prev_alpha_leg_{};    // by leg: last alpha
+  double cr_ = 1, sr_ = 0, cp_ = 1, sp_ = 0;         // attitude of the current Solve
+  std::array<StanceLegInput, kNumLegs> in_;
+  std::array<RimGeometry, kNumLegs> geom_;
+  std::array<RimGrid, kNumLegs> grids_;
+  std::array<CandidateSet, kNumLegs> sets_;
+  std::array<double, kNumLegs> alpha_;  // current alpha per stance slot
+  std::array<RimSegment, kNumLegs> seg_;
+  SearchScratch scratch_;
+  std::array<int, kNumLegs> pick_{};  // incumbent candidate per stance slot (fast search)
+  // Warm start: the last Solve succeeded with this many legs (0: seed from the lowest points).
+  int prev_num_ = 0;
+};
 
-// Depth-first branch and bound over the product of the legs' box trees (built on the
-// filtered sets in sc); t: the target in the frame of the boxes. consider(idx) evaluates a
-// leaf combination (positions in the filtered sets) and lowers the incumbent; prune(lb) says
-// whether a lower bound cannot beat it.
-template <class Prune, class Consider>
-void TreeSearch(int n, const Vec4& t, SearchScratch* sc, const Prune& prune, Consider&& consider) {
-  int top = 0;
-  SearchScratch::Entry& root = sc->stack[top++];
-  root.node.fill(0);
-  root.sum_lo.setZero();
-  root.sum_hi.setZero();
-  root.pen = 0.0;
-  for (int i = 0; i < n; ++i) {
-    root.sum_lo += sc->tree[i][0].bmin;
-    root.sum_hi += sc->tree[i][0].bmax;
-    root.pen += sc->tree[i][0].pmin;
-  }
-  root.lb = BoxGap(root.sum_lo, root.sum_hi, t) + root.pen;
-  while (top > 0) {
-    const SearchScratch::Entry e = sc->stack[--top];
-    ++sc->visits;
-    if (prune(e.lb)) continue;
-    int split = -1, open = 0;
-    double widest = -1.0;
-    for (int i = 0; i < n; ++i) {
-      const SearchScratch::Node& nd = sc->tree[i][e.node[i]];
-      if (nd.left < 0) continue;
-      ++open;
-      if (nd.width > widest) {
-        widest = nd.width;
-        split = i;
-      }
-    }
-    std::array<int, kNumLegs> idx{-1, -1, -1, -1};
-    for (int i = 0; i < n; ++i) idx[i] = sc->tree[i][e.node[i]].lo;
-    if (split < 0) {
-      consider(idx);
-      continue;
-    }
-    const SearchScratch::Node& nd = sc->tree[split][e.node[split]];
-    if (open == 1 && nd.hi - nd.lo <= 16) {
-      for (int c = nd.lo; c < nd.hi; ++c) {
-        idx[split] = c;
-        consider(idx);
-      }
-      continue;
-    }
-    const SearchScratch::Node& L = sc->tree[split][nd.left];
-    const SearchScratch::Node& R = sc->tree[split][nd.right];
-    const Vec4 base_lo = e.sum_lo - nd.bmin, base_hi = e.sum_hi - nd.bmax;
-    const Vec4 l_lo = base_lo + L.bmin, l_hi = base_hi + L.bmax;
-    const Vec4 r_lo = base_lo + R.bmin, r_hi = base_hi + R.bmax;
-    const double pen_base = e.pen - nd.pmin;
-    const double pen_l = pen_base + L.pmin, pen_r = pen_base + R.pmin;
-    const double lb_l = BoxGap(l_lo, l_hi, t) + pen_l, lb_r = BoxGap(r_lo, r_hi, t) + pen_r;
-    // Push the worse child first; on equal bounds the left (lower indices) is visited first.
-    const bool left_first = lb_l <= lb_r;
-    for (int pass = 0; pass < 2; ++pass) {
-      const bool push_left = (pass == 0) ? !left_first : left_first;
-      const double lb = push_left ? lb_l : lb_r;
-      if (prune(lb) || top >= SearchScratch::kMaxStack) continue;
-      SearchScratch::Entry& c = sc->stack[top++];
-      c.node = e.node;
-      c.node[split] = static_cast<int16_t>(push_left ? nd.left : nd.right);
-      c.sum_lo = push_left ? l_lo : r_lo;
-      c.sum_hi = push_left ? l_hi : r_hi;
-      c.pen = push_left ? pen_l : pen_r;
-      c.lb = lb;
-    }
-  }
-}
-
-double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, SearchScratch* sc,
-                  std::array<int, kNumLegs>* best, const std::array<int, kNumLegs>* incumbent) {
-  // The incumbent's cost in the canonical summation order (the same as `consider` and the
-  // brute force), so that the incumbent itself is reproduced exactly if it is the optimum.
-  double U = kInf;
-  if (incumbent != nullptr) {
-    Vec4 s = Vec4::Zero();
-    double q = 0.0;
-    for (int i = 0; i < n; ++i) {
-      s = s + sets_in[i]->w[(*incumbent)[i]];
-      q = q + sets_in[i]->penalty[(*incumbent)[i]];
-    }
-    U = SearchCost(t, s) + q;
-  }
-  auto prune = [&](double lb) { return lb > U * (1.0 + 1e-9) + 1e-12; };
-  // Bounds are computed in the rotated frame (filtered sets and t_box); leaf costs in the
-  // original rows (sets_in), so both searches sum exactly the same numbers.
-  const Vec4 t_box = sc->rotation * t;
-  // Pre-pass (only with a finite incumbent): drop candidates that cannot reach U.
-  const CandidateSet* sets[kNumLegs] = {};
-  for (int i = 0; i < n; ++i) {
-    CandidateSet& f = sc->filtered[i];
-    f.size = sets_in[i]->size;
-    for (int c = 0; c < f.size; ++c) {
-      f.w[c].noalias() = sc->rotation * sets_in[i]->w[c];
-      f.penalty[c] = sets_in[i]->penalty[c];
-      sc->original[i][c] = static_cast<int16_t>(c);
-    }
-    sets[i] = &f;
-  }
-  if (std::isfinite(U) && n > 1) {
-    bool pairs_done = n < 3;
-    for (int pass = 0; pass < 6; ++pass) {
-      Vec4 lo[kNumLegs], hi[kNumLegs];
-      double pmin[kNumLegs];
-      for (int i = 0; i < n; ++i) {
-        const CandidateSet& f = sc->filtered[i];
-        lo[i] = hi[i] = f.w[0];
-        pmin[i] = f.penalty[0];
-        for (int c = 1; c < f.size; ++c) {
-          lo[i] = lo[i].cwiseMin(f.w[c]);
-          hi[i] = hi[i].cwiseMax(f.w[c]);
-          pmin[i] = std::min(pmin[i], f.penalty[c]);
-        }
-      }
-      bool changed = false;
-      for (int i = 0; i < n; ++i) {
-        Vec4 olo = Vec4::Zero(), ohi = Vec4::Zero();
-        double open = 0.0;
-        for (int j = 0; j < n; ++j)
-          if (j != i) {
-            olo += lo[j];
-            ohi += hi[j];
-            open += pmin[j];
-          }
-        CandidateSet& f = sc->filtered[i];
-        changed = Compact(&f, &sc->original[i],
-                          [&](int c) {
-                            return !prune(BoxGap(olo, ohi, t_box - f.w[c]) + f.penalty[c] + open);
-                          }) > 0 ||
-                  changed;
-        if (f.size == 0) {  // nothing reaches U: only possible if U was not feasible
-          best->fill(-1);
-          return kInf;
-        }
-      }
-      if (!changed && !pairs_done) {
-        // Pairwise pass: a candidate c of leg i survives only if some candidate d of one
-        // partner leg j (the widest box) gives dist^2(t - W_i(c) - W_j(d), sum of the other
-        // boxes) + penalties <= U. Costs N_i N_j, so only run while the product is large.
-        double combos = 1.0;
-        for (int i = 0; i < n; ++i) combos *= sc->filtered[i].size;
-        pairs_done = true;
-        if (combos > kPairPassMinCombos) {
-          for (int i = 0; i < n; ++i) {
-            int j = -1;
-            double wj = -1.0;
-            for (int k = 0; k < n; ++k) {
-              const double wk = (hi[k] - lo[k]).maxCoeff();
-              if (k != i && wk > wj) {
-                wj = wk;
-                j = k;
-              }
-            }
-            Vec4 olo = Vec4::Zero(), ohi = Vec4::Zero();
-            double open = 0.0;
-            for (int k = 0; k < n; ++k)
-              if (k != i && k != j) {
-                olo += lo[k];
-                ohi += hi[k];
-                open += pmin[k];
-              }
-            CandidateSet& f = sc->filtered[i];
-            const CandidateSet& g = sc->filtered[j];
-            changed = Compact(&f, &sc->original[i],
-                              [&](int c) {
-                                const Vec4 r = t_box - f.w[c];
-                                const double base = f.penalty[c] + open;
-                                for (int d = 0; d < g.size; ++d)
-                                  if (!prune(BoxGap(olo, ohi, r - g.w[d]) + g.penalty[d] + base))
-                                    return true;
-                                return false;
-                              }) > 0 ||
-                      changed;
-            if (f.size == 0) {
-              best->fill(-1);
-              return kInf;
-            }
-          }
-        }
-      }
-      if (!changed) break;
-    }
-  }
-  sc->kept = 0;
-  long combos = 1;
-  for (int i = 0; i < n; ++i) {
-    combos *= sets[i]->size;
-    sc->kept += sets[i]->size;
-  }
-  bool have_best = false;
-  std::array<int, kNumLegs> best_local{-1, -1, -1, -1};
-  best->fill(-1);
-  if (incumbent != nullptr && std::isfinite(U)) {
-    // The incumbent survives the pre-pass (its own bound is its cost); find its positions.
-    have_best = true;
-    for (int i = 0; i < n && have_best; ++i) {
-      const auto& orig = sc->original[i];
-      const auto* end = orig.data() + sets[i]->size;
-      const auto* it = std::lower_bound(orig.data(), end, static_cast<int16_t>((*incumbent)[i]));
-      have_best = it != end && *it == (*incumbent)[i];
-      best_local[i] = static_cast<int>(it - orig.data());
-    }
-    if (!have_best) U = kInf;  // not expected; the survivors still hold the optimum
-  }
-  auto consider = [&](const std::array<int, kNumLegs>& idx) {
-    Vec4 s = Vec4::Zero();
-    double q = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const int c = sc->original[i][idx[i]];
-      s = s + sets_in[i]->w[c];
-      q = q + sets_in[i]->penalty[c];
-    }
-    const double c = SearchCost(t, s) + q;
-    if (c < U || (c == U && (!have_best || TupleLess(idx, best_local, n)))) {
-      U = c;
-      best_local = idx;
-      have_best = true;
-    }
-  };
-  // Scans every combination of the positions [lo, hi) of each leg, leg n-1 fastest.
-  auto scan = [&](const std::array<int, kNumLegs>& lo, const std::array<int, kNumLegs>& hi) {
-    std::array<int, kNumLegs> idx = lo;
-    for (;;) {
-      consider(idx);
-      int i = n - 1;
-      while (i >= 0 && ++idx[i] == hi[i]) {
-        idx[i] = lo[i];
-        --i;
-      }
-      if (i < 0) return;
-    }
-  };
-  sc->visits = 0;
-  if (combos <= kDirectScanCombos) {  // few combinations left: no trees
-    std::array<int, kNumLegs> lo{}, hi{};
-    for (int i = 0; i < n; ++i) hi[i] = sets[i]->size;
-    scan(lo, hi);
-  } else {
-    for (int i = 0; i < n; ++i) {
-      sc->num_nodes[i] = 0;
-      BuildTree(*sets[i], 0, sets[i]->size, sc->tree[i].data(), &sc->num_nodes[i]);
-    }
-    TreeSearch(n, t_box, sc, prune, consider);
-  }
-  if (!have_best) return kInf;
-  for (int i = 0; i < n; ++i) (*best)[i] = sc->original[i][best_local[i]];
-  return U;
-}
-
-Localiser::Localiser(const RobotDescription& robot, const DynamicsModel& model,
-                     const LocalisationConfig& config)
+Localiser::Impl::Impl(const RobotDescription& robot, const DynamicsModel& model,
+                      const LocalisationConfig& config)
     : linkage_(robot.linkage), model_(model), config_(config) {
   step_rad_ = config.grid_step_deg * M_PI / 180.0;
   upper_max_rad_ = config.upper_rim_max_deg * M_PI / 180.0;
@@ -457,7 +101,8 @@ Localiser::Localiser(const RobotDescription& robot, const DynamicsModel& model,
   scratch_.rotation = R;
 }
 
-Vec4 Localiser::LegWrench(int leg, const Eigen::Vector2d& p_H, const Eigen::Vector2d& f_H) const {
+Vec4 Localiser::Impl::LegWrench(int leg, const Eigen::Vector2d& p_H,
+                                const Eigen::Vector2d& f_H) const {
   const Eigen::Vector3d& h = model_.p_BoH_B[leg];
   const double x = h.x() + p_H.x(), y = h.y(), z = h.z() + p_H.y();
   const double Fx = f_H.x(), Fz = f_H.y();
@@ -469,20 +114,20 @@ Vec4 Localiser::LegWrench(int leg, const Eigen::Vector2d& p_H, const Eigen::Vect
   return w;
 }
 
-bool Localiser::Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled, Eigen::Vector2d* f_H,
-                          RimPoint* rp, Vec4* prior) const {
+bool Localiser::Impl::Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled,
+                                Eigen::Vector2d* f_H, RimPoint* rp, Vec4* prior) const {
   *rp = EvaluateRimPoint(geom_[k], seg, alpha, in_[k].beta_rad);
   return CandidateAt(k, *rp, w_scaled, f_H, prior);
 }
 
-double Localiser::HeightW(int k, const Eigen::Vector2d& p_H) const {
+double Localiser::Impl::HeightW(int k, const Eigen::Vector2d& p_H) const {
   const Eigen::Vector3d& h = model_.p_BoH_B[in_[k].leg];
   const double cx = h.x() + p_H.x(), cy = h.y(), cz = h.z() + p_H.y();
   return -sp_ * cx + cp_ * (sr_ * cy + cr_ * cz);
 }
 
-bool Localiser::CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eigen::Vector2d* f_H,
-                            Vec4* prior) const {
+bool Localiser::Impl::CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eigen::Vector2d* f_H,
+                                  Vec4* prior) const {
   const Mat2& J = rp.J_phi;
   const double det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
   const double fro2 = J.squaredNorm();
@@ -524,8 +169,8 @@ bool Localiser::CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eigen::Ve
   return true;
 }
 
-double Localiser::Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
-                         std::array<Vec4, kNumLegs>* ft, double cost) {
+double Localiser::Impl::Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
+                               std::array<Vec4, kNumLegs>* ft, double cost) {
   // Levenberg-Marquardt over the n alphas jointly. Residual (4 + n): the scaled base rows
   // t - sum_k w_k(alpha_k) and the weighted tangential forces -ft_k(alpha_k); derivatives by
   // forward differences; each alpha boxed to [alpha* - step, alpha* + step] within its segment.
@@ -599,7 +244,7 @@ double Localiser::Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
   return cost;
 }
 
-bool Localiser::SeedIncumbent(int num, const Vec4& t, bool warm_ok) {
+bool Localiser::Impl::SeedIncumbent(int num, const Vec4& t, bool warm_ok) {
   // A feasible combination bounds the optimum from above (only speeds the search up): per
   // leg the grid candidate nearest its previous contact point (same segment) if it was in
   // stance at the last Solve, else its lowest candidate (where a touchdown happens).
@@ -665,8 +310,8 @@ bool Localiser::SeedIncumbent(int num, const Vec4& t, bool warm_ok) {
   return true;
 }
 
-bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, double roll,
-                      double pitch, SearchMode mode, LocalisationResult* result) {
+bool Localiser::Impl::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, double roll,
+                            double pitch, SearchMode mode, LocalisationResult* result) {
   for (auto& l : result->legs) l.valid = false;
   result->ok = false;
   const int prev_num = prev_num_;
@@ -756,5 +401,22 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
   result->ok = true;
   return true;
 }
+
+Localiser::Localiser(const RobotDescription& robot, const DynamicsModel& model,
+                     const LocalisationConfig& config)
+    : impl_(std::make_unique<Impl>(robot, model, config)) {}
+Localiser::~Localiser() = default;
+Localiser::Localiser(Localiser&&) noexcept = default;
+Localiser& Localiser::operator=(Localiser&&) noexcept = default;
+
+bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, double roll_rad,
+                      double pitch_rad, SearchMode mode, LocalisationResult* result) {
+  return impl_->Solve(legs, num, w_body, roll_rad, pitch_rad, mode, result);
+}
+Vec4 Localiser::LegWrench(int leg, const Eigen::Vector2d& p_H, const Eigen::Vector2d& f_H) const {
+  return impl_->LegWrench(leg, p_H, f_H);
+}
+const LocalisationConfig& Localiser::config() const { return impl_->config_; }
+const CandidateSet& Localiser::candidates(int k) const { return impl_->sets_[k]; }
 
 }  // namespace legwheel

@@ -2,7 +2,7 @@
 # replaces the global operator new / malloc.
 file(GLOB ESTIMATOR_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(estimator_tests ${ESTIMATOR_TESTS})
-target_link_libraries(estimator_tests PRIVATE legwheel_estimator GTest::gtest_main)
+target_link_libraries(estimator_tests PRIVATE legwheel_estimator_internal GTest::gtest_main)
 target_compile_definitions(estimator_tests PRIVATE LEGWHEEL_TEST_CONFIG_DIR="${LEGWHEEL_CONFIG_DIR}")
 gtest_discover_tests(estimator_tests DISCOVERY_TIMEOUT 60)
 

@@ -139,6 +139,26 @@ TEST_F(EstimatorTest, NanAndInfAreFlaggedAndDoNotPropagate) {
   }
 }
 
+// The estimator validates with the config's limits plus the robot's theta range (the limits
+// it hands to the transport), and a leg angle beyond that range is bad input.
+TEST_F(EstimatorTest, LegAngleOutsideTheJointLimitsIsBadInput) {
+  Estimator est(robot, config);
+  const SampleLimits& lim = est.sample_limits();
+  EXPECT_EQ(lim.max_abs_torque_nm, config.limits.max_abs_torque_nm);
+  EXPECT_EQ(lim.theta0_rad, robot.linkage.theta0);
+  EXPECT_LT(lim.theta_min_rad, robot.theta_min);
+  EXPECT_GT(lim.theta_max_rad, robot.theta_max);
+  const auto samples = Samples(20);
+  ContactEstimate e;
+  for (int k = 0; k < 19; ++k) EXPECT_FALSE(est.Step(samples[k], &e) & kEstimateBadInput);
+  SensorSample s = samples[19];
+  // theta = (phi_R - phi_L) / 2 + theta0: open RH's phi_R until theta is 0.2 rad past the max.
+  s.motor_angle_rad[4] = s.motor_angle_rad[5] + 2.0 * (lim.theta_max_rad + 0.2 - lim.theta0_rad);
+  EXPECT_TRUE(est.Step(s, &e) & kEstimateBadInput);
+  EXPECT_STREQ(ValidateSample(s, lim).field, "theta");
+  EXPECT_EQ(ValidateSample(s, lim).index, kRH);
+}
+
 TEST_F(EstimatorTest, WarmUpResetAndStampGap) {
   auto samples = Samples(60);
   Estimator est(robot, config);

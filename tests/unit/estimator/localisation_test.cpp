@@ -7,7 +7,9 @@
 #include <Eigen/Dense>
 #include <random>
 
+#include "grid_search.hpp"  // internal: the searches on the Localiser's candidate sets
 #include "model_sim.hpp"
+#include "rim_grid_points.hpp"  // internal
 #include "test_common.hpp"
 
 namespace legwheel {

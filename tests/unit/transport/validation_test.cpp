@@ -1,4 +1,5 @@
-// ValidateSample, RateLimiter and the latency histogram.
+// ValidateSample (the validator shared with the estimator), RateLimiter and the latency
+// histogram.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -56,6 +57,42 @@ TEST(ValidateSample, LimitsAreConfigurable) {
   EXPECT_TRUE(ValidateSample(s, limits).ok);
   limits.max_abs_torque_nm = 35.0;
   EXPECT_FALSE(ValidateSample(s, limits).ok);
+}
+
+TEST(ValidateSample, QuaternionNormBeyondTenPercentIsRejected) {
+  SensorSample s = test::MakeSample(3);
+  for (double& v : s.q_WB) v *= 1.05;
+  EXPECT_TRUE(ValidateSample(s, SampleLimits{}).ok);
+  for (double scale : {0.85, 1.15}) {
+    s = test::MakeSample(3);
+    for (double& v : s.q_WB) v *= scale;
+    const SampleCheck c = ValidateSample(s, SampleLimits{});
+    EXPECT_FALSE(c.ok) << scale;
+    EXPECT_STREQ(c.field, "q_WB");
+  }
+}
+
+// In wheel mode both motors of a leg turn on: large equal angles are plausible.
+TEST(ValidateSample, WheelModeMotorAnglesOfManyTurnsAreAccepted) {
+  SensorSample s = test::MakeSample(3);
+  for (double& v : s.motor_angle_rad) v = -500.0;
+  EXPECT_TRUE(ValidateSample(s, SampleLimits{}).ok);
+}
+
+TEST(ValidateSample, LegAngleOutsideTheThetaRangeIsRejected) {
+  SensorSample s = test::MakeSample(3);
+  SampleLimits limits;
+  EXPECT_TRUE(ValidateSample(s, limits).ok);  // default: any theta
+  limits.theta0_rad = 0.3;
+  limits.theta_min_rad = 0.2;
+  limits.theta_max_rad = 2.9;
+  EXPECT_TRUE(ValidateSample(s, limits).ok);
+  s.motor_angle_rad[6] = s.motor_angle_rad[7] + 2.0 * (3.0 - 0.3);  // leg 3: theta = 3 rad
+  const SampleCheck c = ValidateSample(s, limits);
+  EXPECT_FALSE(c.ok);
+  EXPECT_STREQ(c.field, "theta");
+  EXPECT_EQ(c.index, 3);
+  EXPECT_NEAR(c.value, 3.0, 1e-12);
 }
 
 TEST(RateLimiter, LetsOneThroughPerPeriodAndCountsTheRest) {

@@ -99,8 +99,9 @@ class LegContactDetector {
   bool Update(double s_paper, double s, DetectorMode mode, double* probability) {
     // HMM forward step (run in both modes so that switching mode is seamless).
     const double prior = p_ * (1.0 - c_.p_liftoff) + (1.0 - p_) * c_.p_touchdown;
-    // Hysteresis in the emission: evidence is measured against 1 in swing, against
-    // exit_score (< 1) in stance, so a leg unloading at the end of stance stays in stance.
+    // Hysteresis in the emission: evidence is measured against 1 in swing and against
+    // exit_score in stance. Shipped 1.4 (> 1): an unloading leg, whose lagging filtered wrench
+    // is still above the swing noise, leaves stance early; a value < 1 would hold it longer.
     double l = c_.score_slope * (s - (stance_ ? c_.exit_score : 1.0));
     l = std::min(30.0, std::max(-30.0, l));
     const double el = std::exp(l);

@@ -1,4 +1,4 @@
-// Public API of the contact estimator (issue 5): simplified 12-DOF dynamics, discrete
+// Public API of the contact estimator: simplified 12-DOF dynamics, discrete
 // generalized momentum observer, contact state detector, contact point localisation.
 // This is the only header the service (DDS), the offline replay, the tests and the benchmarks
 // need. Plain C++17, no DDS, no Bullet.
@@ -13,6 +13,7 @@
 #include <string>
 
 #include "legwheel/robot_description.hpp"
+#include "legwheel/sample_validation.hpp"
 #include "legwheel/types.hpp"
 
 namespace legwheel {
@@ -27,7 +28,7 @@ enum class DetectorMode : int {
 /// Which search over the 5 deg candidate grid (paper eq. 18).
 enum class SearchMode : int {
   kBruteForce = 0,  ///< the paper's exhaustive search, N^|C| evaluations (reference)
-  kFast = 1,        ///< exact search of the same grid (meet-in-the-middle), same minimiser
+  kFast = 1,        ///< exact search of the same grid (branch and bound), same minimiser
 };
 
 /// Discrete generalized momentum observer (paper eq. 11, sign corrected).
@@ -122,11 +123,12 @@ struct LocalisationConfig {
   bool stop_point_from_geometry = true;
 };
 
-/// Input sanity limits: beyond them the sample is rejected (kEstimateBadInput).
-struct InputLimits {
-  double max_abs_torque_nm = 100.0;
-  double max_abs_gyro_radps = 50.0;
-  double max_abs_accel_mps2 = 300.0;
+/// Input sanity limits: a sample outside them is rejected (kEstimateBadInput, ValidateSample
+/// of legwheel/sample_validation.hpp, the same check the transport applies). From
+/// estimator.yaml: limits.max_abs_torque_nm, max_abs_gyro_radps, max_abs_accel_mps2,
+/// max_stamp_gap_s; the other SampleLimits fields keep their defaults, and the theta range
+/// comes from the robot description (Estimator::sample_limits).
+struct InputLimits : SampleLimits {
   double max_stamp_gap_s = 0.05;  ///< a larger jump in stamp_s resets the observer
 };
 
@@ -173,10 +175,13 @@ class Estimator {
 
   /// The config in use.
   const EstimatorConfig& config() const;
-
-  struct Impl;
+  /// The limits Step validates every sample against: config().limits with the robot's theta
+  /// range (joint limits widened by 5 deg). Give the same to the transport so that both
+  /// reject the same samples.
+  const SampleLimits& sample_limits() const;
 
  private:
+  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 

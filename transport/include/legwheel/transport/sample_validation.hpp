@@ -1,34 +1,20 @@
-// Input checks on a received SensorSample: NaN, infinite and out-of-range fields are rejected
-// before the estimator sees them. Allocation-free, for the 1 kHz path.
+// Input checks on a received SensorSample (NaN, infinite and out-of-range fields are rejected
+// before the estimator sees them) and the rate limiter of their log lines. Allocation-free,
+// for the 1 kHz path.
 #pragma once
 
 #include <chrono>
 #include <cstdint>
 
-#include "legwheel/types.hpp"
+#include "legwheel/sample_validation.hpp"
 
 namespace legwheel::transport {
 
-/// Physical limits of a plausible sample (defaults match the estimator's InputLimits).
-struct SampleLimits {
-  double max_abs_angle_rad = 1.0e4;   ///< encoder angles (legs may turn continuously in wheel mode)
-  double max_abs_torque_nm = 100.0;   ///< torque feedback
-  double max_abs_gyro_radps = 50.0;   ///< gyro
-  double max_abs_accel_mps2 = 300.0;  ///< accelerometer
-  double max_quat_norm_error = 0.1;   ///< | |q_WB| - 1 | allowed
-};
-
-/// Result of ValidateSample: ok, or the first offending field (a static string) and value.
-struct SampleCheck {
-  bool ok = true;
-  const char* field = "";   ///< e.g. "motor_torque_nm", "stamp_s"
-  int index = -1;           ///< array index inside the field, -1 for scalars
-  double value = 0.0;       ///< offending value (the norm for q_WB)
-  const char* reason = "";  ///< "not finite" or "out of range"
-};
-
-/// Checks every field of `sample` against `limits`. Never allocates.
-SampleCheck ValidateSample(const SensorSample& sample, const SampleLimits& limits);
+/// The sample validator is common to the transport and the estimator (one rule for both):
+/// legwheel/sample_validation.hpp.
+using legwheel::SampleCheck;
+using legwheel::SampleLimits;
+using legwheel::ValidateSample;
 
 /// Lets one log line through per `period`, and says how many were suppressed meanwhile.
 /// Usage: if (limiter.Allow(now, &suppressed)) log(..., suppressed).

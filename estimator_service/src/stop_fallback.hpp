@@ -1,0 +1,59 @@
+// Legs at the theta0 mechanical stop (wheel mode), internal to the estimator. The stop reacts
+// the theta row of the ground force and the rim's normal force passes through the hip, so the
+// motor torques say little about the contact there. Two fallbacks use the leg geometry
+// instead (DetectorConfig::stop_weight_fraction, LocalisationConfig::stop_point_from_geometry):
+//  - detection: a leg at the stop is held in stance when the body carries the weight and its
+//    lowest tyre point is on the common ground plane (StopStance);
+//  - localisation: its contact point is that lowest tyre point and the forces of all such
+//    legs a least-squares split of the body wrench (AssignStopContacts).
+#pragma once
+
+#include <array>
+
+#include "legwheel/estimator/dynamics.hpp"
+#include "legwheel/estimator/estimator.hpp"
+#include "legwheel/rim.hpp"
+
+namespace legwheel {
+
+/// A leg's tyre point lowest in {W'} (world-aligned, from the estimated roll/pitch): the rim
+/// point nearest a far point straight below the hip (ProjectOntoRim).
+struct TyrePoint {
+  RimSegment segment = RimSegment::kNone;
+  double alpha_rad = 0.0;
+  RimPoint rp;       ///< the point in the hip frame (position, normal, Jacobians)
+  double z_W = 0.0;  ///< its height relative to the body COM, world-aligned, m
+};
+
+/// Which legs sit at the theta0 stop, and (only when any does) every leg's lowest tyre point.
+struct StopLegs {
+  std::array<bool, kNumLegs> at_stop{};
+  bool any = false;
+  std::array<TyrePoint, kNumLegs> lowest;  ///< by leg; valid only when `any`
+};
+
+/// Reads q (theta, beta of every leg; roll, pitch), rad; stop_tol_rad: a leg with theta <=
+/// theta0 + stop_tol_rad is at the stop. Writes *stop. No allocation.
+void FindStopLegs(const LinkageGeometry& linkage, const DynamicsModel& model, const VecQ& q,
+                  double stop_tol_rad, StopLegs* stop);
+
+/// Wheel-mode fallback of the final detector: per leg, true when the leg is at the stop, the
+/// body rows' vertical force f_z_body_n (N) exceeds stop_weight_fraction * m_total g and its
+/// lowest tyre point is within stop_height_band_m of the lowest of all legs. All false when
+/// the fallback is off (paper detector, stop_weight_fraction = 0) or no leg is at the stop.
+std::array<bool, kNumLegs> StopStance(const DetectorConfig& config, const DynamicsModel& model,
+                                      const StopLegs& stop, double f_z_body_n);
+
+/// Contacts of the stance legs at the stop (stop_point_from_geometry): point = the lowest
+/// tyre point; forces = least squares of the body rows w_body (4: F_x, F_z N, roll, pitch N m)
+/// left by the other stance legs' localised forces in *out, weighted diag(1, 1, w_roll,
+/// w_pitch), plus each stop leg's beta row (tau_beta = -z F_x + x F_z in the hip frame, a
+/// torque about y like pitch: weight w_pitch; the stop does not act on beta); min-norm where
+/// the legs are statically indeterminate. Reads out->legs (state, contact outputs,
+/// tau_beta_nm) and the attitude (roll, pitch, rad); writes the stop legs' segment, alpha,
+/// p_contact_H, p_contact_B and f_contact_H. Returns true if any leg was assigned.
+bool AssignStopContacts(const DynamicsModel& model, const LocalisationConfig& config,
+                        double roll_rad, double pitch_rad, const StopLegs& stop, const Vec4& w_body,
+                        ContactEstimate* out);
+
+}  // namespace legwheel
