@@ -1,7 +1,7 @@
 // The estimator pipeline per 1 kHz sample (estimator_math.md), one stage function each, in
 // the paper's order (Step reads as the list):
-//   1. CheckInput: ValidateSample (NaN/inf/out of range -> kEstimateBadInput, state kept),
-//      stamp gaps -> reset
+//   1. CheckInput: ValidateSample (NaN/inf/out of range -> RejectSample: kEstimateBadInput,
+//      state kept), stamp gaps -> reset
 //   2. UpdateAttitude: roll/pitch from q_WB (ZYX, yaw dropped), complementary-filtered with
 //      the gyro; roll/pitch rates from the gyro (Euler-rate kinematics)
 //   3. UpdateVelocities: encoder angles -> (theta, beta) -> steady-state Kalman filter ->
@@ -48,6 +48,17 @@ SampleLimits EstimatorSampleLimits(const RobotDescription& robot, const InputLim
   return s;
 }
 
+/// Writes the answered sample's seq, stamp and robot id, the status and the compute time
+/// since t0 (us) into *out.
+void FinishEstimate(const SensorSample& s, uint32_t status, Clock::time_point t0,
+                    ContactEstimate* out) {
+  out->seq = s.seq;
+  out->stamp_s = s.stamp_s;
+  out->robot_id = s.robot_id;
+  out->status = status;
+  out->compute_time_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+}
+
 }  // namespace
 
 struct Estimator::Impl {
@@ -88,52 +99,44 @@ struct Estimator::Impl {
 
   uint32_t Step(const SensorSample& s, ContactEstimate* out) {
     const auto t0 = Clock::now();
-    if (!ValidateSample(s, sample_limits).ok) return RejectSample(s, t0, out);
-    uint32_t status = CheckStream(s);
+    uint32_t status = kEstimateOk;
+    if (!CheckInput(s, &status)) return RejectSample(s, t0, out);
     UpdateAttitude(s);
     UpdateVelocities(s);
     ComputeModelTerms(s);
     status |= UpdateObservers(s, out);
     DetectContacts(out);
     status |= Localise(out);
-    out->seq = s.seq;
-    out->stamp_s = s.stamp_s;
-    out->robot_id = s.robot_id;
-    out->status = status;
-    out->compute_time_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+    FinishEstimate(s, status, t0, out);
     last = *out;
     return status;
   }
 
-  /// Stage 1, a rejected sample (ValidateSample failed). Reads last (the last good estimate);
-  /// writes *out = last with the sample's seq, stamp and robot id, status | kEstimateBadInput.
-  /// The internal state is not touched.
-  uint32_t RejectSample(const SensorSample& s, Clock::time_point t0, ContactEstimate* out) {
-    *out = last;
-    out->seq = s.seq;
-    out->stamp_s = s.stamp_s;
-    out->robot_id = s.robot_id;
-    const uint32_t status = last.status | kEstimateBadInput;
-    out->status = status;
-    out->compute_time_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
-    return status;
-  }
-
-  /// Stage 1, an accepted sample. Reads s.stamp_s and the previous stamp; a jump beyond
-  /// limits.max_stamp_gap_s (or backwards) resets every filter (Reset). Returns
-  /// kEstimateReset on the first sample after a reset.
-  uint32_t CheckStream(const SensorSample& s) {
-    uint32_t status = kEstimateOk;
+  /// Stage 1. Reads s (every field, ValidateSample against sample_limits) and the previous
+  /// stamp. Returns false for a rejected sample, the state untouched. Otherwise a stamp jump
+  /// beyond limits.max_stamp_gap_s (or backwards) resets every filter (Reset); writes the
+  /// stamp and sets kEstimateReset in *status on the first sample after a reset.
+  bool CheckInput(const SensorSample& s, uint32_t* status) {
+    if (!ValidateSample(s, sample_limits).ok) return false;
     if (have_prev_stamp) {
       const double gap = s.stamp_s - prev_stamp;
       if (gap > config.limits.max_stamp_gap_s || gap < -1e-9) Reset();
     }
     if (reset_pending) {
-      status |= kEstimateReset;
+      *status |= kEstimateReset;
       reset_pending = false;
     }
     prev_stamp = s.stamp_s;
     have_prev_stamp = true;
+    return true;
+  }
+
+  /// Stage 1, a rejected sample. Reads last (the last good estimate); writes *out = last with
+  /// the sample's seq, stamp and robot id and status | kEstimateBadInput. Returns that status.
+  uint32_t RejectSample(const SensorSample& s, Clock::time_point t0, ContactEstimate* out) {
+    *out = last;
+    const uint32_t status = last.status | kEstimateBadInput;
+    FinishEstimate(s, status, t0, out);
     return status;
   }
 

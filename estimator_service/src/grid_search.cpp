@@ -74,6 +74,32 @@ int Compact(CandidateSet* f, std::array<int16_t, kMaxRimCandidates>* original, K
   return dropped;
 }
 
+// Brute force over sets[kLevel..n-1] in lexicographic order (set n-1 fastest); p, q: the sums
+// of the candidates chosen in sets[0..kLevel-1], in set order (the canonical order of every
+// cost here). A strictly lower cost replaces *best, so ties keep the first tuple.
+template <int kLevel>
+void BruteForceLevel(const CandidateSet* const* sets, int n, const Vec4& t, const Vec4& p, double q,
+                     std::array<int, kNumLegs>* idx, double* best_cost,
+                     std::array<int, kNumLegs>* best) {
+  const CandidateSet& s = *sets[kLevel];
+  for (int c = 0; c < s.size; ++c) {
+    (*idx)[kLevel] = c;
+    const Vec4 p_next = p + s.w[c];
+    const double q_next = q + s.penalty[c];
+    if constexpr (kLevel + 1 < kNumLegs) {
+      if (kLevel + 1 < n) {
+        BruteForceLevel<kLevel + 1>(sets, n, t, p_next, q_next, idx, best_cost, best);
+        continue;
+      }
+    }
+    const double cost = SearchCost(t, p_next) + q_next;
+    if (cost < *best_cost) {
+      *best_cost = cost;
+      *best = *idx;
+    }
+  }
+}
+
 // Depth-first branch and bound over the product of the legs' box trees (built on the
 // filtered sets in sc); t: the target in the frame of the boxes. consider(idx) evaluates a
 // leaf combination (positions in the filtered sets) and lowers the incumbent; prune(lb) says
@@ -268,55 +294,8 @@ double BruteForceSearch(const CandidateSet* const* sets, int n, const Vec4& t,
                         std::array<int, kNumLegs>* best) {
   double best_cost = kInf;
   best->fill(-1);
-  const Vec4 zero = Vec4::Zero();
-  const CandidateSet& s0 = *sets[0];
-  for (int a = 0; a < s0.size; ++a) {
-    const Vec4 p1 = zero + s0.w[a];
-    const double q1 = 0.0 + s0.penalty[a];
-    if (n == 1) {
-      const double c = SearchCost(t, p1) + q1;
-      if (c < best_cost) {
-        best_cost = c;
-        *best = {a, -1, -1, -1};
-      }
-      continue;
-    }
-    const CandidateSet& s1 = *sets[1];
-    for (int b = 0; b < s1.size; ++b) {
-      const Vec4 p2 = p1 + s1.w[b];
-      const double q2 = q1 + s1.penalty[b];
-      if (n == 2) {
-        const double c = SearchCost(t, p2) + q2;
-        if (c < best_cost) {
-          best_cost = c;
-          *best = {a, b, -1, -1};
-        }
-        continue;
-      }
-      const CandidateSet& s2 = *sets[2];
-      for (int c2 = 0; c2 < s2.size; ++c2) {
-        const Vec4 p3 = p2 + s2.w[c2];
-        const double q3 = q2 + s2.penalty[c2];
-        if (n == 3) {
-          const double c = SearchCost(t, p3) + q3;
-          if (c < best_cost) {
-            best_cost = c;
-            *best = {a, b, c2, -1};
-          }
-          continue;
-        }
-        const CandidateSet& s3 = *sets[3];
-        for (int d = 0; d < s3.size; ++d) {
-          const Vec4 p4 = p3 + s3.w[d];
-          const double c = SearchCost(t, p4) + (q3 + s3.penalty[d]);
-          if (c < best_cost) {
-            best_cost = c;
-            *best = {a, b, c2, d};
-          }
-        }
-      }
-    }
-  }
+  std::array<int, kNumLegs> idx{-1, -1, -1, -1};
+  BruteForceLevel<0>(sets, n, t, Vec4::Zero(), 0.0, &idx, &best_cost, best);
   return best_cost;
 }
 
