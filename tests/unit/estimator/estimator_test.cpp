@@ -159,6 +159,19 @@ TEST_F(EstimatorTest, LegAngleOutsideTheJointLimitsIsBadInput) {
   EXPECT_EQ(ValidateSample(s, lim).index, kRH);
 }
 
+// Wheel mode turns both motors of a leg on and on (2.5 rad/s in the wheel scenario): encoder
+// angles of many turns, theta in range, are good input.
+TEST_F(EstimatorTest, EncoderAnglesOfManyWheelTurnsAreGoodInput) {
+  Estimator est(robot, config);
+  const auto samples = Samples(20);
+  ContactEstimate e;
+  for (int k = 0; k < 20; ++k) {
+    SensorSample s = samples[k];
+    for (double& phi : s.motor_angle_rad) phi -= 50.0 * M_PI;  // 25 turns: beta - 157 rad
+    EXPECT_FALSE(est.Step(s, &e) & kEstimateBadInput) << k;
+  }
+}
+
 TEST_F(EstimatorTest, WarmUpResetAndStampGap) {
   auto samples = Samples(60);
   Estimator est(robot, config);

@@ -1,5 +1,5 @@
-// Public API of the contact estimator: simplified 12-DOF dynamics, discrete
-// generalized momentum observer, contact state detector, contact point localisation.
+// Public API of the contact estimator: simplified 12-DOF dynamics, discrete generalized
+// momentum observer, contact state detector, contact point localisation.
 // This is the only header the service (DDS), the offline replay, the tests and the benchmarks
 // need. Plain C++17, no DDS, no Bullet.
 //
