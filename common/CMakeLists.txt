@@ -1,6 +1,7 @@
 # legwheel_common: plain types, config loading, logging, CSV recordings. No Bullet, no DDS.
 add_library(legwheel_common
   src/config_reader.cpp
+  src/config_schema.cpp
   src/data_dirs.cpp
   src/logging.cpp
   src/recording.cpp)

@@ -1,5 +1,6 @@
-# Contact estimator (issue 5). One set of values for every gait. SI units except angles in
-# degrees (converted at load). Every key is range-checked; unknown keys are rejected.
+# Contact estimator. One set of values for every gait. SI units except angles in degrees
+# (converted to radians at load). Every key is range-checked; unknown keys are rejected.
+# Keys, defaults, ranges and units: docs/config.md (this file sets every key).
 sample_period_s: 0.001
 observer:
   cutoff_hz: 30.0              # GMO cut-off, lambda = 2 pi f

@@ -1,6 +1,7 @@
 # Robot description: the leg-wheel transformable quadruped of leg_geometry.md / paper Table I.
 # Read by every process (sim_server, estimator_service, tools). Lengths in m, masses in kg,
-# angles in degrees (converted to radians at load). Every value is range-checked at load.
+# angles in degrees (converted to radians at load). Every value is range-checked at load, and
+# the linkage must close over [theta_min, theta_max]. Keys, ranges, units: docs/config.md.
 linkage:
   R: 0.1                 # rim pitch radius
   r: 0.019               # tyre thickness (contact surface at R + r)

@@ -1,5 +1,6 @@
 # Simulation settings for sim_server (physics, solver, motors, sensors, terrain). Angles in
 # degrees at this edge only; everything else SI. Every value is range-checked at load.
+# Keys, defaults, ranges and units: docs/config.md (this file sets every key).
 physics:
   control_rate_hz: 1000      # sensor / command / truth rate (one Step())
   substeps: 1                # physics steps per control tick (dt = 1 / (rate * substeps))

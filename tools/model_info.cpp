@@ -8,6 +8,7 @@
 #include "legwheel/logging.hpp"
 #include "legwheel/mass_properties.hpp"
 #include "legwheel/rim.hpp"
+#include "legwheel/units.hpp"
 
 namespace {
 
@@ -60,11 +61,10 @@ int main(int argc, char** argv) {
   auto log = GetLogger("model_info");
   try {
     const RobotDescription robot = LoadRobotDescription(robot_path);
-    const double deg = M_PI / 180.0;
-    const double theta = theta_deg * deg, beta = beta_deg * deg;
+    const double theta = DegToRad(theta_deg), beta = DegToRad(beta_deg);
     if (theta < robot.theta_min || theta > robot.theta_max) {
       log->error("--theta {} deg is outside the linkage range [{}, {}] deg", theta_deg,
-                 robot.theta_min / deg, robot.theta_max / deg);
+                 RadToDeg(robot.theta_min), RadToDeg(robot.theta_max));
       return 2;
     }
     const LegPoints lp = ComputeLegPoints(robot.linkage, theta, beta);
@@ -88,14 +88,14 @@ int main(int argc, char** argv) {
     std::printf("Contact segments (alpha range, deg)\n");
     for (int s = 0; s < kNumSegments; ++s) {
       const SegmentFrame& f = rim.seg[s];
-      std::printf("  %-8s alpha in [%+7.2f, %+7.2f]\n", kSegmentNames[s], f.alpha_min / deg,
-                  f.alpha_max / deg);
+      std::printf("  %-8s alpha in [%+7.2f, %+7.2f]\n", kSegmentNames[s], RadToDeg(f.alpha_min),
+                  RadToDeg(f.alpha_max));
     }
     const LegMassProperties mp = ComputeLegMassProperties(robot, theta);
     std::printf("Leg mass %.4f kg, R_m = %.5f m, I_c = %.6f kg m^2\n", mp.mass_kg, mp.R_m, mp.I_c);
     const MassFits fits = FitMassProperties(robot);
-    std::printf("Fits over theta in [%.0f, %.0f] deg (theta in rad):\n", robot.theta_min / deg,
-                robot.theta_max / deg);
+    std::printf("Fits over theta in [%.0f, %.0f] deg (theta in rad):\n", RadToDeg(robot.theta_min),
+                RadToDeg(robot.theta_max));
     std::printf("  R_m(theta) = %+.6e %+.6e t %+.6e t^2 %+.6e t^3 %+.6e t^4   max error %.2e m\n",
                 fits.R_m.c[0], fits.R_m.c[1], fits.R_m.c[2], fits.R_m.c[3], fits.R_m.c[4],
                 fits.R_m_max_error);
@@ -107,6 +107,9 @@ int main(int argc, char** argv) {
                 fits.I_c.Eval(theta));
   } catch (const ConfigError& e) {
     log->error("{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {  // anything else: still a message and an exit code
+    log->error("{}: {}", robot_path, e.what());
     return 2;
   }
   return 0;

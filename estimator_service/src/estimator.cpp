@@ -174,7 +174,7 @@ struct Estimator::Impl {
     // 6. Detection.
     // Legs at the theta0 stop and their lowest tyre point (wheel mode: the stop carries the
     // theta row, so the motor torques say little about the contact there).
-    const double stop_tol = config.detector.stop_theta_tol_deg * M_PI / 180.0;
+    const double stop_tol = config.detector.stop_theta_tol_rad;
     std::array<bool, kNumLegs> at_stop{};
     bool any_stop = false;
     for (int leg = 0; leg < kNumLegs; ++leg) {

@@ -426,8 +426,8 @@ double FastSearch(const CandidateSet* const* sets_in, int n, const Vec4& t, Sear
 Localiser::Localiser(const RobotDescription& robot, const DynamicsModel& model,
                      const LocalisationConfig& config)
     : linkage_(robot.linkage), model_(model), config_(config) {
-  step_rad_ = config.grid_step_deg * M_PI / 180.0;
-  upper_max_rad_ = config.upper_rim_max_deg * M_PI / 180.0;
+  step_rad_ = config.grid_step_rad;
+  upper_max_rad_ = config.upper_rim_max_rad;
   sqrt_w_roll_ = std::sqrt(config.roll_torque_weight);
   sqrt_w_pitch_ = std::sqrt(config.pitch_torque_weight);
   const double c = config.min_jacobian_cond;

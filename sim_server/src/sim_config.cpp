@@ -1,135 +1,149 @@
+// Loading and validation of SimConfig (config/sim.yaml): every key once, in VisitSimConfig;
+// the rules between fields in CheckCrossFieldRules.
 #include "legwheel/sim/sim_config.hpp"
-
-#include <cmath>
 
 #include "legwheel/config_reader.hpp"
 
 namespace legwheel::sim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr std::initializer_list<std::pair<const char*, SolverKind>> kStopSolvers = {
+    {"pgs", SolverKind::kPgs}, {"dantzig", SolverKind::kDantzig}};
+
+void VisitPhysics(ConfigVisitor& v, PhysicsConfig& p) {
+  v.Number({"physics.control_rate_hz", "Hz", "sensor / command / truth rate (one Step())"},
+           p.control_rate_hz, 100.0, 10000.0);
+  v.Int({"physics.substeps", "", "physics steps (and motor PID updates) per control tick"},
+        p.substeps, 1, 20);
+  v.Int({"physics.solver_iterations", "", "PGS iterations (the maximum when adaptive)"},
+        p.solver_iterations, 1, 500);
+  v.Int({"physics.min_solver_iterations", "",
+         "< solver_iterations: adaptive count (this minimum while the closures are good)"},
+        p.min_solver_iterations, 1, 500);
+  v.Number({"physics.adaptive_closure_threshold_m", "m",
+            "closure error that switches to the full iteration count"},
+           p.adaptive_closure_threshold_m, 1e-7, 1e-2);
+  v.Int({"physics.adaptive_hold_steps", "", "steps the full count is kept after that"},
+        p.adaptive_hold_steps, 1, 100000);
+  v.Number({"physics.erp_closure", "", "Bullet m_erp: loop closures and hip mounts"}, p.erp_closure,
+           0.0, 1.0);
+  v.Number({"physics.erp_contact", "", "Bullet m_erp2: contacts"}, p.erp_contact, 0.0, 1.0);
+  v.Number({"physics.erp_friction", "", "Bullet m_frictionERP"}, p.erp_friction, 0.0, 1.0);
+  v.Bool({"physics.two_friction_directions", "", "two friction rows per contact"},
+         p.two_friction_directions);
+  v.Number({"physics.closure_max_impulse_ns", "N s", "per-row impulse guard (blow-ups only)"},
+           p.closure_max_impulse_ns, 1e-3, 1e3);
+  v.Number({"physics.residual_threshold_ns", "N s",
+            "stop PGS early when no row impulse changes more than this; 0 = never"},
+           p.residual_threshold_ns, 0.0, 1.0);
+  v.Number({"physics.friction_warmstart", "",
+            "friction rows start from this fraction of last impulse; 0 = off"},
+           p.friction_warmstart, 0.0, 1.0);
+  v.Number({"physics.warmstart", "", "articulated warm-starting factor; 0 = off"}, p.warmstart, 0.0,
+           1.0);
+  v.Number({"physics.wheel_warmstart", "",
+            "warm-starting factor while a leg rests on its theta_min stop (wheel mode)"},
+           p.wheel_warmstart, 0.0, 1.0);
+  v.Enum({"physics.solver", "",
+          "solver off the stops: pgs, adaptive (Dantzig instead of the full count) or dantzig"},
+         p.solver,
+         {{"pgs", SolverKind::kPgs},
+          {"dantzig", SolverKind::kDantzig},
+          {"adaptive", SolverKind::kAdaptive}});
+  v.Enum({"physics.stop_solver", "", "solver while a leg rests on a mechanical stop"},
+         p.stop_solver, kStopSolvers);
+  v.Int({"physics.wheel_solver_iterations", "",
+         "PGS iterations on the theta_min stop (and Dantzig's fallback); 0 = solver_iterations"},
+        p.wheel_solver_iterations, 0, 500);
+  v.Number({"physics.dantzig_cfm", "", "constraint force mixing while Dantzig runs"}, p.dantzig_cfm,
+           0.0, 1e-3);
+  v.Number({"physics.hip_mount_mass", "kg", "body mass carried by each leg's hip mount"},
+           p.hip_mount_mass_kg, 0.01, 2.0);
+}
+
+void VisitMotor(ConfigVisitor& v, MotorConfig& m) {
+  v.Number({"motor.kp", "N m/rad", "motor PID proportional gain"}, m.kp, 0.0, 5000.0);
+  v.Number({"motor.ki", "N m/(rad s)", "motor PID integral gain"}, m.ki, 0.0, 1e5);
+  v.Number({"motor.kd", "N m s/rad", "motor PID derivative gain"}, m.kd, 0.0, 100.0);
+  v.Number({"motor.integral_limit_nm", "N m", "|ki * integral| clamp"}, m.integral_limit_nm, 0.0,
+           100.0);
+  v.Bool({"motor.mechanical_stop", "", "hard stop row at theta_min (wheel mode rests on it)"},
+         m.mechanical_stop);
+  v.Angle({"motor.theta_stop_preload_deg", "deg",
+           "a command at theta_min: PID target this far below the stop"},
+          m.theta_stop_preload_rad, 0.0, 5.0);
+  v.Angle(
+      {"motor.theta_stop_margin_deg", "deg", "commands are clamped to theta >= theta_min + margin"},
+      m.theta_stop_margin_rad, 0.0, 10.0);
+}
+
+void VisitNoise(ConfigVisitor& v, NoiseConfig& n) {
+  v.Int({"sensors.seed", "", "sensor noise seed (sim_server --seed overrides it)"}, n.seed, 0,
+        2147483647L);
+  v.Number({"sensors.gyro_sigma", "rad/s", "gyro noise std (paper Table III)"}, n.gyro_sigma, 0.0,
+           1.0);
+  v.Number({"sensors.accel_sigma", "m/s^2", "accelerometer noise std"}, n.accel_sigma, 0.0, 10.0);
+  v.Number({"sensors.attitude_sigma", "rad", "attitude noise std"}, n.attitude_sigma, 0.0, 0.5);
+  v.Number({"sensors.encoder_sigma", "rad", "encoder noise std"}, n.encoder_sigma, 0.0, 0.5);
+  v.Number({"sensors.torque_sigma", "N m", "motor torque noise std"}, n.torque_sigma, 0.0, 10.0);
+}
+
+void VisitTerrain(ConfigVisitor& v, TerrainConfig& t) {
+  v.Enum({"terrain.type", "", "ground: flat or stairs"}, t.type,
+         {{"flat", TerrainType::kFlat}, {"stairs", TerrainType::kStairs}});
+  v.Number({"terrain.friction", "", "friction coefficient of the ground"}, t.friction, 0.0, 5.0);
+  v.Number({"terrain.restitution", "", "restitution of the ground"}, t.restitution, 0.0, 1.0);
+  StairsConfig& s = t.stairs;
+  v.Int({"terrain.stairs.count", "", "number of steps"}, s.count, 1, 50);
+  v.Number({"terrain.stairs.height", "m", "rise of every step"}, s.height_m, 0.01, 0.5);
+  v.Number({"terrain.stairs.depth", "m", "tread depth of every step"}, s.depth_m, 0.05, 5.0);
+  v.Number({"terrain.stairs.start_x", "m", "x of the first riser in {W}"}, s.start_x_m, -10.0,
+           10.0);
+  v.Number({"terrain.stairs.edge_radius", "m", "box collision margin (rounded edges), < height/2"},
+           s.edge_radius_m, 0.0, 0.05);
+}
+
+void VisitTruth(ConfigVisitor& v, TruthConfig& t) {
+  v.Number({"truth.contact_threshold_n", "N", "a leg is in contact above this normal force"},
+           t.contact_threshold_n, 0.0, 100.0);
+  v.Angle({"truth.fall_tilt_deg", "deg", "a fall: body tilt beyond this"}, t.fall_tilt_rad, 1.0,
+          90.0);
+  v.Number({"truth.fall_height_m", "m", "a fall: body COM below this height"}, t.fall_height_m, 0.0,
+           1.0);
+}
+
+void Require(bool ok, const std::string& source, const std::string& what) {
+  if (!ok) throw ConfigError(source + ": " + what);
+}
+
+// The rules between fields (the ranges of single fields are in VisitSimConfig).
+void CheckCrossFieldRules(const SimConfig& s, const std::string& source) {
+  Require(s.physics.min_solver_iterations <= s.physics.solver_iterations, source,
+          "key 'physics.min_solver_iterations' must be <= physics.solver_iterations");
+  Require(s.terrain.stairs.edge_radius_m * 2.0 < s.terrain.stairs.height_m, source,
+          "terrain.stairs.edge_radius must be < height / 2");
+}
 
 SimConfig Load(const ConfigReader& c) {
-  c.RejectUnknownKeys({"physics.control_rate_hz",
-                       "physics.substeps",
-                       "physics.solver_iterations",
-                       "physics.min_solver_iterations",
-                       "physics.adaptive_closure_threshold_m",
-                       "physics.adaptive_hold_steps",
-                       "physics.erp_closure",
-                       "physics.erp_contact",
-                       "physics.erp_friction",
-                       "physics.two_friction_directions",
-                       "physics.closure_max_impulse_ns",
-                       "physics.warmstart",
-                       "physics.friction_warmstart",
-                       "physics.residual_threshold_ns",
-                       "physics.wheel_warmstart",
-                       "physics.stop_solver",
-                       "physics.solver",
-                       "physics.dantzig_cfm",
-                       "physics.wheel_solver_iterations",
-                       "physics.hip_mount_mass",
-                       "motor.kp",
-                       "motor.ki",
-                       "motor.kd",
-                       "motor.integral_limit_nm",
-                       "motor.theta_stop_margin_deg",
-                       "motor.mechanical_stop",
-                       "motor.theta_stop_preload_deg",
-                       "sensors.seed",
-                       "sensors.gyro_sigma",
-                       "sensors.accel_sigma",
-                       "sensors.attitude_sigma",
-                       "sensors.encoder_sigma",
-                       "sensors.torque_sigma",
-                       "terrain.type",
-                       "terrain.friction",
-                       "terrain.restitution",
-                       "terrain.stairs.count",
-                       "terrain.stairs.height",
-                       "terrain.stairs.depth",
-                       "terrain.stairs.start_x",
-                       "terrain.stairs.edge_radius",
-                       "truth.contact_threshold_n",
-                       "truth.fall_tilt_deg",
-                       "truth.fall_height_m"});
-  SimConfig s;
-  PhysicsConfig& p = s.physics;
-  p.control_rate_hz = c.Number("physics.control_rate_hz", 100.0, 10000.0, p.control_rate_hz);
-  p.substeps = static_cast<int>(c.Integer("physics.substeps", 1, 20, p.substeps));
-  p.solver_iterations =
-      static_cast<int>(c.Integer("physics.solver_iterations", 1, 500, p.solver_iterations));
-  p.min_solver_iterations = static_cast<int>(
-      c.Integer("physics.min_solver_iterations", 1, p.solver_iterations, p.solver_iterations));
-  p.adaptive_closure_threshold_m =
-      c.Number("physics.adaptive_closure_threshold_m", 1e-7, 1e-2, p.adaptive_closure_threshold_m);
-  p.adaptive_hold_steps =
-      static_cast<int>(c.Integer("physics.adaptive_hold_steps", 1, 100000, p.adaptive_hold_steps));
-  p.erp_closure = c.Number("physics.erp_closure", 0.0, 1.0, p.erp_closure);
-  p.erp_contact = c.Number("physics.erp_contact", 0.0, 1.0, p.erp_contact);
-  p.erp_friction = c.Number("physics.erp_friction", 0.0, 1.0, p.erp_friction);
-  p.two_friction_directions = c.Bool("physics.two_friction_directions", p.two_friction_directions);
-  p.closure_max_impulse_ns =
-      c.Number("physics.closure_max_impulse_ns", 1e-3, 1e3, p.closure_max_impulse_ns);
-  p.warmstart = c.Number("physics.warmstart", 0.0, 1.0, p.warmstart);
-  p.wheel_warmstart = c.Number("physics.wheel_warmstart", 0.0, 1.0, p.wheel_warmstart);
-  p.stop_solver = c.String("physics.stop_solver", {"pgs", "dantzig"}, "pgs") == "dantzig"
-                      ? SolverKind::kDantzig
-                      : SolverKind::kPgs;
-  {
-    const std::string k = c.String("physics.solver", {"pgs", "dantzig", "adaptive"}, "pgs");
-    p.solver = k == "dantzig"    ? SolverKind::kDantzig
-               : k == "adaptive" ? SolverKind::kAdaptive
-                                 : SolverKind::kPgs;
-  }
-  p.dantzig_cfm = c.Number("physics.dantzig_cfm", 0.0, 1e-3, p.dantzig_cfm);
-  p.wheel_solver_iterations = static_cast<int>(
-      c.Integer("physics.wheel_solver_iterations", 0, 500, p.wheel_solver_iterations));
-  p.friction_warmstart = c.Number("physics.friction_warmstart", 0.0, 1.0, p.friction_warmstart);
-  p.residual_threshold_ns =
-      c.Number("physics.residual_threshold_ns", 0.0, 1.0, p.residual_threshold_ns);
-  p.hip_mount_mass_kg = c.Number("physics.hip_mount_mass", 0.01, 2.0, p.hip_mount_mass_kg);
-  MotorConfig& m = s.motor;
-  m.kp = c.Number("motor.kp", 0.0, 5000.0, m.kp);
-  m.ki = c.Number("motor.ki", 0.0, 1e5, m.ki);
-  m.kd = c.Number("motor.kd", 0.0, 100.0, m.kd);
-  m.integral_limit_nm = c.Number("motor.integral_limit_nm", 0.0, 100.0, m.integral_limit_nm);
-  m.theta_stop_margin_rad =
-      kDeg * c.Number("motor.theta_stop_margin_deg", 0.0, 10.0, m.theta_stop_margin_rad / kDeg);
-  m.mechanical_stop = c.Bool("motor.mechanical_stop", m.mechanical_stop);
-  m.theta_stop_preload_rad =
-      kDeg * c.Number("motor.theta_stop_preload_deg", 0.0, 5.0, m.theta_stop_preload_rad / kDeg);
-  NoiseConfig& n = s.noise;
-  n.seed = static_cast<uint64_t>(c.Integer("sensors.seed", 0, 2147483647L, 1));
-  n.gyro_sigma = c.Number("sensors.gyro_sigma", 0.0, 1.0, n.gyro_sigma);
-  n.accel_sigma = c.Number("sensors.accel_sigma", 0.0, 10.0, n.accel_sigma);
-  n.attitude_sigma = c.Number("sensors.attitude_sigma", 0.0, 0.5, n.attitude_sigma);
-  n.encoder_sigma = c.Number("sensors.encoder_sigma", 0.0, 0.5, n.encoder_sigma);
-  n.torque_sigma = c.Number("sensors.torque_sigma", 0.0, 10.0, n.torque_sigma);
-  TerrainConfig& t = s.terrain;
-  t.type = c.String("terrain.type", {"flat", "stairs"}, "flat") == "stairs" ? TerrainType::kStairs
-                                                                            : TerrainType::kFlat;
-  t.friction = c.Number("terrain.friction", 0.0, 5.0, t.friction);
-  t.restitution = c.Number("terrain.restitution", 0.0, 1.0, t.restitution);
-  t.stairs.count = static_cast<int>(c.Integer("terrain.stairs.count", 1, 50, t.stairs.count));
-  t.stairs.height_m = c.Number("terrain.stairs.height", 0.01, 0.5, t.stairs.height_m);
-  t.stairs.depth_m = c.Number("terrain.stairs.depth", 0.05, 5.0, t.stairs.depth_m);
-  t.stairs.start_x_m = c.Number("terrain.stairs.start_x", -10.0, 10.0, t.stairs.start_x_m);
-  t.stairs.edge_radius_m =
-      c.Number("terrain.stairs.edge_radius", 0.0, 0.05, t.stairs.edge_radius_m);
-  TruthConfig& tr = s.truth;
-  tr.contact_threshold_n =
-      c.Number("truth.contact_threshold_n", 0.0, 100.0, tr.contact_threshold_n);
-  tr.fall_tilt_rad = kDeg * c.Number("truth.fall_tilt_deg", 1.0, 90.0, 30.0);
-  tr.fall_height_m = c.Number("truth.fall_height_m", 0.0, 1.0, tr.fall_height_m);
-  if (t.stairs.edge_radius_m * 2.0 >= t.stairs.height_m) {
-    throw ConfigError(c.source() + ": terrain.stairs.edge_radius must be < height / 2");
-  }
+  const SimConfig s = LoadWithVisitor<SimConfig>(c, VisitSimConfig);
+  CheckCrossFieldRules(s, c.source());
   return s;
 }
 
 }  // namespace
+
+void VisitSimConfig(ConfigVisitor& v, SimConfig& c) {
+  VisitPhysics(v, c.physics);
+  VisitMotor(v, c.motor);
+  VisitNoise(v, c.noise);
+  VisitTerrain(v, c.terrain);
+  VisitTruth(v, c.truth);
+}
+
+void ValidateSimConfig(const SimConfig& config) {
+  CheckRanges(config, VisitSimConfig, "sim config");
+  CheckCrossFieldRules(config, "sim config");
+}
 
 SimConfig LoadSimConfig(const std::string& path) { return Load(ConfigReader::FromFile(path)); }
 

@@ -1,4 +1,6 @@
-// Config validation: bad values stop start-up with the key and its allowed range.
+// Config validation: bad values stop start-up with the key and its allowed range; the robot
+// description has one visit function for every key, the shipped file equals the struct
+// defaults, and a physically impossible robot is refused at load naming the keys involved.
 #include "legwheel/config_reader.hpp"
 
 #include <gtest/gtest.h>
@@ -11,8 +13,10 @@
 namespace legwheel {
 namespace {
 
+std::string RobotPath() { return std::string(LEGWHEEL_TEST_CONFIG_DIR) + "/robot.yaml"; }
+
 std::string DefaultRobotYaml() {
-  std::ifstream in(std::string(LEGWHEEL_TEST_CONFIG_DIR) + "/robot.yaml");
+  std::ifstream in(RobotPath());
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
@@ -88,6 +92,70 @@ TEST(ConfigReader, SectionKeysCarryTheirFullPathInErrors) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("'a.b.c'"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("[0, 1]"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RobotConfig, ShippedFileEqualsStructDefaults) {
+  const auto shipped = DescribeFields(LoadRobotDescription(RobotPath()), VisitRobotDescription);
+  const auto defaults = DescribeFields(RobotDescription{}, VisitRobotDescription);
+  for (const std::string& d : ConfigFieldDifferences(shipped, defaults)) ADD_FAILURE() << d;
+  EXPECT_EQ(shipped.size(), defaults.size());
+}
+
+TEST(RobotConfig, ShippedLinkageEqualsDefaultBuiltLinkage) {
+  const RobotDescription shipped = LoadRobotDescription(RobotPath());
+  const LinkageGeometry& g = RobotDescription{}.linkage;
+  const LinkageGeometry built =
+      MakeLinkageGeometry(g.R, g.r, g.theta0, g.arc_HF, g.arc_BC, g.l1_over_R, g.l4_over_R,
+                          g.l5_over_R, g.l6_over_R, g.rim_width);
+  EXPECT_EQ(shipped.linkage.l7, built.l7);
+  EXPECT_EQ(shipped.linkage.angle_BCF, built.angle_BCF);
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    EXPECT_EQ(shipped.p_BoH_B[leg], RobotDescription{}.p_BoH_B[leg]);
+}
+
+TEST(RobotConfig, ImpossibleLinkageIsRefusedNamingTheArcKeys) {
+  std::string yaml = Replace(DefaultRobotYaml(), "arc_HF_deg: 130", "arc_HF_deg: 90");
+  yaml = Replace(yaml, "arc_BC_deg: 101", "arc_BC_deg: 150");
+  yaml = Replace(yaml, "theta0_deg: 17", "theta0_deg: 45");
+  yaml = Replace(yaml, "theta_min_deg: 17", "theta_min_deg: 45");
+  const std::string msg = LoadError(yaml);
+  EXPECT_NE(msg.find("cannot close"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("linkage.arc_HF_deg"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("linkage.arc_BC_deg"), std::string::npos) << msg;
+}
+
+// Bars in range one by one whose crank tip A cannot be reached by bar A-E at large theta.
+TEST(RobotConfig, LinkageThatOpensOnlyPartOfItsRangeIsRefusedNamingTheBars) {
+  std::string yaml = Replace(DefaultRobotYaml(), "l5_over_R: 0.9", "l5_over_R: 0.3");
+  yaml = Replace(yaml, "l6_over_R: 0.4 ", "l6_over_R: 0.1 ");
+  const std::string msg = LoadError(yaml);
+  EXPECT_NE(msg.find("cannot close at theta"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("linkage.l5_over_R"), std::string::npos) << msg;
+}
+
+TEST(RobotConfig, ThetaMinBelowTheta0IsRefused) {
+  const std::string msg =
+      LoadError(Replace(DefaultRobotYaml(), "theta_min_deg: 17", "theta_min_deg: 10"));
+  EXPECT_NE(msg.find("joint_limits.theta_min_deg"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("linkage.theta0_deg"), std::string::npos) << msg;
+}
+
+TEST(RobotConfig, ComplexKeyIsAConfigErrorNamingTheFile) {
+  const std::string msg = LoadError(
+      Replace(DefaultRobotYaml(), "  speed_limit_radps: 30.0", "  ? speed_limit_radps: 30.0"));
+  EXPECT_NE(msg.find("robot.yaml"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("complex keys"), std::string::npos) << msg;
+}
+
+TEST(RobotConfig, ProgrammaticOutOfRangeValueIsRefusedByTheValidator) {
+  RobotDescription d = LoadRobotDescription(RobotPath());
+  d.body.mass_kg = -1.0;
+  try {
+    ValidateRobotDescription(d, "built robot");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("body.mass"), std::string::npos) << e.what();
   }
 }
 

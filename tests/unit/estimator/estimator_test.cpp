@@ -257,6 +257,7 @@ TEST(Detector, FinalEuclideanScoreCombinesBothComponents) {
   DetectorConfig p;
   p.eps_tau_beta_nm = 4.0;
   p.eps_force_n = 20.0;
+  p.final_eps_tau_beta_nm = p.final_eps_force_n = 0.0;
   LegContactDetector q(p, 1e-3, 2.0 * M_PI * 40.0);
   EXPECT_NEAR(q.FinalScore(0.0, 10.0), 0.5, 1e-12);
 }
@@ -358,7 +359,7 @@ class WheelStopTest : public EstimatorTest {
     EstimatorConfig c = config;
     c.detector.mode = DetectorMode::kFinal;
     c.detector.stop_weight_fraction = 0.5;
-    c.detector.stop_theta_tol_deg = 1.0;
+    c.detector.stop_theta_tol_rad = DegToRad(1.0);
     c.detector.stop_height_band_m = 0.025;
     return c;
   }

@@ -54,8 +54,7 @@ class LocalisationTest : public ::testing::Test {
       cs.q[BetaIndex(leg)] = beta;
       const RimGeometry geom = ComputeRimGeometry(robot.linkage, theta);
       RimGrid grid;
-      MakeRimGrid(geom, lc.grid_step_deg * M_PI / 180.0, lc.upper_rim_max_deg * M_PI / 180.0,
-                  &grid);
+      MakeRimGrid(geom, lc.grid_step_rad, lc.upper_rim_max_rad, &grid);
       TrueContact& c = cs.c[k];
       c.leg = leg;
       for (;;) {
@@ -65,10 +64,8 @@ class LocalisationTest : public ::testing::Test {
         if (!on_grid) {
           const SegmentFrame& f = geom[g.segment];
           double lo = f.alpha_min, hi = f.alpha_max;
-          if (g.segment == RimSegment::kUpperL)
-            hi = std::min(hi, lc.upper_rim_max_deg * M_PI / 180);
-          if (g.segment == RimSegment::kUpperR)
-            lo = std::max(lo, -lc.upper_rim_max_deg * M_PI / 180);
+          if (g.segment == RimSegment::kUpperL) hi = std::min(hi, lc.upper_rim_max_rad);
+          if (g.segment == RimSegment::kUpperR) lo = std::max(lo, -lc.upper_rim_max_rad);
           c.alpha = lo + (hi - lo) * u(rng);
         }
         const RimPoint rp = EvaluateRimPoint(geom, c.segment, c.alpha, beta);
@@ -229,7 +226,7 @@ TEST_F(LocalisationTest, RefinementOffGridWithinOneMillimetre) {
   LocalisationConfig lc_grid = lc;
   lc_grid.refine = false;
   Localiser loc(robot, model, lc), loc_grid(robot, model, lc_grid);
-  const double step = lc.grid_step_deg * M_PI / 180.0;
+  const double step = lc.grid_step_rad;
   for (int n = 1; n <= 4; ++n) {
     int posed = 0, resolved = 0, within = 0;
     double worst = 0.0;
@@ -336,7 +333,7 @@ class SearchEquivalenceTest : public LocalisationTest {
   void Compare(int n, double step_deg, int cases, uint32_t seed) {
     std::mt19937 rng(seed);
     LocalisationConfig lc = config.localisation;
-    lc.grid_step_deg = step_deg;
+    lc.grid_step_rad = DegToRad(step_deg);
     lc.refine = false;
     Localiser loc(robot, model, lc);
     SearchScratch scratch;

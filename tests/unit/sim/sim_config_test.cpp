@@ -44,5 +44,35 @@ TEST(SimConfigLoad, BadValueNamesKeyAndRange) {
   EXPECT_THROW(LoadSimConfigFromString("sensors:\n  gyro_sigmaa: 0.1\n", "inline"), ConfigError);
 }
 
+TEST(SimConfigSchema, ShippedFileEqualsStructDefaults) {
+  const auto shipped = DescribeFields(test::Config(), VisitSimConfig);
+  const auto defaults = DescribeFields(SimConfig{}, VisitSimConfig);
+  for (const std::string& d : ConfigFieldDifferences(shipped, defaults)) ADD_FAILURE() << d;
+}
+
+TEST(SimConfigSchema, ShippedFileSetsEveryKey) {
+  const ConfigReader file = ConfigReader::FromFile(DefaultConfigPath("sim.yaml"));
+  for (const ConfigFieldInfo& f : DescribeFields(SimConfig{}, VisitSimConfig)) {
+    EXPECT_TRUE(file.Has(f.path)) << f.path;
+  }
+}
+
+TEST(SimConfigSchema, MinIterationsAboveMaxIsRefused) {
+  try {
+    LoadSimConfigFromString("physics:\n  solver_iterations: 5\n  min_solver_iterations: 6\n",
+                            "inline");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("physics.min_solver_iterations"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(SimConfigSchema, ValidatorRefusesProgrammaticValueOutsideTheFileRange) {
+  SimConfig c;
+  c.motor.theta_stop_margin_rad = DegToRad(20.0);  // file range [0, 10] deg
+  EXPECT_THROW(ValidateSimConfig(c), ConfigError);
+}
+
 }  // namespace
 }  // namespace legwheel::sim

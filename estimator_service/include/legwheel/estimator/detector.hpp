@@ -26,7 +26,7 @@
 //    this class, because it needs the body wrench and the kinematics of all legs): at the
 //    theta0 mechanical stop the stop reacts the theta row of the ground force and the rim's
 //    normal force passes through the hip, so tau_beta and F_Rm carry almost no contact
-//    signature. A leg whose estimated theta is <= theta0 + stop_theta_tol_deg is output as
+//    signature. A leg whose estimated theta is <= theta0 + stop_theta_tol_rad is output as
 //    stance (probability 1) when the body rows' vertical force w_body F_z (30 Hz channel)
 //    exceeds stop_weight_fraction * m_total g and its lowest tyre point (ProjectOntoRim of a
 //    far point straight below the hip, world-aligned frame from the estimated roll/pitch) is

@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "legwheel/config_schema.hpp"
 #include "legwheel/gaits/command_source.hpp"
 #include "legwheel/types.hpp"
 
@@ -28,7 +29,7 @@ struct StairGeometry {
   double rise_m = 0.12;      ///< height of every step
   double depth_m = 0.3;      ///< run (tread depth) of every step but the top one
   double start_x_m = 0.8;    ///< x of the first riser in {W}; the body COM starts at x = 0
-  double top_depth_m = 1.0;  ///< tread depth of the top step (landing)
+  double top_depth_m = 1.5;  ///< tread depth of the top step (landing)
   /// Terrain height at world x: 0 before the first riser, k * rise on the k-th tread.
   double HeightAt(double x_W_m) const;
   /// x of the riser (front face) of step k = 1..num_steps, m.
@@ -70,8 +71,9 @@ struct ToeSwingProfile {
   /// that meets a sagging body early does not ram the ground (impact, bounce). Lift-off stays at
   /// the stance level.
   double touchdown_height_m = 0.0;
-  /// Hind legs (RH, LH): the body pitches and sags more at the rear; NaN: touchdown_height_m.
-  double touchdown_height_hind_m = std::numeric_limits<double>::quiet_NaN();
+  /// Hind legs (RH, LH): the body pitches and sags more at the rear. A gait file that omits it
+  /// gets touchdown_height_m; NaN also means touchdown_height_m.
+  double touchdown_height_hind_m = 0.0;
   double load_fraction = 0.1;  ///< of the stance duration
 };
 
@@ -117,6 +119,11 @@ struct Gait {
 /// the installed <prefix>/share/legwheel/gaits/ next to this executable, else the source
 /// tree's gaits/data/<scenario>.yaml.
 std::string GaitFilePath(const std::string& scenario, const std::string& gait_dir = "");
+
+/// Every key of a gait file with its range, unit and meaning (see config_schema.hpp). Which
+/// keys exist depends on the visited kind and stance segment (wheel: no timing, stance or swing;
+/// lower-rim stance: stance.theta_deg instead of the toe swing; climb: stairs and climb).
+void VisitGait(ConfigVisitor& v, Gait& gait);
 
 /// Loads and validates a gait file, then applies the options that are not NaN and validates
 /// again. For the climb a speed override rescales the period (same stride, other cadence). Throws

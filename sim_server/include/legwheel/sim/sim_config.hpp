@@ -1,9 +1,14 @@
 // Settings of the Bullet simulation (config/sim.yaml): physics step and solver, motor PID,
-// sensor noise, terrain, ground-truth thresholds. Plain struct with defaults; SI units, radians.
+// sensor noise, terrain, ground-truth thresholds. Plain structs whose member initialisers are the
+// shipped values (sim_config_test checks them against the file); VisitSimConfig is the one place
+// each key, range, unit and meaning is written. SI units; angles in radians (*_deg in the file).
 #pragma once
 
 #include <cstdint>
 #include <string>
+
+#include "legwheel/config_schema.hpp"
+#include "legwheel/units.hpp"
 
 namespace legwheel::sim {
 
@@ -21,7 +26,7 @@ struct PhysicsConfig {
   /// minimum while the largest loop-closure error after a step stays below
   /// adaptive_closure_threshold_m, and the full count for adaptive_hold_steps steps after it
   /// exceeded it (fast motions, impacts, near-singular poses).
-  int min_solver_iterations = 20;
+  int min_solver_iterations = 10;
   double adaptive_closure_threshold_m = 3e-5;
   int adaptive_hold_steps = 50;
   double erp_closure = 0.9;   ///< Bullet m_erp: loop closures and hip mounts
@@ -33,11 +38,11 @@ struct PhysicsConfig {
   /// Articulated warm-starting factor while a leg rests on its theta_min stop (wheel mode).
   /// Re-applying last step's closure impulses while the load path turns through the rolling
   /// linkage pumps energy into it (contact chatter at 25-80 Hz); 0 turns it off there.
-  double wheel_warmstart = 0.85;
+  double wheel_warmstart = 0.2;
   /// Solver while a leg rests on a mechanical stop (theta_min: wheel mode, or theta_max): PGS
   /// or the direct Dantzig MLCP solver (exact row impulses; PGS is its fallback when Dantzig
   /// fails). PGS converges slowly through the unilateral stop rows and the closures.
-  SolverKind stop_solver = SolverKind::kPgs;
+  SolverKind stop_solver = SolverKind::kDantzig;
   /// Solver otherwise (pgs: adaptive iteration count; adaptive: Dantzig instead of the full
   /// count; dantzig: always).
   SolverKind solver = SolverKind::kPgs;
@@ -49,7 +54,7 @@ struct PhysicsConfig {
   /// stop_solver pgs, and as the Dantzig solver's fallback. The rim junctions in wheel mode
   /// (G: two lower rims pinned, both at the ground) need well converged closures or the
   /// unloaded rim's end protrudes by the closure error (~0.1 mm).
-  int wheel_solver_iterations = 0;
+  int wheel_solver_iterations = 80;
   double friction_warmstart = 0.0;  ///< friction rows start from this x last impulse (0: off)
   /// PGS stops early once no row's impulse changed by more than this in an iteration, N s
   /// (0: always run solver_iterations).
@@ -72,7 +77,7 @@ struct MotorConfig {
   /// wheel_solver_iterations): with warm-started closures the rolling linkage chatters.
   /// Off: wheel mode is held by the position PID alone and sags ~0.5 deg under load.
   /// The stop at theta_max is always simulated.
-  bool mechanical_stop = false;
+  bool mechanical_stop = true;
   /// With the stop simulated, a command at theta_min holds the cranks against the stop with
   /// the PID target this far below it (preload torque ~ 2 kp x preload on theta).
   double theta_stop_preload_rad = 0.0;
@@ -104,7 +109,7 @@ struct TerrainConfig {
 
 struct TruthConfig {
   double contact_threshold_n = 1.0;
-  double fall_tilt_rad = 0.5235987755982988;
+  double fall_tilt_rad = DegToRad(30.0);
   double fall_height_m = 0.08;
 };
 
@@ -115,6 +120,14 @@ struct SimConfig {
   TerrainConfig terrain;
   TruthConfig truth;
 };
+
+/// Every field of a SimConfig with its key in config/sim.yaml, range, unit and meaning (see
+/// config_schema.hpp). fixed_body and motor.enabled are test switches, not in the file.
+void VisitSimConfig(ConfigVisitor& v, SimConfig& c);
+
+/// Throws ConfigError naming the key if a programmatically built config is out of range or
+/// inconsistent (the checks LoadSimConfig runs).
+void ValidateSimConfig(const SimConfig& config);
 
 /// Loads config/sim.yaml-style YAML. Throws ConfigError naming key, value and range.
 SimConfig LoadSimConfig(const std::string& path);

@@ -1,0 +1,183 @@
+// Gait files (gaits/data/*.yaml): every key once, in VisitGait; the rules between fields in
+// CheckGaitFileRules; then the user's options on top.
+#include <cmath>
+#include <string>
+
+#include "legwheel/config_reader.hpp"
+#include "legwheel/gaits/gait.hpp"
+
+namespace legwheel::gaits {
+namespace {
+
+constexpr std::initializer_list<std::pair<const char*, RimSegment>> kStanceSegments = {
+    {"toe", RimSegment::kToe}, {"lower_L", RimSegment::kLowerL}, {"lower_R", RimSegment::kLowerR}};
+
+void VisitToeSwing(ConfigVisitor& v, Gait& g) {
+  v.Number({"stance.foot_x_m", "m", "toe stance: x of the toe below the hip at mid-stance"},
+           g.foot_x_m, -0.1, 0.1);
+  ToeSwingProfile& sw = g.swing;
+  v.Number({"swing.lift_fraction", "", "toe rises to the apex over this fraction of the swing"},
+           sw.lift_fraction, 0.05, 0.6);
+  v.Number({"swing.land_fraction", "", "toe descends from the apex over this last fraction"},
+           sw.land_fraction, 0.05, 0.7);
+  v.Number({"swing.approach_height_m", "m", "touch-down approach from this height; 0 = none"},
+           sw.approach_height_m, 0.0, 0.03);
+  v.Number({"swing.approach_fraction", "", "... over this last fraction of the swing"},
+           sw.approach_fraction, 0.0, 0.5);
+  v.Number({"swing.lift_hold_fraction", "", "toe keeps the stance's velocity at the start"},
+           sw.lift_hold_fraction, 0.0, 0.3);
+  v.Number({"swing.land_hold_fraction", "", "... and at the end of the swing"},
+           sw.land_hold_fraction, 0.0, 0.3);
+  v.Bool({"swing.match_ground_speed", "", "superpose the stance's ground speed on the swing"},
+         sw.match_ground_speed);
+  v.Number({"swing.touchdown_height_m", "m", "soft loading: swing ends this far above stance"},
+           sw.touchdown_height_m, 0.0, 0.02);
+  v.Number({"swing.touchdown_height_hind_m", "m",
+            "the same for the hind legs (default: touchdown_height_m)"},
+           sw.touchdown_height_hind_m, 0.0, 0.02);
+  v.Number({"swing.load_fraction", "", "soft loading over this fraction of the stance"},
+           sw.load_fraction, 0.02, 0.3);
+}
+
+void VisitClimb(ConfigVisitor& v, Gait& g) {
+  StairGeometry& s = g.stairs;
+  v.Int({"stairs.num_steps", "", "number of steps", kRequired}, s.num_steps, 1, 10);
+  v.Number({"stairs.rise_m", "m", "height of every step", kRequired}, s.rise_m, 0.02, 0.2);
+  v.Number({"stairs.depth_m", "m", "tread depth of every step but the top one", kRequired},
+           s.depth_m, 0.2, 1.0);
+  v.Number({"stairs.start_x_m", "m", "x of the first riser in {W}", kRequired}, s.start_x_m, 0.4,
+           5.0);
+  v.Number({"stairs.top_depth_m", "m", "tread depth of the top step"}, s.top_depth_m, 0.6, 10.0);
+  ClimbParams& c = g.climb;
+  v.Number({"climb.edge_margin_m", "m", "toe centre at least this far in front of a riser"},
+           c.edge_margin_m, 0.0, 0.2);
+  v.Number({"climb.nosing_margin_m", "m", "and this far behind a tread's front edge"},
+           c.nosing_margin_m, 0.0, 0.2);
+  v.Number({"climb.end_x_m", "m", "stop here; 0 = rear hips past the last nosing"}, c.end_x_m, 0.0,
+           20.0);
+  v.Number({"climb.pitch_gain", "", "fraction of the stair slope the body pitches"}, c.pitch_gain,
+           0.0, 1.5);
+  v.Number({"climb.foothold_tilt", "", "0: footholds below the hips in {W}; 1: along body -z"},
+           c.foothold_tilt, 0.0, 1.0);
+  v.Number({"climb.stance_press_m", "m", "toe targets this far below the tread in stance"},
+           c.stance_press_m, 0.0, 0.05);
+  v.Bool({"climb.keep_com_inside", "", "shift the body fore-aft to keep the COM over the support"},
+         c.keep_com_inside);
+  v.Number({"climb.com_margin_m", "m", "... by this margin"}, c.com_margin_m, 0.0, 0.15);
+}
+
+[[noreturn]] void Bad(const Gait& g, const std::string& field, const std::string& what) {
+  throw ConfigError(g.source + ": gait '" + g.name + "': " + field + ": " + what);
+}
+
+// The rules between fields of a gait file (single-field ranges are in VisitGait).
+void CheckGaitFileRules(const Gait& g) {
+  if (g.kind == GaitKind::kWheel) return;
+  if ((g.stance_segment == RimSegment::kToe) != (g.stance_segment_hind == RimSegment::kToe)) {
+    Bad(g, "stance.segment_hind",
+        "front and hind legs must both stand on the toe or both on a lower rim");
+  }
+  const ToeSwingProfile& sw = g.swing;
+  if (g.stance_segment == RimSegment::kToe) {
+    if (sw.lift_fraction + sw.land_fraction > 1.0)
+      Bad(g, "swing.lift_fraction + swing.land_fraction", "must not exceed 1");
+    if (sw.approach_fraction >= sw.land_fraction - 0.02)
+      Bad(g, "swing.approach_fraction", "must be at least 0.02 below swing.land_fraction");
+    if ((sw.approach_fraction > 0.0) != (sw.approach_height_m > 0.0))
+      Bad(g, "swing.approach_height_m / swing.approach_fraction", "set both or neither");
+    if (sw.lift_hold_fraction + sw.land_hold_fraction > 0.5)
+      Bad(g, "swing.lift_hold_fraction + swing.land_hold_fraction", "must not exceed 0.5");
+  }
+  if (g.kind == GaitKind::kClimb && g.stance_segment != RimSegment::kToe) {
+    Bad(g, "stance.segment", "the climb needs toe stance");
+  }
+}
+
+Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
+                    const GaitOptions& options) {
+  Gait g;
+  g.source = source;
+  LoadVisitor loader(cfg);
+  VisitGait(loader, g);
+  // Defaults that are other fields: the hind legs as the front legs.
+  if (!loader.Has("stance.segment_hind")) g.stance_segment_hind = g.stance_segment;
+  if (!loader.Has("swing.touchdown_height_hind_m"))
+    g.swing.touchdown_height_hind_m = g.swing.touchdown_height_m;
+  loader.Finish();
+  CheckGaitFileRules(g);
+  ValidateGait(g);
+
+  // User overrides (NaN keeps the file's value); validated with the option's name.
+  auto apply = [&](double opt, double* field) {
+    if (!std::isnan(opt)) *field = opt;
+  };
+  const double file_speed = g.speed_mps;
+  apply(options.speed_mps, &g.speed_mps);
+  if (g.kind == GaitKind::kClimb && g.speed_mps > 0.0) {
+    // The climb's stride is set by the stair (footholds on the treads): a speed override
+    // changes the cadence, not the stride.
+    g.period_s *= file_speed / g.speed_mps;
+  }
+  apply(options.stand_height_m, &g.stand_height_m);
+  apply(options.swing_height_m, &g.swing_height_m);
+  apply(options.stair_height_m, &g.stairs.rise_m);
+  apply(options.stair_depth_m, &g.stairs.depth_m);
+  apply(options.stair_start_x_m, &g.stairs.start_x_m);
+  g.source += " (with options)";
+  ValidateGait(g);
+  return g;
+}
+
+}  // namespace
+
+void VisitGait(ConfigVisitor& v, Gait& g) {
+  v.Text({"name", "", "scenario name", kRequired}, g.name);
+  v.Enum({"kind", "", "legged (stepping), wheel (rolling) or climb (stairs)", kRequired}, g.kind,
+         {{"legged", GaitKind::kLegged}, {"wheel", GaitKind::kWheel}, {"climb", GaitKind::kClimb}});
+  v.Number({"motion.speed_mps", "m/s", "commanded forward body speed", kRequired}, g.speed_mps, 0.0,
+           1.5);
+  v.Number({"start.delay_s", "s", "stand still this long first"}, g.start_delay_s, 0.0, 5.0);
+  v.Number({"start.ramp_s", "s", "blend from standing into the gait over this time"}, g.ramp_s, 0.1,
+           5.0);
+  v.Number({"start.stop_time_s", "s", "> 0: blend back to standing from this time; 0 = never"},
+           g.stop_time_s, 0.0, 1.0e5);
+  if (g.kind == GaitKind::kWheel) {
+    v.Angle({"wheel.theta_deg", "deg", "wheel mode: theta held (just above theta0)", kRequired},
+            g.wheel_theta_rad, 17.0, 25.0);
+    return;
+  }
+  v.Number({"timing.period_s", "s", "cycle duration", kRequired}, g.period_s, 0.2, 10.0);
+  v.Number({"timing.duty_factor", "", "stance fraction of the cycle", kRequired}, g.duty_factor,
+           0.3, 0.95);
+  v.Numbers(
+      {"timing.phase_offset", "", "phase of each leg at t = 0, order LF, RF, RH, LH", kRequired},
+      g.phase_offset.data(), kNumLegs, 0.0, 0.999999);
+  v.Number({"motion.stand_height_m", "m", "hip height above the ground in stance", kRequired},
+           g.stand_height_m, 0.1, 0.36);
+  v.Number({"motion.swing_height_m", "m", "clearance of the stance point in swing", kRequired},
+           g.swing_height_m, 0.005, 0.25);
+  v.Number({"motion.body_sway_m", "m", "four-beat walks: fore-aft body sway amplitude"},
+           g.body_sway_m, 0.0, 0.1);
+  v.Enum({"stance.segment", "", "front legs stand on: toe, lower_L or lower_R", kRequired},
+         g.stance_segment, kStanceSegments);
+  v.Enum({"stance.segment_hind", "", "hind legs stand on (default: stance.segment)"},
+         g.stance_segment_hind, kStanceSegments);
+  if (g.stance_segment == RimSegment::kToe) {
+    VisitToeSwing(v, g);
+  } else {
+    v.Angle({"stance.theta_deg", "deg", "lower-rim stance: theta at mid-stance", kRequired},
+            g.stance_theta_rad, 30.0, 160.0);
+  }
+  if (g.kind == GaitKind::kClimb) VisitClimb(v, g);
+}
+
+Gait LoadGait(const std::string& path, const GaitOptions& options) {
+  return GaitFromReader(ConfigReader::FromFile(path), path, options);
+}
+
+Gait LoadGaitFromString(const std::string& yaml, const std::string& source,
+                        const GaitOptions& options) {
+  return GaitFromReader(ConfigReader::FromString(yaml, source), source, options);
+}
+
+}  // namespace legwheel::gaits
