@@ -1,5 +1,5 @@
-// Public API of the contact estimator (issue 5): simplified 12-DOF dynamics, discrete
-// generalized momentum observer, contact state detector, contact point localisation.
+// Public API of the contact estimator: simplified 12-DOF dynamics, discrete generalized
+// momentum observer, contact state detector, contact point localisation.
 // This is the only header the service (DDS), the offline replay, the tests and the benchmarks
 // need. Plain C++17, no DDS, no Bullet.
 //
@@ -14,6 +14,7 @@
 
 #include "legwheel/estimator/estimator_config.hpp"
 #include "legwheel/robot_description.hpp"
+#include "legwheel/sample_validation.hpp"
 #include "legwheel/types.hpp"
 
 namespace legwheel {
@@ -42,10 +43,13 @@ class Estimator {
 
   /// The config in use.
   const EstimatorConfig& config() const;
-
-  struct Impl;
+  /// The limits Step validates every sample against: config().limits with the robot's theta
+  /// range (joint limits widened by 5 deg). Give the same to the transport so that both
+  /// reject the same samples.
+  const SampleLimits& sample_limits() const;
 
  private:
+  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
