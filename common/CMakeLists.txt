@@ -2,6 +2,7 @@
 # No Bullet, no DDS.
 add_library(legwheel_common
   src/config_reader.cpp
+  src/config_schema.cpp
   src/data_dirs.cpp
   src/logging.cpp
   src/recording.cpp

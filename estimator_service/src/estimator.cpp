@@ -80,7 +80,7 @@ struct Estimator::Impl {
     const double lambda = 2.0 * M_PI * c.observer.cutoff_hz;
     warmup_samples =
         static_cast<long>(std::ceil(c.observer.warmup_time_constants / lambda / c.sample_period_s));
-    stop_tol_rad = c.detector.stop_theta_tol_deg * M_PI / 180.0;
+    stop_tol_rad = c.detector.stop_theta_tol_rad;
     Reset();
   }
 
