@@ -12,6 +12,12 @@
 #   - wheel: every leg's true contact covers all 36 ten-degree sectors of the rim and all four
 #     rims;
 #   - climb (stairs terrain): no fall and steps_climbed = 3;
+#   - transform: no fall, every leg from theta0 (wheel mode) to the legged stance and back, and
+#     the true contacts inside the two transition windows (summary.json "windows") on all five
+#     rim segments;
+#   - every run: sim_server's warnings (summary.json "warnings": mean speed under 80 % of the
+#     command, a leg's stance fraction more than 0.15 off its plan, naming the leg) are printed
+#     as WARN lines (not misses: the speed check above is the stricter one);
 #   - robustness: every gait with seed 2 and at 0.75x and 1.25x its default speed (gait files
 #     rewritten into a temporary LEGWHEEL_GAIT_DIR; the climb's period scaled by 1/x so its
 #     stride stays fitted to the stair), without falling.
@@ -108,10 +114,28 @@ if full and scenario == "climb":
     extra = "steps_climbed %d" % s["steps_climbed"]
     if s["steps_climbed"] != 3:
         misses.append("climb: steps_climbed %d" % s["steps_climbed"])
+if full and scenario == "transform":
+    rows = list(csv.DictReader(open(d + "/truth.csv")))
+    names = ["upper_L", "lower_L", "toe", "lower_R", "upper_R"]
+    in_windows = set()
+    for w in s.get("windows", []):
+        for r in rows:
+            if w["t_begin_s"] <= float(r["stamp_s"]) <= w["t_end_s"]:
+                in_windows |= {names[int(r[l + "_segment"])] for l in legs if r[l + "_contact"] == "1"}
+    th = lambda r, l: math.degrees(float(r["theta_rad_" + l]))
+    ok_theta = all(th(rows[0], l) < 18.5 and th(rows[-1], l) < 18.5 and
+                   max(th(r, l) for r in rows) > 80 for l in legs)
+    extra = "transition contacts on %s, theta0 -> legs -> theta0 %s" % (sorted(in_windows), ok_theta)
+    if len(s.get("windows", [])) != 2 or len(in_windows) < 5:
+        misses.append("transform: transition windows %s touched only %s" % (s.get("windows"), sorted(in_windows)))
+    if not ok_theta:
+        misses.append("transform: the legs did not go from theta0 to the legged stance and back")
 stance = " ".join("%s %.2f" % (l, s["stance_fraction"][l]) for l in legs)
 segs = " ".join("%s %.2f" % (k, x) for k, x in seg.items() if x > 0.005)
 print("  %-16s v %.3f/%.3f m/s  fell %-5s  roll %.3f pitch %.3f  stance [%s]  segments [%s]  %s" % (
     d.split("/")[-1], v, v_cmd, s["fell"], s["max_roll_rad"], s["max_pitch_rad"], stance, segs, extra))
+for w in s.get("warnings", []):
+    print("  WARN: " + d.split("/")[-1] + ": " + w)
 for m in misses:
     print("  MISS: " + d.split("/")[-1] + ": " + m)
 sys.exit(1 if misses else 0)
@@ -142,16 +166,18 @@ for g in walk hybrid trot wheel; do
 done
 echo "== climb (stairs terrain, until on top or 60 s)"
 run climb climb 60 "$GAIT_SRC" --terrain stairs && check climb climb full
+echo "== transform (wheel -> walk -> wheel, until the plan ends or 60 s)"
+run transform transform 60 "$GAIT_SRC" && check transform transform full
 
 echo "== robustness: seed 2"
-for g in walk hybrid trot wheel; do
+for g in walk hybrid trot wheel transform; do
   run "${g}_seed2" "$g" 20 "$GAIT_SRC" --seed 2 && check "${g}_seed2" "$g" fall
 done
 run climb_seed2 climb 60 "$GAIT_SRC" --terrain stairs --seed 2 && check climb_seed2 climb fall
 for f in 0.75 1.25; do
   echo "== robustness: speed x$f"
   dir="$(scaled_dir "$f")"
-  for g in walk hybrid trot wheel; do
+  for g in walk hybrid trot wheel transform; do
     run "${g}_x$f" "$g" 20 "$dir" && check "${g}_x$f" "$g" fall
   done
   run "climb_x$f" climb 80 "$dir" --terrain stairs && check "climb_x$f" climb fall

@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
   std::string sim_path = DefaultConfigPath("sim.yaml"), terrain, log_level = "info";
   double duration_s = 5.0;
   long seed = -1;
-  app.add_option("--scenario", scenario, "stand, walk, hybrid, trot, climb, wheel");
+  app.add_option("--scenario", scenario,
+                 "stand, walk, hybrid, trot, climb, climb_rim, wheel, transform");
   app.add_option("--duration", duration_s, "sim seconds to run")->check(CLI::Range(0.001, 1e6));
   app.add_option("--seed", seed, "sensor noise seed (default: sim.yaml sensors.seed)");
   app.add_option("--record", record_dir,
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
     if (!terrain.empty()) {
       config.terrain.type =
           terrain == "stairs" ? sim::TerrainType::kStairs : sim::TerrainType::kFlat;
-    } else if (scenario == "climb") {
+    } else if (scenario.rfind("climb", 0) == 0) {
       config.terrain.type = sim::TerrainType::kStairs;  // the climb needs its stair
     }
     // Stair flags change the simulated stair itself; the gait then plans on that stair.
@@ -157,6 +158,18 @@ int main(int argc, char** argv) {
       if (runner.source().Done(out.truth.stamp_s)) break;
     }
     summary.SetWallTimeS(wall_s);
+    {
+      // The plan the run is checked against: planned stance fraction over the simulated ticks.
+      std::array<double, kNumLegs> planned{};
+      const long n = std::max(1L, std::lround(summary.DurationS() * 100.0));
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        long in = 0;
+        for (long i = 0; i < n; ++i) in += runner.source().PlannedStance(leg, (i + 0.5) * 0.01);
+        planned[leg] = static_cast<double>(in) / n;
+      }
+      summary.SetPlan(planned, runner.source().Windows());
+      for (const std::string& w : summary.Warnings()) log->warn("{}: {}", scenario, w);
+    }
 #ifdef LEGWHEEL_WITH_DDS
     if (loop) {
       const int n = loop->Finish(0.5, estimates.data(), kMaxEstimatesPerTick);

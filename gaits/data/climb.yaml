@@ -35,3 +35,5 @@ climb:
 start:
   delay_s: 0.2
   ramp_s: 1.0
+limits:                     # measured working range; --stair-height outside it is refused
+  stair_rise_m: [0.10, 0.12]

@@ -4,6 +4,7 @@
 
 #include "legwheel/config_reader.hpp"
 #include "legwheel/gaits/gait_plan.hpp"
+#include "legwheel/gaits/transform_plan.hpp"
 
 namespace legwheel::gaits {
 namespace {
@@ -49,16 +50,48 @@ class GaitSource final : public CommandSource {
     return g.stop_time_s > 0.0 && t_s >= g.stop_time_s + g.ramp_s;
   }
   double CommandedSpeed() const override { return plan_.gait.speed_mps; }
+  bool PlannedStance(int leg, double t_s) const override {
+    return gaits::PlannedStance(plan_, leg, t_s);
+  }
 
  private:
   GaitPlan plan_;
   InitialPose pose_;
 };
 
+/// The transform scenario: table look-up of its plan at every tick (no allocation).
+class TransformSource final : public CommandSource {
+ public:
+  explicit TransformSource(TransformPlan plan) : plan_(std::move(plan)) {
+    for (int i = 0; i < kNumLegs; ++i) pose_.legs[i] = TransformLegAngles(plan_, i, 0.0);
+    pose_.body_height_m = plan_.body_height_m;
+  }
+  const std::string& Name() const override { return plan_.gait.name; }
+  InitialPose Initial() const override { return pose_; }
+  void Command(double t_s, const SensorSample&, MotorCommand* out) override {
+    for (int i = 0; i < kNumLegs; ++i) {
+      const MotorAngles m = ToMotorAngles(TransformLegAngles(plan_, i, t_s), plan_.theta0_rad);
+      out->motor_angle_rad[2 * i] = m.phi_R_rad;
+      out->motor_angle_rad[2 * i + 1] = m.phi_L_rad;
+    }
+  }
+  bool Done(double t_s) const override { return t_s >= plan_.end_time_s; }
+  double CommandedSpeed() const override { return plan_.mean_speed_mps; }
+  bool PlannedStance(int leg, double t_s) const override {
+    if (t_s < plan_.t_legged_s || t_s >= plan_.close.t_begin_s) return true;
+    return gaits::PlannedStance(plan_.legged, leg, t_s - plan_.t_legged_s);
+  }
+  std::vector<PhaseWindow> Windows() const override { return plan_.windows; }
+
+ private:
+  TransformPlan plan_;
+  InitialPose pose_;
+};
+
 }  // namespace
 
-std::array<const char*, 6> ScenarioNames() {
-  return {"stand", "walk", "hybrid", "trot", "climb", "wheel"};
+std::vector<const char*> ScenarioNames() {
+  return {"stand", "walk", "hybrid", "trot", "climb", "climb_rim", "wheel", "transform"};
 }
 
 std::unique_ptr<CommandSource> CreateCommandSource(const std::string& scenario,
@@ -76,6 +109,14 @@ std::unique_ptr<CommandSource> CreateCommandSource(const std::string& scenario,
   for (const char* n : ScenarioNames()) {
     if (scenario != n) continue;
     const Gait gait = LoadGait(GaitFilePath(scenario, options.gait_dir), options);
+    if (gait.kind == GaitKind::kTransform) {
+      // The legged part takes the height options; the speed option is the wheel speed.
+      GaitOptions legged_options = options;
+      legged_options.speed_mps = GaitOptions::kKeep;
+      const Gait legged =
+          LoadGait(GaitFilePath(gait.transform.legged_gait, options.gait_dir), legged_options);
+      return std::make_unique<TransformSource>(MakeTransformPlan(robot, gait, legged));
+    }
     return std::make_unique<GaitSource>(MakeGaitPlan(robot, gait));
   }
   std::string names;

@@ -64,6 +64,8 @@ const char* ToString(GaitKind kind) {
       return "wheel";
     case GaitKind::kClimb:
       return "climb";
+    case GaitKind::kTransform:
+      return "transform";
   }
   return "unknown";
 }
@@ -88,10 +90,11 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
   Gait g;
   g.source = source;
   g.name = cfg.String("name");
-  const std::string kind = cfg.String("kind", {"legged", "wheel", "climb"});
+  const std::string kind = cfg.String("kind", {"legged", "wheel", "climb", "transform"});
   g.kind = kind == "legged"  ? GaitKind::kLegged
            : kind == "wheel" ? GaitKind::kWheel
-                             : GaitKind::kClimb;
+           : kind == "climb" ? GaitKind::kClimb
+                             : GaitKind::kTransform;
 
   std::vector<std::string> known = {"name",          "kind",         "motion.speed_mps",
                                     "start.delay_s", "start.ramp_s", "start.stop_time_s"};
@@ -100,10 +103,24 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
   g.ramp_s = cfg.Number("start.ramp_s", 0.1, 5.0, 1.0);
   g.stop_time_s = cfg.Number("start.stop_time_s", 0.0, 1.0e5, 0.0);
 
-  if (g.kind == GaitKind::kWheel) {
+  if (g.kind == GaitKind::kWheel || g.kind == GaitKind::kTransform) {
     g.wheel_theta_rad = cfg.Number("wheel.theta_deg", 17.0, 25.0) * kDeg;
     known.push_back("wheel.theta_deg");
-  } else {
+  }
+  if (g.kind == GaitKind::kTransform) {
+    TransformParams& tp = g.transform;
+    tp.legged_gait = cfg.String("transform.legged_gait", {"walk", "trot"});
+    tp.speed_mps = cfg.Number("transform.speed_mps", 0.02, 0.3);
+    tp.wheel_time_s = cfg.Number("transform.wheel_time_s", 0.0, 60.0);
+    tp.legged_time_s = cfg.Number("transform.legged_time_s", 2.0, 120.0);
+    tp.wheel_after_s = cfg.Number("transform.wheel_after_s", 0.0, 60.0);
+    tp.contact_deg = cfg.Number("transform.contact_deg", 55.0, 120.0);
+    tp.accel_mps2 = cfg.Number("transform.accel_mps2", 0.05, 2.0, tp.accel_mps2);
+    known.insert(known.end(),
+                 {"transform.legged_gait", "transform.speed_mps", "transform.wheel_time_s",
+                  "transform.legged_time_s", "transform.wheel_after_s", "transform.contact_deg",
+                  "transform.accel_mps2"});
+  } else if (g.kind != GaitKind::kWheel) {
     g.period_s = cfg.Number("timing.period_s", 0.2, 10.0);
     g.duty_factor = cfg.Number("timing.duty_factor", 0.3, 0.95);
     const std::vector<double> ph = cfg.Numbers("timing.phase_offset", kNumLegs, 0.0, 0.999999);
@@ -181,12 +198,29 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
     g.climb.stance_press_m = cfg.Number("climb.stance_press_m", 0.0, 0.05, 0.0);
     g.climb.keep_com_inside = cfg.Bool("climb.keep_com_inside", false);
     g.climb.com_margin_m = cfg.Number("climb.com_margin_m", 0.0, 0.15, 0.04);
-    known.insert(known.end(),
-                 {"stairs.num_steps", "stairs.rise_m", "stairs.depth_m", "stairs.start_x_m",
-                  "stairs.top_depth_m", "climb.edge_margin_m", "climb.nosing_margin_m",
-                  "climb.end_x_m", "climb.pitch_gain", "climb.foothold_tilt",
-                  "climb.stance_press_m", "climb.com_margin_m", "climb.keep_com_inside"});
+    g.climb.rim_on_edge = cfg.Bool("climb.rim_on_edge", false);
+    g.climb.edge_before_m = cfg.Number("climb.edge_before_m", -0.2, 0.3, g.climb.edge_before_m);
+    g.climb.edge_after_m = cfg.Number("climb.edge_after_m", -0.2, 0.3, g.climb.edge_after_m);
+    g.climb.edge_radius_m = cfg.Number("climb.edge_radius_m", 0.0, 0.03, g.climb.edge_radius_m);
+    known.insert(known.end(), {"stairs.num_steps", "stairs.rise_m", "stairs.depth_m",
+                               "stairs.start_x_m", "stairs.top_depth_m", "climb.edge_margin_m",
+                               "climb.nosing_margin_m", "climb.end_x_m", "climb.pitch_gain",
+                               "climb.foothold_tilt", "climb.stance_press_m", "climb.com_margin_m",
+                               "climb.keep_com_inside", "climb.rim_on_edge", "climb.edge_before_m",
+                               "climb.edge_after_m", "climb.edge_radius_m"});
   }
+  // Measured working ranges (optional).
+  auto range = [&](const std::string& key, double lo, double hi, std::array<double, 2>* out) {
+    known.push_back(key);
+    if (!cfg.Has(key)) return;
+    const std::vector<double> v = cfg.Numbers(key, 2, lo, hi);
+    if (v[0] > v[1]) Bad(g, key, "needs [lo, hi] with lo <= hi");
+    *out = {v[0], v[1]};
+  };
+  range("limits.stand_height_m", 0.1, 0.36, &g.limits.stand_height_m);
+  range("limits.swing_height_m", 0.005, 0.25, &g.limits.swing_height_m);
+  range("limits.stair_rise_m", 0.02, 0.2, &g.limits.stair_rise_m);
+  range("limits.stair_run_m", 0.2, 1.0, &g.limits.stair_run_m);
   cfg.RejectUnknownKeys(known);
   ValidateGait(g);
 
@@ -206,6 +240,19 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
   apply(options.stair_height_m, &g.stairs.rise_m);
   apply(options.stair_depth_m, &g.stairs.depth_m);
   apply(options.stair_start_x_m, &g.stairs.start_x_m);
+  // Options outside the measured working ranges are refused.
+  auto within = [&](double opt, const std::array<double, 2>& r, const char* flag,
+                    const char* what) {
+    if (std::isnan(opt) || std::isnan(r[0]) || (opt >= r[0] - 1e-9 && opt <= r[1] + 1e-9)) return;
+    std::ostringstream os;
+    os << flag << " " << opt << ": outside the range [" << r[0] << ", " << r[1] << "] m in which "
+       << what << " was measured to work (limits in " << source << ")";
+    throw ConfigError(source + ": gait '" + g.name + "': " + os.str());
+  };
+  within(options.stand_height_m, g.limits.stand_height_m, "--stand-height", "this gait");
+  within(options.swing_height_m, g.limits.swing_height_m, "--swing-height", "this gait");
+  within(options.stair_height_m, g.limits.stair_rise_m, "--stair-height", "the climb");
+  within(options.stair_depth_m, g.limits.stair_run_m, "--stair-depth", "the climb");
   g.source += " (with options)";
   ValidateGait(g);
   return g;
@@ -229,10 +276,19 @@ void ValidateGait(const Gait& g) {
   if (g.stop_time_s > 0.0 && g.stop_time_s < g.start_delay_s + g.ramp_s) {
     Bad(g, "start.stop_time_s", "must be 0 (never) or after start.delay_s + start.ramp_s");
   }
-  if (g.kind == GaitKind::kWheel) {
+  if (g.kind == GaitKind::kWheel || g.kind == GaitKind::kTransform) {
     CheckRange(g, "wheel.theta_deg", g.wheel_theta_rad / kDeg, 17.0, 25.0);
+  }
+  if (g.kind == GaitKind::kTransform) {
+    // Speeds are the options' (--speed), so the range is stated for the option too.
+    CheckRange(g, "speed_mps (--speed)", g.speed_mps, 0.15, 0.6);
+    CheckRange(g, "transform.speed_mps", g.transform.speed_mps, 0.02, 0.3);
+    if (g.transform.speed_mps > g.speed_mps) {
+      Bad(g, "transform.speed_mps", "must not exceed the wheel speed (motion.speed_mps / --speed)");
+    }
     return;
   }
+  if (g.kind == GaitKind::kWheel) return;
   CheckRange(g, "timing.period_s", g.period_s, 0.2, 10.0);
   CheckRange(g, "timing.duty_factor", g.duty_factor, 0.3, 0.95);
   for (int i = 0; i < kNumLegs; ++i) {

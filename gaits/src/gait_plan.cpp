@@ -194,6 +194,7 @@ void PlanLegCycle(const RobotDescription& robot, GaitPlan* plan, int leg, int n)
     LegSample& s = cycle[k];
     s.angles = a;
     s.stance = true;
+    s.contact_segment = seg;
     const SegmentPose p = ComputeSegmentPose(robot, seg, a);
     s.contact_alpha_rad = -p.phi_rad;
     s.p_HoC_H = p.p_HoC_H;
@@ -357,6 +358,8 @@ GaitPlan MakeGaitPlan(const RobotDescription& robot, const Gait& gait) {
     case GaitKind::kClimb:
       PlanClimb(robot, &plan);
       break;
+    case GaitKind::kTransform:
+      PlanFail(gait, "kind", "a transform gait is planned by MakeTransformPlan");
   }
   return plan;
 }
@@ -386,6 +389,7 @@ LegAngles PlannedLegAngles(const GaitPlan& plan, int leg, double t_s) {
       return Interp(tl[i], tl[j], x - static_cast<double>(i));
     }
     case GaitKind::kLegged:
+    case GaitKind::kTransform:
       break;
   }
   const double w = GaitWeight(g, t_s);
@@ -410,6 +414,7 @@ bool PlannedStance(const GaitPlan& plan, int leg, double t_s) {
       return tl[i].stance;
     }
     case GaitKind::kLegged:
+    case GaitKind::kTransform:
       break;
   }
   if (GaitWeight(g, t_s) <= 0.0) return true;  // standing

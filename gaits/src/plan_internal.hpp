@@ -13,4 +13,21 @@ namespace legwheel::gaits {
 /// Plans the stair climb into plan->timeline (see climb_plan.cpp).
 void PlanClimb(const RobotDescription& robot, GaitPlan* plan);
 
+/// Newton in (theta, beta) from *angles so that tyre point (segment, alpha) lies at p_target_H
+/// (hip frame, m). Writes the solution and returns true when it converged within the linkage's
+/// range (rim_on_edge.cpp).
+bool TrackRimPoint(const RobotDescription& robot, RimSegment segment, double alpha_rad,
+                   const Vec2& p_target_H, LegAngles* angles);
+
+/// Signed clearance of a world point (x, z) from the stair, m: > 0 in free space, inside a step
+/// minus the distance to the nearer free surface (the tread above or the riser face).
+double StairClearance(const StairGeometry& stairs, const Vec2& p_W);
+
+/// Smallest StairClearance over the outline of every segment of a leg at `angles` whose hip is
+/// at p_WoH_W with the body pitched by pitch_rad, ignoring points within exclude_radius_m of
+/// p_exclude_W (the planned contact), m.
+double LegStairClearance(const RobotDescription& robot, const StairGeometry& stairs,
+                         const LegAngles& angles, const Vec2& p_WoH_W, double pitch_rad,
+                         const Vec2& p_exclude_W, double exclude_radius_m);
+
 }  // namespace legwheel::gaits

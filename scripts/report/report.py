@@ -11,12 +11,20 @@ import numpy as np
 import yaml
 
 import plots
+import windows as win
 
 # Paper Table II (single-leg average, overall) and Sec. IV-C contact point RMS.
 PAPER = {"walk": (0.9916, 0.9676), "hybrid": (0.9504, 0.8028), "trot": (0.9730, 0.8920),
          "climb": (0.9260, 0.7924)}
 PAPER_TROT_RMS_M = 0.0173
 TARGET_TROT_RMS_M = 0.010
+# The robot's own moves (final detector): single-leg, overall, contact RMS; the transform's
+# transition windows separately; wheel over obstacles: true lift-offs detected within 30 ms.
+MOVE_TARGETS = {"climb": (0.95, 0.85, 0.015), "transform": (0.97, 0.90, 0.012),
+                "wheel_obstacles": (0.97, 0.90, None)}
+TRANSITION_TARGETS = (0.90, 0.75)
+MIN_LIFTOFFS = 20
+SETTLE_S = 2.0
 
 
 def _load_json(path):
@@ -142,6 +150,13 @@ def write_report(out_dir, folders, model_info, robot_yaml, estimator_yaml, seed)
                 "liftoff_delay_ms": m["liftoff"]["delay_ms"],
                 "segment_agreement": m["segment_agreement"],
             }
+        if sim.get("windows"):
+            truth = plots.load_csv(os.path.join(folder, "truth.csv"))
+            entry["windows"] = win.window_figures(truth, dds, sim["windows"], SETTLE_S)
+        if name.startswith("wheel"):
+            truth = plots.load_csv(os.path.join(folder, "truth.csv"))
+            entry["liftoffs"] = win.liftoff_delays(truth, dds, SETTLE_S)
+        entry["warnings"] = sim.get("warnings", [])
         summary["scenarios"][name] = entry
         rows[name] = entry
         figures[name] = scenario_figures(name, folder, out_dir, model_info, robot_yaml,
@@ -214,6 +229,7 @@ def _markdown(summary, rows, figures, folders, thresholds, out_dir):
     if "trot" in rows and rows["trot"]["final"]["contact_rms_m"] > TARGET_TROT_RMS_M:
         missed.append(f"trot: contact point RMS {_mm(rows['trot']['final']['contact_rms_m'])} is "
                       f"above the 10 mm target")
+    _moves_section(L, rows, missed)
     # Delays
     L.append("## Detection delays (final detector; estimated minus true edge)\n")
     L.append("| gait | touchdown mean / p90 | lift-off mean / p90 | true touchdowns matched |")
@@ -265,3 +281,60 @@ def _markdown(summary, rows, figures, folders, thresholds, out_dir):
         L.append(f"Recordings (CSV, columns in common/include/legwheel/recording.hpp): "
                  f"`{os.path.relpath(folders[name], out_dir)}/`\n")
     return "\n".join(L) + "\n"
+
+
+def _moves_section(L, rows, missed):
+    """The robot's own moves: targets, transition windows, lift-offs, run warnings."""
+    moves = [n for n in rows if n in MOVE_TARGETS or "windows" in rows[n] or "liftoffs" in rows[n]]
+    if not moves:
+        return
+    L.append("## The robot's own moves (final detector)\n")
+    L.append("| scenario | part | samples | single-leg (target) | overall (target) | "
+             "contact RMS (target) |")
+    L.append("|---|---|---|---|---|---|")
+    for name in moves:
+        r = rows[name]
+        ts, to, trms = MOVE_TARGETS.get(name, (None, None, None))
+        parts = [("whole run", {"samples": None,
+                                "single_leg_accuracy": r["final"]["single_leg_accuracy"],
+                                "overall_accuracy": r["final"]["overall_accuracy"],
+                                "contact_rms_m": r["final"]["contact_rms_m"]}, ts, to, trms)]
+        for wname, w in r.get("windows", {}).items():
+            if wname == "steady":
+                parts.append(("steady parts", w, ts, to, trms))
+            elif wname == "all_windows":
+                parts.append(("all transitions", w) + TRANSITION_TARGETS + (trms,))
+            else:
+                parts.append((f"{wname} {w['t_begin_s']:.1f}-{w['t_end_s']:.1f} s", w) +
+                             TRANSITION_TARGETS + (trms,))
+        for part, f_, a, b, c in parts:
+            tgt = lambda x, lim: ("" if lim is None else f" ({_pct(lim)})")
+            L.append(f"| {name} | {part} | {f_['samples'] if f_['samples'] is not None else ''} | "
+                     f"{_pct(f_['single_leg_accuracy'])}{tgt(0, a)} | "
+                     f"{_pct(f_['overall_accuracy'])}{tgt(0, b)} | {_mm(f_['contact_rms_m'])}"
+                     f"{'' if c is None else f' (<= {_mm(c)})'} |")
+            for label, got, lim, above in (("single-leg", f_["single_leg_accuracy"], a, True),
+                                           ("overall", f_["overall_accuracy"], b, True),
+                                           ("contact RMS", f_["contact_rms_m"], c, False)):
+                if lim is None or got is None:
+                    continue
+                if (got < lim) if above else (got > lim):
+                    shown = _mm if label == "contact RMS" else _pct
+                    missed.append(f"{name} ({part}): {label} {shown(got)} misses {shown(lim)}")
+    L.append("")
+    for name in moves:
+        lo = rows[name].get("liftoffs")
+        if lo is None:
+            continue
+        mean = "n/a" if lo["mean_delay_ms"] is None else f"{lo['mean_delay_ms']:.1f} ms"
+        L.append(f"- {name}: {lo['true_liftoffs']} true lift-offs after {SETTLE_S:g} s, "
+                 f"{lo['detected']} detected within {1000 * lo['detected_within_s']:.0f} ms "
+                 f"(mean delay {mean}).")
+        if name == "wheel_obstacles" and (lo["true_liftoffs"] < MIN_LIFTOFFS or
+                                          lo["detected"] < lo["true_liftoffs"]):
+            missed.append(f"{name}: {lo['detected']} of {lo['true_liftoffs']} true lift-offs "
+                          f"detected within 30 ms (target: >= {MIN_LIFTOFFS}, all)")
+    for name, r in rows.items():
+        for w in r.get("warnings", []):
+            L.append(f"- {name}: sim_server warns: {w}")
+    L.append("")

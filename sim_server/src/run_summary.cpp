@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 
 namespace legwheel::sim {
@@ -15,7 +17,38 @@ void RollPitch(const std::array<double, 4>& q, double* roll, double* pitch) {
 }
 
 RunSummary::RunSummary(const SimConfig& config, double total_weight_n, double commanded_speed_mps)
-    : config_(config), weight_n_(total_weight_n), commanded_speed_(commanded_speed_mps) {}
+    : config_(config), weight_n_(total_weight_n), commanded_speed_(commanded_speed_mps) {
+  planned_stance_.fill(std::numeric_limits<double>::quiet_NaN());
+}
+
+void RunSummary::SetPlan(const std::array<double, kNumLegs>& planned_stance_fraction,
+                         std::vector<gaits::PhaseWindow> windows) {
+  planned_stance_ = planned_stance_fraction;
+  windows_ = std::move(windows);
+}
+
+std::vector<std::string> RunSummary::Warnings() const {
+  std::vector<std::string> out;
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(3);
+  const double v = MeanForwardSpeedMps();
+  if (commanded_speed_ > 0.0 && v < 0.8 * commanded_speed_) {
+    os << "mean forward speed " << v << " m/s is " << std::setprecision(0)
+       << 100.0 * v / commanded_speed_ << " % of the commanded " << std::setprecision(3)
+       << commanded_speed_ << " m/s (under 80 %)";
+    out.push_back(os.str());
+    os.str("");
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double planned = planned_stance_[leg], got = StanceFraction(leg);
+    if (std::isnan(planned) || std::abs(got - planned) <= 0.15) continue;
+    os << kLegNames[leg] << " was in stance " << std::setprecision(2) << got
+       << " of the run, planned " << planned << " (more than 0.15 off)";
+    out.push_back(os.str());
+    os.str("");
+  }
+  return out;
+}
 
 void RunSummary::Add(const TickOutput& tick, double closure_error_m) {
   const GroundTruth& t = tick.truth;
@@ -110,7 +143,28 @@ void RunSummary::WriteJson(const std::string& path, const std::string& scenario,
       << "\": " << (stance_total_ ? double(segment_count_[s]) / stance_total_ : 0.0);
   }
   f << "},\n";
-  f << "  \"steps_climbed\": " << StepsClimbed();
+  f << "  \"steps_climbed\": " << StepsClimbed() << ",\n";
+  f << "  \"planned_stance_fraction\": {";
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    f << (leg ? ", " : "") << "\"" << kLegNames[leg] << "\": ";
+    if (std::isnan(planned_stance_[leg])) {
+      f << "null";
+    } else {
+      f << planned_stance_[leg];
+    }
+  }
+  f << "},\n";
+  f << "  \"windows\": [";
+  for (size_t i = 0; i < windows_.size(); ++i) {
+    f << (i ? ", " : "") << "{\"name\": \"" << windows_[i].name
+      << "\", \"t_begin_s\": " << windows_[i].t_begin_s << ", \"t_end_s\": " << windows_[i].t_end_s
+      << "}";
+  }
+  f << "],\n";
+  f << "  \"warnings\": [";
+  const std::vector<std::string> warnings = Warnings();
+  for (size_t i = 0; i < warnings.size(); ++i) f << (i ? ", " : "") << "\"" << warnings[i] << "\"";
+  f << "]";
   if (!extra_members.empty()) f << ",\n  " << extra_members;
   f << "\n}\n";
 }

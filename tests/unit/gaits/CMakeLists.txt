@@ -4,3 +4,8 @@ add_executable(gaits_tests ${GAITS_TESTS})
 target_link_libraries(gaits_tests PRIVATE legwheel_gaits GTest::gtest_main)
 target_compile_definitions(gaits_tests PRIVATE LEGWHEEL_TEST_CONFIG_DIR="${LEGWHEEL_CONFIG_DIR}")
 gtest_discover_tests(gaits_tests DISCOVERY_TIMEOUT 60)
+
+# The gaits run in the Bullet simulation (climb, transform) and the run summary's warnings.
+add_executable(gait_sim_tests sim/moves_sim_test.cpp)
+target_link_libraries(gait_sim_tests PRIVATE legwheel_sim GTest::gtest_main)
+gtest_discover_tests(gait_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "legwheel/linkage.hpp"
 #include "legwheel/types.hpp"
@@ -16,6 +17,13 @@ namespace legwheel::gaits {
 struct InitialPose {
   std::array<LegAngles, kNumLegs> legs;  ///< (theta, beta) per leg, rad
   double body_height_m = 0.3;            ///< body COM height above the flat ground, m
+};
+
+/// A named time window of a run (e.g. a transformation), sim time, s.
+struct PhaseWindow {
+  std::string name;
+  double t_begin_s = 0.0;
+  double t_end_s = 0.0;
 };
 
 class CommandSource {
@@ -33,6 +41,10 @@ class CommandSource {
   virtual bool Done(double /*t_s*/) const { return false; }
   /// Forward speed the scenario commands, m/s (0 for static poses), for the run summary.
   virtual double CommandedSpeed() const { return 0.0; }
+  /// Planned stance of `leg` at t_s (true for static poses and wheel mode).
+  virtual bool PlannedStance(int /*leg*/, double /*t_s*/) const { return true; }
+  /// Time windows the run summary marks (e.g. the transformations); none by default.
+  virtual std::vector<PhaseWindow> Windows() const { return {}; }
 };
 
 /// Values a user can change without recompiling; NaN keeps the gait file's value.
@@ -48,13 +60,13 @@ struct GaitOptions {
 };
 
 /// Makes the command source of a scenario. "stand" holds the default standing pose; the gait
-/// scenarios (walk, hybrid, trot, climb, wheel) come from gait files. Throws ConfigError naming
-/// the scenario when it is unknown, or the file and key when a gait file is bad.
+/// scenarios (walk, hybrid, trot, climb, climb_rim, wheel, transform) come from gait files. Throws
+/// ConfigError naming the scenario when it is unknown, or the file and key when a gait file is bad.
 std::unique_ptr<CommandSource> CreateCommandSource(const std::string& scenario,
                                                    const RobotDescription& robot,
                                                    const GaitOptions& options = {});
 
 /// Scenario names CreateCommandSource accepts.
-std::array<const char*, 6> ScenarioNames();
+std::vector<const char*> ScenarioNames();
 
 }  // namespace legwheel::gaits

@@ -18,8 +18,9 @@ enum class GaitKind : int {
   kLegged = 0,  ///< periodic stepping: stance on a toe or lower rim, swing through the air
   kWheel,       ///< wheel mode: theta held at ~theta0, every leg rotates beta continuously
   kClimb,       ///< stair climb: a static walk whose footholds are planned on the step tops
+  kTransform,   ///< wheel mode, transformation to a legged gait and back, wheel mode again
 };
-/// Name of a gait kind as written in gait files ("legged", "wheel", "climb").
+/// Name of a gait kind as written in gait files ("legged", "wheel", "climb", "transform").
 const char* ToString(GaitKind kind);
 
 /// The stair the climb is planned for (world frame {W}: x forward, z up, ground at z = 0).
@@ -45,6 +46,28 @@ struct ClimbParams {
   double stance_press_m = 0.0;    ///< toe targets this far below the tread in stance
   bool keep_com_inside = false;   ///< shift the body fore-aft to keep the COM over the support
   double com_margin_m = 0.04;     ///< ... by this margin along the body centre line
+  /// Rim on the edge (the paper's climb): a leg whose hip at touch-down is within
+  /// [-edge_before_m, +edge_after_m] of a riser it has not climbed lays an upper rim on that
+  /// riser's nosing and pivots over it for one stance, instead of a toe foothold.
+  bool rim_on_edge = false;
+  double edge_before_m = 0.13;  ///< window of touch-down hip x behind the riser face, m
+  double edge_after_m = 0.06;   ///< ... and in front of it, m
+  double edge_radius_m = 0.01;  ///< rounding radius of the simulated nosings, m
+};
+
+/// The transform scenario (file section `transform:`): roll in wheel mode at motion.speed_mps,
+/// slow to speed_mps and, still moving, open the linkages of all four legs together while they
+/// roll on their rims (wheel rim -> upper R -> lower R -> toe), coming to rest in the legged
+/// gait's standing pose; run that gait for legged_time_s; close the linkages again while
+/// moving off (toe -> lower L -> upper L -> wheel rim) and roll on.
+struct TransformParams {
+  std::string legged_gait = "walk";  ///< gait file run between the transformations
+  double speed_mps = 0.15;           ///< body speed at the start of opening / end of closing
+  double wheel_time_s = 3.0;         ///< rolling at full speed before the first transformation
+  double legged_time_s = 8.0;        ///< legged gait time (its start to its stop)
+  double wheel_after_s = 4.0;        ///< rolling after the second transformation
+  double contact_deg = 70.0;         ///< wheel contact |alpha| where opening starts / closing ends
+  double accel_mps2 = 0.3;           ///< wheel speed changes at this rate
 };
 
 /// Shape of a toe swing (legged gaits with toe stance; file section `swing:`), as fractions of
@@ -79,6 +102,16 @@ struct ToeSwingProfile {
 /// loading of ToeSwingProfile; 0 when the leg's touch-down height is 0).
 double StanceLoadOffset(const ToeSwingProfile& swing, int leg, double u);
 
+/// Ranges a gait was measured to work in (gait file section `limits:`, each [lo, hi]; NaN when
+/// not stated). A user option outside them is refused at load, naming the option and the range.
+struct GaitLimits {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 2> stand_height_m{kNaN, kNaN};  ///< --stand-height
+  std::array<double, 2> swing_height_m{kNaN, kNaN};  ///< --swing-height
+  std::array<double, 2> stair_rise_m{kNaN, kNaN};    ///< --stair-height (climb)
+  std::array<double, 2> stair_run_m{kNaN, kNaN};     ///< --stair-depth (climb)
+};
+
 /// One gait, as read from a gait file (plus options). All lengths m, angles rad, times s.
 struct Gait {
   std::string name;    ///< scenario name, e.g. "walk"
@@ -110,6 +143,9 @@ struct Gait {
   // Climb.
   StairGeometry stairs;
   ClimbParams climb;
+  // Transform.
+  TransformParams transform;
+  GaitLimits limits;
 };
 
 /// Path of the gait file of `scenario`: <gait_dir>/<scenario>.yaml when `gait_dir` is not

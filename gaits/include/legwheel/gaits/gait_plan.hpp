@@ -24,10 +24,11 @@ namespace legwheel::gaits {
 
 /// One planned sample of a leg.
 struct LegSample {
-  LegAngles angles;                ///< (theta, beta), rad
-  bool stance = false;             ///< planned stance
-  double contact_alpha_rad = 0.0;  ///< planned contact alpha on the stance segment
-  Vec2 p_HoC_H = Vec2::Zero();     ///< stance-segment centre in the hip frame, m
+  LegAngles angles;                                ///< (theta, beta), rad
+  bool stance = false;                             ///< planned stance
+  double contact_alpha_rad = 0.0;                  ///< planned contact alpha on the stance segment
+  RimSegment contact_segment = RimSegment::kNone;  ///< planned contact segment (kNone: swing)
+  Vec2 p_HoC_H = Vec2::Zero();                     ///< stance-segment centre in the hip frame, m
 };
 
 /// Everything the 1 kHz path needs, computed once (immutable afterwards).

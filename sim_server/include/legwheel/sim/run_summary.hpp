@@ -4,7 +4,9 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
+#include "legwheel/gaits/command_source.hpp"
 #include "legwheel/sim/sim_config.hpp"
 #include "legwheel/sim/simulation.hpp"
 
@@ -16,7 +18,7 @@ namespace legwheel::sim {
 /// such that every one of the four legs has been in contact at a height of at least
 /// k * step_height - 2 cm at some time during the run. "fell": roll or pitch beyond
 /// truth.fall_tilt (30 deg) or the body COM lower than truth.fall_height (0.08 m) above the
-/// terrain under it at any tick.
+/// terrain under it at any tick. "warnings" (Warnings()) and "windows" (SetPlan) are listed too.
 class RunSummary {
  public:
   RunSummary(const SimConfig& config, double total_weight_n, double commanded_speed_mps);
@@ -42,8 +44,20 @@ class RunSummary {
   double MaxPitchRad() const { return max_pitch_; }
   /// Step tops reached by all four legs (stairs terrain; 0 on flat ground).
   int StepsClimbed() const;
+  /// Fraction of the legs' true stance samples on `segment`.
+  double SegmentFraction(RimSegment segment) const {
+    return stance_total_ ? double(segment_count_[static_cast<int>(segment)]) / stance_total_ : 0.0;
+  }
   /// Fraction of ticks with truth contact on leg `leg` (0..3).
   double StanceFraction(int leg) const { return n_ ? double(stance_[leg]) / n_ : 0.0; }
+
+  /// The plan the run is checked against: each leg's planned stance fraction over the run
+  /// (NaN: no plan) and the named time windows to mark (e.g. transformations).
+  void SetPlan(const std::array<double, kNumLegs>& planned_stance_fraction,
+               std::vector<gaits::PhaseWindow> windows);
+  /// Plain-language warnings about the run: mean forward speed under 80 % of the commanded
+  /// speed, or a leg whose true stance fraction is more than 0.15 off its planned one (named).
+  std::vector<std::string> Warnings() const;
 
   /// Writes summary.json; `scenario` and `seed` are echoed. `extra_members` (e.g. the DDS
   /// latency figures, `"a": 1, "b": {...}`) is appended inside the top-level object when not
@@ -64,6 +78,8 @@ class RunSummary {
   std::array<long, kNumSegments> segment_count_{};
   long stance_total_ = 0;
   std::array<double, kNumLegs> max_contact_z_{};
+  std::array<double, kNumLegs> planned_stance_{};
+  std::vector<gaits::PhaseWindow> windows_;
 };
 
 /// Roll and pitch (ZYX Euler) of a (w, x, y, z) quaternion, rad.

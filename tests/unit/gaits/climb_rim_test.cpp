@@ -1,0 +1,82 @@
+// The rim-on-edge stair climb (climb_rim.yaml): upper rims on the nosings; and how the climbs
+// refuse stairs outside their measured range.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "legwheel/config_reader.hpp"
+#include "legwheel/gaits/gait.hpp"
+#include "legwheel/gaits/gait_plan.hpp"
+#include "legwheel/rim.hpp"
+
+namespace legwheel::gaits {
+namespace {
+
+const RobotDescription& Robot() {
+  static const RobotDescription robot =
+      LoadRobotDescription(std::string(LEGWHEEL_TEST_CONFIG_DIR) + "/robot.yaml");
+  return robot;
+}
+
+GaitPlan ClimbPlan(double rise, double run) {
+  GaitOptions opt;
+  opt.stair_height_m = rise;
+  opt.stair_depth_m = run;
+  return MakeGaitPlan(Robot(), LoadGait(GaitFilePath("climb"), opt));
+}
+
+// Every leg lays an upper rim on every nosing once, at the nosing, on the default stair.
+TEST(ClimbRim, EveryLegRestsAnUpperRimOnEveryNosing) {
+  const GaitPlan plan = MakeGaitPlan(Robot(), LoadGait(GaitFilePath("climb_rim")));
+  const StairGeometry& st = plan.gait.stairs;
+  long stance = 0, upper = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    SCOPED_TRACE(kLegNames[leg]);
+    std::vector<int> edges;
+    bool prev_upper = false;
+    for (size_t k = 0; k < plan.timeline[leg].size(); ++k) {
+      const LegSample& s = plan.timeline[leg][k];
+      const bool up = s.stance && (s.contact_segment == RimSegment::kUpperL ||
+                                   s.contact_segment == RimSegment::kUpperR);
+      stance += s.stance;
+      upper += up;
+      if (up && !prev_upper) {
+        // Which nosing: the body's hip height says little; the rim point's world height does.
+        const auto& b = plan.body_timeline[k];
+        const Vec2 hip = Vec2(b[0], b[1]) +
+                         RotBeta(b[2]) * Vec2(Robot().p_BoH_B[leg].x(), Robot().p_BoH_B[leg].z());
+        const Vec2 p_W = hip + RotBeta(b[2]) * s.p_HoC_H;
+        const int step = static_cast<int>(std::lround(p_W.y() / st.rise_m));
+        EXPECT_NEAR(p_W.y(), step * st.rise_m, 0.01);
+        EXPECT_NEAR(p_W.x(), st.RiserX(step), 0.01);
+        edges.push_back(step);
+      }
+      prev_upper = up;
+    }
+    EXPECT_EQ(edges, (std::vector<int>{1, 2, 3}));
+  }
+  const double share = static_cast<double>(upper) / stance;
+  std::printf("[ info ] climb_rim: planned upper-rim share of stance samples %.3f\n", share);
+  EXPECT_GT(share, 0.1);
+}
+
+std::string ErrorOf(double rise, double run) {
+  try {
+    ClimbPlan(rise, run);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A stair outside the climb's measured range is refused at start-up, naming the option and
+// the range; one inside it plans.
+TEST(ClimbRim, StairOutsideMeasuredRangeNamesOptionAndRange) {
+  const std::string high = ErrorOf(0.14, 0.30);
+  EXPECT_NE(high.find("--stair-height 0.14"), std::string::npos) << high;
+  EXPECT_NE(high.find("[0.1, 0.12]"), std::string::npos) << high;
+  EXPECT_EQ(ErrorOf(0.10, 0.30), "");
+}
+
+}  // namespace
+}  // namespace legwheel::gaits

@@ -1,0 +1,87 @@
+// The robot's own moves in the Bullet simulation: the transform scenario, and the run
+// summary's warnings.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "legwheel/gaits/command_source.hpp"
+#include "legwheel/sim/run_summary.hpp"
+#include "legwheel/sim/simulation.hpp"
+
+namespace legwheel::sim {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+const RobotDescription& Robot() {
+  static const RobotDescription robot = LoadRobotDescription(DefaultConfigPath("robot.yaml"));
+  return robot;
+}
+
+// Runs a scenario until the source is done (or max_s); the summary of the run.
+RunSummary RunScenario(const std::string& scenario, SimConfig cfg, gaits::GaitOptions opt,
+                       double max_s, std::vector<std::array<double, kNumLegs>>* theta = nullptr) {
+  if (cfg.terrain.type == TerrainType::kStairs) {
+    opt.stair_height_m = cfg.terrain.stairs.height_m;
+    opt.stair_depth_m = cfg.terrain.stairs.depth_m;
+    opt.stair_start_x_m = cfg.terrain.stairs.start_x_m;
+  }
+  SimRunner runner(Robot(), cfg, gaits::CreateCommandSource(scenario, Robot(), opt));
+  RunSummary summary(cfg, runner.simulation().TotalWeightN(), runner.source().CommandedSpeed());
+  const long ticks = std::lround(max_s * cfg.physics.control_rate_hz);
+  for (long k = 0; k < ticks; ++k) {
+    const TickOutput& out = runner.Tick();
+    summary.Add(out, runner.simulation().ClosureErrorM());
+    if (theta && k % 10 == 0) theta->push_back(out.truth.theta_rad);
+    if (runner.source().Done(out.truth.stamp_s)) break;
+  }
+  return summary;
+}
+
+// The transform scenario starts in wheel mode, opens every leg to the legged stance, walks and
+// closes back onto the theta0 stop, without falling, and lists its two transformations.
+TEST(TransformSim, PassesFromTheta0ToLegsAndBack) {
+  std::vector<std::array<double, kNumLegs>> theta;
+  SimConfig cfg = LoadSimConfig(DefaultConfigPath("sim.yaml"));
+  const RunSummary s = RunScenario("transform", cfg, {}, 60.0, &theta);
+  EXPECT_FALSE(s.Fell());
+  ASSERT_GT(theta.size(), 100u);
+  const double theta0 = Robot().linkage.theta0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    double top = 0.0;
+    for (const auto& t : theta) top = std::max(top, t[leg]);
+    EXPECT_NEAR(theta.front()[leg], theta0, 1.0 * kDeg) << kLegNames[leg];
+    EXPECT_GT(top, 80.0 * kDeg) << kLegNames[leg];
+    EXPECT_NEAR(theta.back()[leg], theta0, 1.0 * kDeg) << kLegNames[leg];
+  }
+  EXPECT_GT(s.MeanForwardSpeedMps(), 0.05);
+}
+
+// A run far slower than commanded, or with a leg in stance far longer than planned, is named.
+TEST(RunSummaryWarnings, SlowRunAndOffPlanStanceAreNamed) {
+  SimConfig cfg = LoadSimConfig(DefaultConfigPath("sim.yaml"));
+  RunSummary s(cfg, 200.0, 0.4);
+  for (int k = 1; k <= 1000; ++k) {
+    TickOutput out;
+    out.truth.stamp_s = k * 1e-3;
+    out.truth.p_WB = {0.2 * k * 1e-3, 0.0, 0.3};
+    out.truth.q_WB = {1.0, 0.0, 0.0, 0.0};
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      out.truth.legs[leg].contact = leg != kRH || k % 3 == 0;  // RH in stance a third
+      out.truth.legs[leg].segment = RimSegment::kToe;
+    }
+    s.Add(out, 0.0);
+  }
+  // Without a plan only the speed is checked: 0.2 of 0.4 m/s.
+  ASSERT_EQ(s.Warnings().size(), 1u);
+  EXPECT_NE(s.Warnings()[0].find("under 80 %"), std::string::npos) << s.Warnings()[0];
+  // RH was in stance 0.33 of the run, planned 0.65; the others as planned.
+  s.SetPlan({1.0, 1.0, 0.65, 1.0}, {});
+  const std::vector<std::string> w = s.Warnings();
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[1].rfind("RH was in stance 0.33", 0), 0u) << w[1];
+}
+
+}  // namespace
+}  // namespace legwheel::sim
