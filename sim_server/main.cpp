@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   double duration_s = 5.0;
   long seed = -1;
   app.add_option("--scenario", scenario,
-                 "stand, walk, hybrid, trot, climb, climb_rim, wheel, transform");
+                 "stand, walk, hybrid, trot, climb, climb_rim, wheel, wheel_obstacles, transform");
   app.add_option("--duration", duration_s, "sim seconds to run")->check(CLI::Range(0.001, 1e6));
   app.add_option("--seed", seed, "sensor noise seed (default: sim.yaml sensors.seed)");
   app.add_option("--record", record_dir,
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   app.add_option("--config", robot_path, "robot description YAML");
   app.add_option("--sim-config", sim_path, "simulation YAML");
   app.add_option("--terrain", terrain, "override terrain.type")
-      ->check(CLI::IsMember({"flat", "stairs"}));
+      ->check(CLI::IsMember({"flat", "stairs", "obstacles"}));
   app.add_option("--log-level", log_level, "trace..off");
   gaits::GaitOptions gait_options;  // --speed, --stand-height, ... (NaN: the gait file's value)
   gaits::AddGaitOptions(app, &gait_options);
@@ -72,10 +72,13 @@ int main(int argc, char** argv) {
     sim::SimConfig config = sim::LoadSimConfig(sim_path);
     if (seed >= 0) config.noise.seed = static_cast<uint64_t>(seed);
     if (!terrain.empty()) {
-      config.terrain.type =
-          terrain == "stairs" ? sim::TerrainType::kStairs : sim::TerrainType::kFlat;
+      config.terrain.type = terrain == "stairs"      ? sim::TerrainType::kStairs
+                            : terrain == "obstacles" ? sim::TerrainType::kObstacles
+                                                     : sim::TerrainType::kFlat;
     } else if (scenario.rfind("climb", 0) == 0) {
       config.terrain.type = sim::TerrainType::kStairs;  // the climb needs its stair
+    } else if (scenario == "wheel_obstacles") {
+      config.terrain.type = sim::TerrainType::kObstacles;
     }
     // Stair flags change the simulated stair itself; the gait then plans on that stair.
     auto& stairs = config.terrain.stairs;

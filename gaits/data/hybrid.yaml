@@ -20,3 +20,7 @@ start:
   delay_s: 0.2
   ramp_s: 1.0
   stop_time_s: 0
+limits:                     # measured (sim_server, 12 s, seed 1): speed within 12 % over this
+  stand_height_m: [0.178, 0.20] # range, but the true stance fraction is 0.4-0.6 against the
+  swing_height_m: [0.02, 0.03]  # planned 0.75 at every height (sim_server warns); 0.16 m stand
+                            # and 0.05 m swing do not plan (no fold of the linkage lifts the leg)

@@ -26,3 +26,6 @@ swing:                      # toe swing shape (fractions of the swing), see ToeS
                             # 6 mm high and the toe is lowered over 30 % of the stance (fronts:
                             # no offset). Without it the hind toes rammed the ground (~265 N) and
                             # bounced (2 touch-downs per cycle).
+limits:                     # measured (sim_server, 12 s, seed 1): at stand height 0.26 the trot
+  stand_height_m: [0.22, 0.25]  # runs 0.22 m/s for 0.4 (hind legs in stance 0.38 of 0.65)
+  swing_height_m: [0.02, 0.08]

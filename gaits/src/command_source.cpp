@@ -91,7 +91,8 @@ class TransformSource final : public CommandSource {
 }  // namespace
 
 std::vector<const char*> ScenarioNames() {
-  return {"stand", "walk", "hybrid", "trot", "climb", "climb_rim", "wheel", "transform"};
+  return {"stand",     "walk",  "hybrid",          "trot",     "climb",
+          "climb_rim", "wheel", "wheel_obstacles", "transform"};
 }
 
 std::unique_ptr<CommandSource> CreateCommandSource(const std::string& scenario,

@@ -115,7 +115,10 @@ void RunSummary::WriteJson(const std::string& path, const std::string& scenario,
   f << "{\n";
   f << "  \"scenario\": \"" << scenario << "\",\n";
   f << "  \"seed\": " << seed << ",\n";
-  f << "  \"terrain\": \"" << (config_.terrain.type == TerrainType::kStairs ? "stairs" : "flat")
+  f << "  \"terrain\": \""
+    << (config_.terrain.type == TerrainType::kStairs      ? "stairs"
+        : config_.terrain.type == TerrainType::kObstacles ? "obstacles"
+                                                          : "flat")
     << "\",\n";
   f << "  \"duration_s\": " << duration_s_ << ",\n";
   f << "  \"samples\": " << n_ << ",\n";

@@ -108,8 +108,10 @@ SimConfig Load(const ConfigReader& c) {
   n.encoder_sigma = c.Number("sensors.encoder_sigma", 0.0, 0.5, n.encoder_sigma);
   n.torque_sigma = c.Number("sensors.torque_sigma", 0.0, 10.0, n.torque_sigma);
   TerrainConfig& t = s.terrain;
-  t.type = c.String("terrain.type", {"flat", "stairs"}, "flat") == "stairs" ? TerrainType::kStairs
-                                                                            : TerrainType::kFlat;
+  const std::string terrain = c.String("terrain.type", {"flat", "stairs", "obstacles"}, "flat");
+  t.type = terrain == "stairs"      ? TerrainType::kStairs
+           : terrain == "obstacles" ? TerrainType::kObstacles
+                                    : TerrainType::kFlat;
   t.friction = c.Number("terrain.friction", 0.0, 5.0, t.friction);
   t.restitution = c.Number("terrain.restitution", 0.0, 1.0, t.restitution);
   t.stairs.count = static_cast<int>(c.Integer("terrain.stairs.count", 1, 50, t.stairs.count));

@@ -1,9 +1,12 @@
 // The terrain as static collision objects: the ground plane and the pieces of each terrain
-// type (see terrain.hpp).
+// type (see terrain.hpp): stairs, the wheel-mode obstacle course.
 #include "terrain.hpp"
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+
+#include <cmath>
 
 namespace legwheel::sim {
 namespace {
@@ -48,6 +51,51 @@ void AddStairs(const TerrainConfig& t, BulletWorld* w) {
   }
 }
 
+// A full-width box on the ground from x0 to x1, h high, edges rounded by radius e.
+void AddBlock(const TerrainConfig& t, double x0, double x1, double h, double e, BulletWorld* w) {
+  btTransform X;
+  X.setIdentity();
+  auto box = std::make_unique<btBoxShape>(btVector3(0.5 * (x1 - x0), 2.0, 0.5 * h));
+  box->setMargin(e);  // btBoxShape keeps its size: margin rounds the edges
+  X.setOrigin(btVector3(0.5 * (x0 + x1), 0.0, 0.5 * h));
+  AddTerrainPiece(t, std::move(box), X, w);
+}
+
+// A full-width bump on the ground: a ramp up from x0 (slope o.ramp_slope_deg: a wheel in wheel
+// mode cannot climb a sharp 4 cm edge with the tyre's friction), a flat top h high up to
+// x0 + o.bump_length_m, and a sharp drop there, off which the wheels fall.
+void AddBump(const TerrainConfig& t, double x0, double h, BulletWorld* w) {
+  const ObstaclesConfig& o = t.obstacles;
+  const double x_top = x0 + h / std::tan(o.ramp_slope_deg * M_PI / 180.0);
+  const double x1 = x0 + o.bump_length_m;
+  auto hull = std::make_unique<btConvexHullShape>();
+  for (double y : {-2.0, 2.0}) {
+    hull->addPoint(btVector3(x0, y, 0.0), false);
+    hull->addPoint(btVector3(x_top, y, h), false);
+    hull->addPoint(btVector3(x1, y, h), false);
+    hull->addPoint(btVector3(x1, y, 0.0), false);
+  }
+  hull->recalcLocalAabb();
+  hull->setMargin(0.0);
+  btTransform X;
+  X.setIdentity();
+  AddTerrainPiece(t, std::move(hull), X, w);
+}
+
+// The wheel-mode obstacle course of ObstaclesConfig: bumps, then two platforms with a gap.
+void AddObstacles(const TerrainConfig& t, BulletWorld* w) {
+  const ObstaclesConfig& o = t.obstacles;
+  for (size_t k = 0; k < o.bump_heights_m.size(); ++k) {
+    AddBump(t, o.BumpX(static_cast<int>(k)), o.bump_heights_m[k], w);
+  }
+  // Platforms: ramp up onto the first, a gap, the second (its front edge sharp, as the gap's
+  // far side), and off its end.
+  const double x0 = o.PlatformX();
+  AddBump(t, x0, o.platform_height_m, w);
+  const double x1 = x0 + o.bump_length_m + o.gap_m;
+  AddBlock(t, x1, x1 + o.platform_length_m, o.platform_height_m, o.edge_radius_m, w);
+}
+
 }  // namespace
 
 void BuildTerrain(const TerrainConfig& config, BulletWorld* world) {
@@ -57,6 +105,9 @@ void BuildTerrain(const TerrainConfig& config, BulletWorld* world) {
       break;
     case TerrainType::kStairs:
       AddStairs(config, world);
+      break;
+    case TerrainType::kObstacles:
+      AddObstacles(config, world);
       break;
   }
 }

@@ -2,6 +2,7 @@
 // sensor noise, terrain, ground-truth thresholds. Plain struct with defaults; SI units, radians.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -11,7 +12,7 @@ namespace legwheel::sim {
 /// PGS switching to Dantzig where PGS would raise its iteration count (adaptive).
 enum class SolverKind { kPgs, kDantzig, kAdaptive };
 
-enum class TerrainType : int { kFlat = 0, kStairs = 1 };
+enum class TerrainType : int { kFlat = 0, kStairs = 1, kObstacles = 2 };
 
 struct PhysicsConfig {
   double control_rate_hz = 1000.0;  ///< one Step() per control tick
@@ -95,11 +96,31 @@ struct StairsConfig {
   double edge_radius_m = 0.01;
 };
 
+/// Obstacle course for wheel mode along +x (terrain.type: obstacles): one full-width bump per
+/// height, bumps_spacing_m apart from start_x_m (a ramp up, a flat top, a sharp drop at
+/// bump_length_m), then a platform_height_m bump and, gap_m after it, a platform of the same
+/// height (a short gap).
+struct ObstaclesConfig {
+  double start_x_m = 1.0;                                  ///< foot of the first ramp, m
+  std::array<double, 3> bump_heights_m{0.02, 0.04, 0.06};  ///< one bump per height, m
+  double bump_length_m = 0.6;                              ///< ramp foot to drop, m
+  double ramp_slope_deg = 15.0;                            ///< slope of the ramps, deg
+  double bumps_spacing_m = 1.4;                            ///< ramp foot to ramp foot, m
+  double platform_height_m = 0.04;
+  double platform_length_m = 0.8;
+  double gap_m = 0.10;  ///< between the last bump and the platform, m
+  double edge_radius_m = 0.005;
+  /// Front face x of bump k (0-based) and of the first platform, m.
+  double BumpX(int k) const { return start_x_m + k * bumps_spacing_m; }
+  double PlatformX() const { return BumpX(static_cast<int>(bump_heights_m.size())); }
+};
+
 struct TerrainConfig {
   TerrainType type = TerrainType::kFlat;
   double friction = 0.8;
   double restitution = 0.0;
   StairsConfig stairs;
+  ObstaclesConfig obstacles;
 };
 
 struct TruthConfig {

@@ -1,5 +1,5 @@
-// The robot's own moves in the Bullet simulation: the transform scenario, and the run
-// summary's warnings.
+// The robot's own moves in the Bullet simulation: the transform scenario, wheel mode over the
+// obstacle course, and the run summary's warnings.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -56,6 +56,37 @@ TEST(TransformSim, PassesFromTheta0ToLegsAndBack) {
     EXPECT_NEAR(theta.back()[leg], theta0, 1.0 * kDeg) << kLegNames[leg];
   }
   EXPECT_GT(s.MeanForwardSpeedMps(), 0.05);
+}
+
+// Wheel mode over the obstacle course: past the 4 cm bump's drop the wheels really leave the
+// ground (a true lift-off of at least 20 ms with the leg's hip just past the drop), and the
+// robot gets over it.
+TEST(WheelObstaclesSim, WheelLeavesTheGroundOffTheFourCentimetreBump) {
+  SimConfig cfg = LoadSimConfig(DefaultConfigPath("sim.yaml"));
+  cfg.terrain.type = TerrainType::kObstacles;
+  const ObstaclesConfig& o = cfg.terrain.obstacles;
+  ASSERT_NEAR(o.bump_heights_m[1], 0.04, 1e-12);
+  const double drop_x = o.BumpX(1) + o.bump_length_m;
+  SimRunner runner(Robot(), cfg, gaits::CreateCommandSource("wheel_obstacles", Robot()));
+  std::array<double, kNumLegs> t_off{};
+  t_off.fill(-1.0);
+  double longest = 0.0, body_x = 0.0;
+  for (int k = 0; k < 20000 && body_x < drop_x + 0.6; ++k) {
+    const TickOutput& out = runner.Tick();
+    body_x = out.truth.p_WB[0];
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const double hip_x = body_x + Robot().p_BoH_B[leg].x();
+      const bool near_drop = hip_x > drop_x - 0.05 && hip_x < drop_x + 0.4;
+      if (!out.truth.legs[leg].contact && t_off[leg] < 0.0 && near_drop) {
+        t_off[leg] = out.truth.stamp_s;
+      } else if (out.truth.legs[leg].contact && t_off[leg] >= 0.0) {
+        longest = std::max(longest, out.truth.stamp_s - t_off[leg]);
+        t_off[leg] = -1.0;
+      }
+    }
+  }
+  EXPECT_GT(body_x, drop_x + 0.5) << "the robot did not get over the 4 cm bump";
+  EXPECT_GE(longest, 0.02) << "no wheel left the ground for 20 ms off the 4 cm bump";
 }
 
 // A run far slower than commanded, or with a leg in stance far longer than planned, is named.

@@ -1,0 +1,14 @@
+# Wheel mode over obstacles (not in the paper): the wheel gait at 0.3 m/s over the simulator's
+# obstacle course (sim_server picks terrain.type obstacles for this scenario: bumps of 2, 4 and
+# 6 cm, then two 4 cm platforms with a 10 cm gap), where wheels really leave the ground at the
+# edges.
+name: wheel_obstacles
+kind: wheel
+motion:
+  speed_mps: 0.3
+wheel:
+  theta_deg: 17.0           # on the mechanical stop
+start:
+  delay_s: 0.2
+  ramp_s: 1.0
+  stop_time_s: 0
