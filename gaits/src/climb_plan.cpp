@@ -25,11 +25,6 @@ constexpr double kDt = 0.005;  // planning grid, s
 // the horizontal (friction takes the rest) and the leg 5 mm off the stair.
 constexpr double kMinEdgeScore = 0.1;
 
-double Smooth(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * (3.0 - 2.0 * u);
-}
-
 // C1 clamp of u to [0, n] with quadratic corners of half-width w.
 double SoftClamp(double u, double n, double w) {
   if (u <= -w) return 0.0;
@@ -505,9 +500,9 @@ class ClimbPlanner {
       z_top = std::max(z_top, s_.HeightAt(x) + r);
     }
     z_top += g_.swing_height_m;
-    const double x = a.x() + (b.x() - a.x()) * Smooth((s - 0.1) / 0.65);
-    const double z = s < 0.5 ? a.y() + (z_top - a.y()) * Smooth(s / 0.35)
-                             : b.y() + (z_top - b.y()) * Smooth((1.0 - s) / 0.25);
+    const double x = a.x() + (b.x() - a.x()) * SmoothStep((s - 0.1) / 0.65);
+    const double z = s < 0.5 ? a.y() + (z_top - a.y()) * SmoothStep(s / 0.35)
+                             : b.y() + (z_top - b.y()) * SmoothStep((1.0 - s) / 0.25);
     return Vec2(x, z);
   }
 

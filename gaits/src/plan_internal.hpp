@@ -1,11 +1,18 @@
 // Internal helpers shared by the planners (not installed, not public API).
 #pragma once
 
+#include <algorithm>
 #include <string>
 
 #include "legwheel/gaits/gait_plan.hpp"
 
 namespace legwheel::gaits {
+
+/// Smooth step 3u^2 - 2u^3 of u clamped to [0, 1] (C1, zero slope at both ends).
+inline double SmoothStep(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * (3.0 - 2.0 * u);
+}
 
 /// Throws ConfigError naming the gait's source, the gait, the parameter and the reason.
 [[noreturn]] void PlanFail(const Gait& g, const std::string& field, const std::string& what);

@@ -21,11 +21,6 @@ namespace {
 constexpr double kDt = 0.005;  // table grid, s
 constexpr int kPathSteps = 4000;
 
-double Smooth(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * (3.0 - 2.0 * u);
-}
-
 struct Contact {
   RimSegment segment = RimSegment::kNone;
   double alpha_rad = 0.0;
@@ -56,7 +51,7 @@ Contact LowestTyrePoint(const RobotDescription& robot, const LegAngles& a) {
 TransformPath PlanPath(const RobotDescription& robot, const Gait& g, const LegAngles& from,
                        const LegAngles& to, double v_begin, double v_end, double t_begin) {
   auto eta = [&](double u) {
-    return LegAngles{from.theta_rad + (to.theta_rad - from.theta_rad) * Smooth(u),
+    return LegAngles{from.theta_rad + (to.theta_rad - from.theta_rad) * SmoothStep(u),
                      from.beta_rad + (to.beta_rad - from.beta_rad) * u};
   };
   std::vector<double> x(kPathSteps + 1, 0.0);

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "gait_test_util.hpp"
 #include "legwheel/config_reader.hpp"
 #include "legwheel/gaits/gait.hpp"
 #include "legwheel/gaits/gait_plan.hpp"
@@ -12,11 +13,7 @@
 namespace legwheel::gaits {
 namespace {
 
-const RobotDescription& Robot() {
-  static const RobotDescription robot =
-      LoadRobotDescription(std::string(LEGWHEEL_TEST_CONFIG_DIR) + "/robot.yaml");
-  return robot;
-}
+using test::Robot;
 
 GaitPlan ClimbPlan(double rise, double run) {
   GaitOptions opt;

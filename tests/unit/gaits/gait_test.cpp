@@ -9,6 +9,7 @@
 #include <new>
 #include <string>
 
+#include "gait_test_util.hpp"
 #include "legwheel/config_reader.hpp"
 #include "legwheel/gaits/command_source.hpp"
 #include "legwheel/gaits/gait_plan.hpp"
@@ -32,11 +33,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-const RobotDescription& Robot() {
-  static const RobotDescription robot =
-      LoadRobotDescription(std::string(LEGWHEEL_TEST_CONFIG_DIR) + "/robot.yaml");
-  return robot;
-}
+using test::Robot;
 
 GaitPlan Plan(const std::string& name, const GaitOptions& opt = {}) {
   return MakeGaitPlan(Robot(), LoadGait(GaitFilePath(name), opt));

@@ -5,6 +5,7 @@
 #include <set>
 #include <string>
 
+#include "gait_test_util.hpp"
 #include "legwheel/config_reader.hpp"
 #include "legwheel/gaits/command_source.hpp"
 #include "legwheel/gaits/transform_plan.hpp"
@@ -14,11 +15,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-const RobotDescription& Robot() {
-  static const RobotDescription robot =
-      LoadRobotDescription(std::string(LEGWHEEL_TEST_CONFIG_DIR) + "/robot.yaml");
-  return robot;
-}
+using test::Robot;
 
 TransformPlan Plan() {
   const Gait g = LoadGait(GaitFilePath("transform"));
