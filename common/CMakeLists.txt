@@ -5,6 +5,7 @@ add_library(legwheel_common
   src/data_dirs.cpp
   src/logging.cpp
   src/recording.cpp
+  src/leg_points_recording.cpp
   src/sample_validation.cpp)
 target_include_directories(legwheel_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(legwheel_common PUBLIC yaml-cpp spdlog::spdlog)
