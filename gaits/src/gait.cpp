@@ -47,6 +47,8 @@ const char* ToString(GaitKind kind) {
       return "wheel";
     case GaitKind::kClimb:
       return "climb";
+    case GaitKind::kTransform:
+      return "transform";
   }
   return "unknown";
 }
@@ -69,6 +71,16 @@ void ValidateGait(const Gait& g) {
   CheckRanges(g, VisitGait, g.source + ": gait '" + g.name + "'");
   if (g.stop_time_s > 0.0 && g.stop_time_s < g.start_delay_s + g.ramp_s) {
     Bad(g, "start.stop_time_s", "must be 0 (never) or after start.delay_s + start.ramp_s");
+  }
+  if (g.kind == GaitKind::kTransform) {
+    // Speeds are the options' (--speed), so the range is stated for the option too.
+    if (g.speed_mps < 0.15 || g.speed_mps > 0.6) {
+      Bad(g, "speed_mps (--speed)", "must be in [0.15, 0.6] m/s for the transform");
+    }
+    if (g.transform.speed_mps > g.speed_mps) {
+      Bad(g, "transform.speed_mps", "must not exceed the wheel speed (motion.speed_mps / --speed)");
+    }
+    return;
   }
   if (g.kind == GaitKind::kWheel) return;
   auto half_apart = [](double a, double b) { return std::abs(std::abs(a - b) - 0.5) < 1e-9; };

@@ -1,6 +1,8 @@
 // Gait files (gaits/data/*.yaml): every key once, in VisitGait; the rules between fields in
 // CheckGaitFileRules; then the user's options on top.
+#include <array>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "legwheel/config_reader.hpp"
@@ -64,6 +66,48 @@ void VisitClimb(ConfigVisitor& v, Gait& g) {
   v.Bool({"climb.keep_com_inside", "", "shift the body fore-aft to keep the COM over the support"},
          c.keep_com_inside);
   v.Number({"climb.com_margin_m", "m", "... by this margin"}, c.com_margin_m, 0.0, 0.15);
+  v.Bool({"climb.rim_on_edge", "", "lay an upper rim on the nosing of each riser (paper's climb)"},
+         c.rim_on_edge);
+  v.Number({"climb.edge_before_m", "m", "rim on edge: touch-down hip x window behind the riser"},
+           c.edge_before_m, -0.2, 0.3);
+  v.Number({"climb.edge_after_m", "m", "... and in front of it"}, c.edge_after_m, -0.2, 0.3);
+  v.Number({"climb.edge_radius_m", "m", "rounding radius of the simulated nosings"},
+           c.edge_radius_m, 0.0, 0.03);
+}
+
+void VisitTransform(ConfigVisitor& v, Gait& g) {
+  TransformParams& t = g.transform;
+  v.Choice({"transform.legged_gait", "", "gait file run between the transformations", kRequired},
+           t.legged_gait, {"walk", "trot"});
+  v.Number({"transform.speed_mps", "m/s", "body speed at the start of opening / end of closing",
+            kRequired},
+           t.speed_mps, 0.02, 0.3);
+  v.Number({"transform.wheel_time_s", "s", "rolling at full speed before the first transformation",
+            kRequired},
+           t.wheel_time_s, 0.0, 60.0);
+  v.Number({"transform.legged_time_s", "s", "legged gait time (its start to its stop)", kRequired},
+           t.legged_time_s, 2.0, 120.0);
+  v.Number({"transform.wheel_after_s", "s", "rolling after the second transformation", kRequired},
+           t.wheel_after_s, 0.0, 60.0);
+  v.Number(
+      {"transform.contact_deg", "deg", "wheel contact |alpha| where opening starts", kRequired},
+      t.contact_deg, 55.0, 120.0);
+  v.Number({"transform.accel_mps2", "m/s^2", "wheel speed changes at this rate"}, t.accel_mps2,
+           0.05, 2.0);
+}
+
+// Ranges a gait was measured to work in; not stated = the whole range of the key.
+void VisitLimits(ConfigVisitor& v, Gait& g) {
+  GaitLimits& l = g.limits;
+  v.Numbers({"limits.stand_height_m", "m", "[lo, hi] --stand-height measured to work"},
+            l.stand_height_m.data(), 2, 0.1, 0.36);
+  v.Numbers({"limits.swing_height_m", "m", "[lo, hi] --swing-height measured to work"},
+            l.swing_height_m.data(), 2, 0.005, 0.25);
+  if (g.kind != GaitKind::kClimb) return;
+  v.Numbers({"limits.stair_rise_m", "m", "[lo, hi] --stair-height the climb plans"},
+            l.stair_rise_m.data(), 2, 0.02, 0.2);
+  v.Numbers({"limits.stair_run_m", "m", "[lo, hi] --stair-depth the climb plans"},
+            l.stair_run_m.data(), 2, 0.2, 1.0);
 }
 
 [[noreturn]] void Bad(const Gait& g, const std::string& field, const std::string& what) {
@@ -91,6 +135,20 @@ void CheckGaitFileRules(const Gait& g) {
   if (g.kind == GaitKind::kClimb && g.stance_segment != RimSegment::kToe) {
     Bad(g, "stance.segment", "the climb needs toe stance");
   }
+  const GaitLimits& l = g.limits;
+  for (const auto* r : {&l.stand_height_m, &l.swing_height_m, &l.stair_rise_m, &l.stair_run_m}) {
+    if ((*r)[0] > (*r)[1]) Bad(g, "limits", "every range needs [lo, hi] with lo <= hi");
+  }
+}
+
+// Refuses an option outside the range the gait was measured to work in, naming the option.
+void CheckWithin(const Gait& g, double option, const std::array<double, 2>& range, const char* flag,
+                 const char* what) {
+  if (std::isnan(option) || (option >= range[0] - 1e-9 && option <= range[1] + 1e-9)) return;
+  std::ostringstream os;
+  os << flag << " " << option << ": outside the range [" << range[0] << ", " << range[1]
+     << "] m in which " << what << " was measured to work (limits in " << g.source << ")";
+  throw ConfigError(g.source + ": gait '" + g.name + "': " + os.str());
 }
 
 Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
@@ -123,6 +181,10 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
   apply(options.stair_height_m, &g.stairs.rise_m);
   apply(options.stair_depth_m, &g.stairs.depth_m);
   apply(options.stair_start_x_m, &g.stairs.start_x_m);
+  CheckWithin(g, options.stand_height_m, g.limits.stand_height_m, "--stand-height", "this gait");
+  CheckWithin(g, options.swing_height_m, g.limits.swing_height_m, "--swing-height", "this gait");
+  CheckWithin(g, options.stair_height_m, g.limits.stair_rise_m, "--stair-height", "the climb");
+  CheckWithin(g, options.stair_depth_m, g.limits.stair_run_m, "--stair-depth", "the climb");
   g.source += " (with options)";
   ValidateGait(g);
   return g;
@@ -132,8 +194,12 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
 
 void VisitGait(ConfigVisitor& v, Gait& g) {
   v.Text({"name", "", "scenario name", kRequired}, g.name);
-  v.Enum({"kind", "", "legged (stepping), wheel (rolling) or climb (stairs)", kRequired}, g.kind,
-         {{"legged", GaitKind::kLegged}, {"wheel", GaitKind::kWheel}, {"climb", GaitKind::kClimb}});
+  v.Enum({"kind", "", "legged (stepping), wheel (rolling), climb (stairs) or transform", kRequired},
+         g.kind,
+         {{"legged", GaitKind::kLegged},
+          {"wheel", GaitKind::kWheel},
+          {"climb", GaitKind::kClimb},
+          {"transform", GaitKind::kTransform}});
   v.Number({"motion.speed_mps", "m/s", "commanded forward body speed", kRequired}, g.speed_mps, 0.0,
            1.5);
   v.Number({"start.delay_s", "s", "stand still this long first"}, g.start_delay_s, 0.0, 5.0);
@@ -141,9 +207,10 @@ void VisitGait(ConfigVisitor& v, Gait& g) {
            5.0);
   v.Number({"start.stop_time_s", "s", "> 0: blend back to standing from this time; 0 = never"},
            g.stop_time_s, 0.0, 1.0e5);
-  if (g.kind == GaitKind::kWheel) {
+  if (g.kind == GaitKind::kWheel || g.kind == GaitKind::kTransform) {
     v.Angle({"wheel.theta_deg", "deg", "wheel mode: theta held (just above theta0)", kRequired},
             g.wheel_theta_rad, 17.0, 25.0);
+    if (g.kind == GaitKind::kTransform) VisitTransform(v, g);
     return;
   }
   v.Number({"timing.period_s", "s", "cycle duration", kRequired}, g.period_s, 0.2, 10.0);
@@ -169,6 +236,7 @@ void VisitGait(ConfigVisitor& v, Gait& g) {
             g.stance_theta_rad, 30.0, 160.0);
   }
   if (g.kind == GaitKind::kClimb) VisitClimb(v, g);
+  VisitLimits(v, g);
 }
 
 Gait LoadGait(const std::string& path, const GaitOptions& options) {

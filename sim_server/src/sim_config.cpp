@@ -89,8 +89,11 @@ void VisitNoise(ConfigVisitor& v, NoiseConfig& n) {
 }
 
 void VisitTerrain(ConfigVisitor& v, TerrainConfig& t) {
-  v.Enum({"terrain.type", "", "ground: flat or stairs"}, t.type,
-         {{"flat", TerrainType::kFlat}, {"stairs", TerrainType::kStairs}});
+  v.Enum({"terrain.type", "", "ground: flat, stairs or obstacles (wheel-mode bumps and a gap)"},
+         t.type,
+         {{"flat", TerrainType::kFlat},
+          {"stairs", TerrainType::kStairs},
+          {"obstacles", TerrainType::kObstacles}});
   v.Number({"terrain.friction", "", "friction coefficient of the ground"}, t.friction, 0.0, 5.0);
   v.Number({"terrain.restitution", "", "restitution of the ground"}, t.restitution, 0.0, 1.0);
   StairsConfig& s = t.stairs;
