@@ -24,6 +24,35 @@ option(LEGWHEEL_WITH_DDS "Build the DDS transport and the two services" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
 
+# Sanitizer builds (scripts/test_sanitizers.sh, each in its own build folder):
+#   address: ASan + UBSan, any undefined behaviour stops the program;
+#   thread:  TSan (listener threads, the estimate queue).
+set(LEGWHEEL_SANITIZE "" CACHE STRING "Sanitizer build: address (ASan+UBSan), thread (TSan) or empty")
+set_property(CACHE LEGWHEEL_SANITIZE PROPERTY STRINGS "" address thread)
+if(LEGWHEEL_SANITIZE STREQUAL "address")
+  set(LEGWHEEL_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+elseif(LEGWHEEL_SANITIZE STREQUAL "thread")
+  set(LEGWHEEL_SANITIZE_FLAGS -fsanitize=thread)
+elseif(NOT LEGWHEEL_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "LEGWHEEL_SANITIZE=${LEGWHEEL_SANITIZE}: expected address, thread or empty")
+endif()
+if(LEGWHEEL_SANITIZE_FLAGS)
+  add_compile_options(${LEGWHEEL_SANITIZE_FLAGS} -fno-omit-frame-pointer)
+  add_link_options(${LEGWHEEL_SANITIZE_FLAGS})
+endif()
+
+# libFuzzer targets in fuzz/ (clang only: -DCMAKE_CXX_COMPILER=clang++ -DLEGWHEEL_FUZZ=ON, in
+# its own build folder; scripts/fuzz.sh). Everything is built with ASan + UBSan and coverage.
+option(LEGWHEEL_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(LEGWHEEL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LEGWHEEL_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(spdlog REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -69,4 +98,7 @@ if(LEGWHEEL_BUILD_TESTS)
 endif()
 if(LEGWHEEL_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
+endif()
+if(LEGWHEEL_BUILD_TESTS OR LEGWHEEL_FUZZ)
+  add_subdirectory(fuzz)
 endif()

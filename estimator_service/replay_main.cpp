@@ -6,11 +6,15 @@
 //                        [--settle 1.0] [--period 0] [--json DIR/estimator_metrics.json]
 //                        [--prefix P]   (writes P + estimates.csv and P + estimates_paper.csv)
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "legwheel/cli_checks.hpp"
 #include "legwheel/estimator/estimator.hpp"
 #include "legwheel/evaluation/metrics.hpp"
 #include "legwheel/logging.hpp"
@@ -35,6 +39,33 @@ std::vector<legwheel::ContactEstimate> Run(const legwheel::RobotDescription& rob
   return out;
 }
 
+// `text` as the inside of a JSON string.
+std::string JsonEscape(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// Reads one recording file; its warnings (a cut last row) go to the log.
+template <class T>
+std::vector<T> ReadRecording(const std::string& path) {
+  std::vector<std::string> warnings;
+  std::vector<T> rows = legwheel::ReadCsv<T>(path, &warnings);
+  for (const std::string& w : warnings) legwheel::GetLogger("estimator_replay")->warn("{}", w);
+  return rows;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -45,8 +76,10 @@ int main(int argc, char** argv) {
   app.add_option("dir", dir, "recording folder (sensors.csv, truth.csv)")->required();
   app.add_option("--config", config_path, "estimator config");
   app.add_option("--robot", robot_path, "robot description");
-  app.add_option("--settle", opt.settle_time_s, "settling time excluded from the metrics, s");
-  app.add_option("--period", opt.cycle_period_s, "gait period: evaluate whole cycles only, s");
+  app.add_option("--settle", opt.settle_time_s, "settling time excluded from the metrics, s")
+      ->check(legwheel::cli::FiniteRange(0.0, 1e6));
+  app.add_option("--period", opt.cycle_period_s, "gait period: evaluate whole cycles only, s")
+      ->check(legwheel::cli::FiniteRange(0.0, 1e6));
   app.add_option("--json", json_path, "metrics output (default DIR/estimator_metrics.json)");
   std::string prefix;
   app.add_option("--prefix", prefix,
@@ -58,28 +91,46 @@ int main(int argc, char** argv) {
     if (json_path.empty()) json_path = dir + "/estimator_metrics.json";
     const legwheel::RobotDescription robot = legwheel::LoadRobotDescription(robot_path);
     const legwheel::EstimatorConfig cfg = legwheel::LoadEstimatorConfig(config_path);
-    const auto samples =
-        legwheel::ReadCsv<legwheel::SensorSample>(dir + "/" + legwheel::kSensorsCsv);
+    const bool have_truth = static_cast<bool>(std::ifstream(dir + "/" + legwheel::kTruthCsv));
+    // The metrics file is opened before the run, so a bad --json fails at once.
+    std::ofstream js;
+    if (have_truth) {
+      js.open(json_path);
+      if (!js) {
+        throw std::runtime_error("--json " + json_path +
+                                 ": cannot open for writing: " + std::strerror(errno));
+      }
+    }
+    const auto samples = ReadRecording<legwheel::SensorSample>(dir + "/" + legwheel::kSensorsCsv);
     log->info("{} samples from {}", samples.size(), dir);
     const auto final_est = Run(robot, cfg, legwheel::DetectorMode::kFinal, samples,
                                dir + "/" + prefix + legwheel::kEstimatesCsv);
     const auto paper_est = Run(robot, cfg, legwheel::DetectorMode::kPaper, samples,
                                dir + "/" + prefix + "estimates_paper.csv");
-    std::ifstream probe(dir + "/" + legwheel::kTruthCsv);
-    if (!probe) {
+    if (!have_truth) {
       log->warn("no truth.csv: estimates written, no metrics");
       return 0;
     }
-    const auto truth = legwheel::ReadCsv<legwheel::GroundTruth>(dir + "/" + legwheel::kTruthCsv);
+    const std::string truth_path = dir + "/" + legwheel::kTruthCsv;
+    const auto truth = ReadRecording<legwheel::GroundTruth>(truth_path);
+    if (truth.size() < samples.size()) {
+      log->warn(
+          "{} has {} rows, {} has {}: truth ends at seq {} (line {}); the metrics cover only the "
+          "samples with truth",
+          truth_path, truth.size(), legwheel::kSensorsCsv, samples.size(),
+          truth.empty() ? 0 : truth.back().seq, truth.size() + 1);
+    }
     const auto m_final = legwheel::Evaluate(truth, final_est, opt);
     const auto m_paper = legwheel::Evaluate(truth, paper_est, opt);
-    std::ofstream js(json_path);
-    js << "{\n  \"recording\": \"" << dir << "\",\n  \"config\": \"" << config_path
-       << "\",\n  \"settle_time_s\": " << opt.settle_time_s
+    js << "{\n  \"recording\": \"" << JsonEscape(dir) << "\",\n  \"config\": \""
+       << JsonEscape(config_path) << "\",\n  \"settle_time_s\": " << opt.settle_time_s
        << ",\n  \"cycle_period_s\": " << opt.cycle_period_s
+       << ",\n  \"sensor_rows\": " << samples.size() << ",\n  \"truth_rows\": " << truth.size()
        << ",\n  \"truth_contact_threshold\": \"as recorded by sim_server (truth.csv contact flag)\""
        << ",\n  \"paper\": " << legwheel::ToJson(m_paper, 4)
        << ",\n  \"final\": " << legwheel::ToJson(m_final, 4) << "\n}\n";
+    js.close();
+    if (!js) throw std::runtime_error("--json " + json_path + ": write failed");
     for (const auto* m : {&m_paper, &m_final}) {
       log->info(
           "{}: single-leg {:.2f} %, overall {:.2f} %, P {:.3f} R {:.3f}, point RMS {:.1f} mm "

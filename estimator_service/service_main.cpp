@@ -11,6 +11,7 @@
 #include <exception>
 #include <string>
 
+#include "legwheel/cli_checks.hpp"
 #include "legwheel/config_reader.hpp"
 #include "legwheel/estimator/estimator.hpp"
 #include "legwheel/logging.hpp"
@@ -53,8 +54,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--log-level", log_level, "trace|debug|info|warn|error|critical|off")
       ->capture_default_str();
+  // Bounded: the period becomes a std::chrono duration in nanoseconds (int64), where 1e300 s
+  // would overflow.
   app.add_option("--stats-period", stats_period_s, "seconds between counter log lines (0: off)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(legwheel::cli::FiniteRange(0.0, 1e6));
   CLI11_PARSE(app, argc, argv);
 
   auto log = legwheel::GetLogger("estimator_service");

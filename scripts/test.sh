@@ -1,8 +1,19 @@
 #!/usr/bin/env bash
-# The README's test command: installs what is missing, builds, runs every test under ctest.
+# The README's test command: installs what is missing, builds, runs every test under ctest, then
+# the sanitizer job (ASan+UBSan, TSan: scripts/test_sanitizers.sh) and a short run of every fuzz
+# target (scripts/fuzz.sh, 30 s each). LEGWHEEL_QUICK_TEST=1 stops after the normal tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+t0=$(date +%s)
 scripts/setup.sh
 scripts/check_format.sh
 BUILD_DIR=${BUILD_DIR:-build}
 ctest --test-dir "$BUILD_DIR" --output-on-failure --timeout 600 -j2
+echo "test: normal build and tests $(($(date +%s) - t0)) s"
+if [ "${LEGWHEEL_QUICK_TEST:-0}" = 1 ]; then exit 0; fi
+t1=$(date +%s)
+scripts/test_sanitizers.sh address thread
+echo "test: sanitizers $(($(date +%s) - t1)) s"
+t2=$(date +%s)
+scripts/fuzz.sh --time "${LEGWHEEL_FUZZ_TIME:-30}"
+echo "test: fuzz $(($(date +%s) - t2)) s; total $(($(date +%s) - t0)) s"

@@ -1,12 +1,18 @@
 // sim_server: the Bullet simulation of the leg-wheel robot, headless. Parses options, loads
 // the robot description and sim config, runs a scenario, records, writes summary.json.
+// Every flag is range-checked (NaN / inf refused; gait and stair flags: gaits/cli_options.hpp).
+// SIGINT / SIGTERM: the current row is finished, the recording flushed and summary.json written
+// with "interrupted": true; the exit status is then 128 + the signal number. Recordings are
+// flushed at least once per second of wall time, so a SIGKILL loses at most that much.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <memory>
 #include <optional>
 
+#include "legwheel/cli_checks.hpp"
 #include "legwheel/config_reader.hpp"
 #include "legwheel/gaits/cli_options.hpp"
 #include "legwheel/logging.hpp"
@@ -17,16 +23,28 @@
 #include "legwheel/transport/sim_loop.hpp"
 #endif
 
+namespace {
+
+volatile std::sig_atomic_t g_signal = 0;  // the signal that asked to stop, 0: none
+void OnStopSignal(int sig) { g_signal = sig; }
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace legwheel;
   CLI::App app{"sim_server: full-robot Bullet simulation"};
   std::string scenario = "stand", record_dir, robot_path = DefaultConfigPath("robot.yaml");
   std::string sim_path = DefaultConfigPath("sim.yaml"), terrain, log_level = "info";
   double duration_s = 5.0;
-  long seed = -1;
-  app.add_option("--scenario", scenario, "stand, walk, hybrid, trot, climb, wheel");
-  app.add_option("--duration", duration_s, "sim seconds to run")->check(CLI::Range(0.001, 1e6));
-  app.add_option("--seed", seed, "sensor noise seed (default: sim.yaml sensors.seed)");
+  long seed = 0;
+  app.add_option("--scenario", scenario, "stand, walk, hybrid, trot, climb, wheel")
+      ->check(CLI::IsMember({"stand", "walk", "hybrid", "trot", "climb", "wheel"}));
+  app.add_option("--duration", duration_s, "sim seconds to run")
+      ->check(cli::FiniteRange(0.001, 1e6));
+  // The range of sim.yaml's sensors.seed (sim_server/src/sim_config.cpp).
+  CLI::Option* seed_option =
+      app.add_option("--seed", seed, "sensor noise seed (default: sim.yaml sensors.seed)")
+          ->check(CLI::Range(0L, 2147483647L));
   app.add_option("--record", record_dir,
                  "folder for sensors.csv, truth.csv, commands.csv, summary.json");
   app.add_option("--config", robot_path, "robot description YAML");
@@ -39,7 +57,7 @@ int main(int argc, char** argv) {
   double progress_s = 0.0;
   app.add_option("--progress", progress_s,
                  "log progress every this many simulated seconds (0: off)")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(cli::FiniteRange(0.0, 1e6));
 #ifdef LEGWHEEL_WITH_DDS
   // DDS (issue 6): clock mode and where to talk; "offline" runs without DDS.
   std::string mode = "offline";
@@ -54,22 +72,31 @@ int main(int argc, char** argv) {
   app.add_option("--namespace", dds.ns, "ROS 2 namespace of the topics (rt/<ns>/...)");
   app.add_option("--robot-id", dds.robot_id, "robot id written into every sample");
   app.add_option("--estimate-timeout", loop_options.estimate_timeout_s,
-                 "lockstep: longest wait for one estimate, s");
+                 "lockstep: longest wait for one estimate, s")
+      ->check(cli::FinitePositive(3600.0));
   app.add_option("--connect-timeout", loop_options.connect_timeout_s,
-                 "lockstep: longest wait for estimator_service at start, s");
+                 "lockstep: longest wait for estimator_service at start, s")
+      ->check(cli::FinitePositive(3600.0));
   app.add_flag("--no-clock", no_clock, "do not publish rosgraph_msgs/Clock on rt/clock");
   app.add_option("--rt-priority", loop_options.realtime_priority,
                  "realtime: SCHED_FIFO priority of the simulation thread (0 = off)")
       ->check(CLI::Range(0, 99));
 #endif
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+    const bool stairs = terrain == "stairs" || (terrain.empty() && scenario == "climb");
+    const std::string not_applied = gaits::CheckGaitOptionsApply(scenario, gait_options, stairs);
+    if (!not_applied.empty()) throw CLI::ValidationError(not_applied);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
 
   auto log = GetLogger("sim_server");
   try {
     SetLogLevel(log_level);
     const RobotDescription robot = LoadRobotDescription(robot_path);
     sim::SimConfig config = sim::LoadSimConfig(sim_path);
-    if (seed >= 0) config.noise.seed = static_cast<uint64_t>(seed);
+    if (seed_option->count() > 0) config.noise.seed = static_cast<uint64_t>(seed);
     if (!terrain.empty()) {
       config.terrain.type =
           terrain == "stairs" ? sim::TerrainType::kStairs : sim::TerrainType::kFlat;
@@ -129,15 +156,33 @@ int main(int argc, char** argv) {
       loop->Start();  // lockstep: waits for estimator_service (throws with a clear message)
     }
 #endif
-    for (long k = 0; k < ticks; ++k) {
+    // Rows reach the disk at least once per wall second (a SIGKILL loses at most that much;
+    // the readers skip a cut last row). fflush does not allocate; it runs here, not in Tick().
+    auto flush_all = [&] {
+      if (sensors_csv) {
+        sensors_csv->Flush();
+        truth_csv->Flush();
+        commands_csv->Flush();
+      }
+      if (estimates_csv) estimates_csv->Flush();
+    };
+    auto last_flush = run_start;
+    std::signal(SIGINT, OnStopSignal);
+    std::signal(SIGTERM, OnStopSignal);
+    for (long k = 0; k < ticks && g_signal == 0; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
       const sim::TickOutput& out = runner.Tick();
-      wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const auto t1 = std::chrono::steady_clock::now();
+      wall_s += std::chrono::duration<double>(t1 - t0).count();
       summary.Add(out, runner.simulation().ClosureErrorM());
       if (sensors_csv) {
         sensors_csv->Write(out.sensors);
         truth_csv->Write(out.truth);
         commands_csv->Write(out.command);
+      }
+      if (t1 - last_flush >= std::chrono::seconds(1)) {
+        flush_all();
+        last_flush = t1;
       }
 #ifdef LEGWHEEL_WITH_DDS
       if (loop) {
@@ -156,6 +201,11 @@ int main(int argc, char** argv) {
       }
       if (runner.source().Done(out.truth.stamp_s)) break;
     }
+    const int stop_signal = g_signal;
+    if (stop_signal != 0) {
+      log->warn("{} received at {:.3f} s simulated: stopping; the recording ends there",
+                stop_signal == SIGINT ? "SIGINT" : "SIGTERM", summary.DurationS());
+    }
     summary.SetWallTimeS(wall_s);
 #ifdef LEGWHEEL_WITH_DDS
     if (loop) {
@@ -172,12 +222,17 @@ int main(int argc, char** argv) {
           lat.max_us, st.deadline_misses, st.bridge_blocked_ticks);
     }
 #endif
+    flush_all();  // throws naming the file if a write failed (e.g. a full disk)
     if (!record_dir.empty()) {
       const std::string summary_path =
           (std::filesystem::path(record_dir) / "summary.json").string();
-      std::string extra;
+      std::string extra = std::string("\"interrupted\": ") + (stop_signal ? "true" : "false");
+      if (stop_signal) {
+        extra += std::string(",\n  \"interrupted_by\": \"") +
+                 (stop_signal == SIGINT ? "SIGINT" : "SIGTERM") + "\"";
+      }
 #ifdef LEGWHEEL_WITH_DDS
-      if (loop) extra = loop->SummaryJsonMembers();
+      if (loop) extra += ",\n  " + loop->SummaryJsonMembers();
 #endif
       summary.WriteJson(summary_path, scenario, config.noise.seed, extra);
     }
@@ -186,6 +241,7 @@ int main(int argc, char** argv) {
         "mean normal force / weight {:.4f}, fell {}",
         summary.DurationS(), summary.RealtimeFactor(), summary.MaxClosureErrorM() * 1e3,
         summary.MeanTotalNormalForceN() / runner.simulation().TotalWeightN(), summary.Fell());
+    if (stop_signal != 0) return 128 + stop_signal;
   } catch (const std::exception& e) {
     log->error("{}", e.what());
     return 1;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "legwheel/cli_checks.hpp"
 #include "legwheel/config_reader.hpp"
 #include "legwheel/logging.hpp"
 #include "legwheel/mass_properties.hpp"
@@ -49,8 +50,13 @@ int main(int argc, char** argv) {
   CLI::App app{"Leg-wheel model: kinematics and mass-property fits at one theta"};
   double theta_deg = 100.0, beta_deg = 0.0;
   std::string robot_path = DefaultConfigPath("robot.yaml");
-  app.add_option("--theta", theta_deg, "linkage half-opening theta, deg")->capture_default_str();
-  app.add_option("--beta", beta_deg, "leg rotation beta, deg")->capture_default_str();
+  // Finite here; the linkage's own theta range is checked once the robot is loaded.
+  app.add_option("--theta", theta_deg, "linkage half-opening theta, deg")
+      ->capture_default_str()
+      ->check(cli::FiniteRange(-360.0, 360.0));
+  app.add_option("--beta", beta_deg, "leg rotation beta, deg")
+      ->capture_default_str()
+      ->check(cli::FiniteRange(-3600.0, 3600.0));
   app.add_option("--robot", robot_path, "robot description YAML")->capture_default_str();
   bool json = false;
   app.add_flag("--json", json,

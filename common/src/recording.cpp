@@ -2,10 +2,15 @@
 
 #include <cerrno>
 #include <cinttypes>
+#include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
+
+#include "legwheel/logging.hpp"
 
 namespace legwheel {
 namespace {
@@ -184,14 +189,28 @@ struct RowReader {
     const char* t = Next();
     char* end = nullptr;
     errno = 0;
+    if (*t == '-') Bad(t);  // strtoull would wrap "-1" to 2^64 - 1
     v = std::strtoull(t, &end, 10);
     if (end == t || *end != '\0' || errno) Bad(t);
   }
-  void Get(uint32_t& v) const { v = static_cast<uint32_t>(GetInt()); }
-  void Get(int& v) const { v = static_cast<int>(GetInt()); }
-  void Get(bool& v) const { v = GetInt() != 0; }
-  void Get(RimSegment& v) const { v = static_cast<RimSegment>(GetInt()); }
-  void Get(ContactState& v) const { v = static_cast<ContactState>(GetInt()); }
+  long long GetInt(long long lo, long long hi) const {
+    const long long v = GetInt();
+    if (v < lo || v > hi) {
+      throw RecordingError(*where + ": column '" + (*names)[*col - 1] + "': " + std::to_string(v) +
+                           " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    }
+    return v;
+  }
+  void Get(uint32_t& v) const { v = static_cast<uint32_t>(GetInt(0, UINT32_MAX)); }
+  void Get(int& v) const { v = static_cast<int>(GetInt(INT32_MIN, INT32_MAX)); }
+  void Get(bool& v) const { v = GetInt(0, 1) != 0; }
+  void Get(RimSegment& v) const {
+    v = static_cast<RimSegment>(GetInt(static_cast<int>(RimSegment::kNone), kNumSegments - 1));
+  }
+  void Get(ContactState& v) const {
+    v = static_cast<ContactState>(
+        GetInt(static_cast<int>(ContactState::kInvalid), static_cast<int>(ContactState::kStance)));
+  }
   template <class V>
   void operator()(const std::string&, V& v) const {
     Get(v);
@@ -201,6 +220,54 @@ struct RowReader {
     for (V& v : a) Get(v);
   }
 };
+
+// Throws naming the first non-finite double of a row (ground truth has no missing values).
+struct FiniteCheck {
+  const std::string* where;
+  void Check(const std::string& name, double v) const {
+    if (!std::isfinite(v)) {
+      throw RecordingError(*where + ": column '" + name + "': " + std::to_string(v) +
+                           " is not a finite number");
+    }
+  }
+  template <class V>
+  void operator()(const std::string& name, const V& v) const {
+    if constexpr (std::is_same_v<V, double>) Check(name, v);
+  }
+  template <class V, size_t N>
+  void operator()(const std::string& name, const std::array<V, N>& a,
+                  const std::vector<std::string>& sfx) const {
+    if constexpr (std::is_same_v<V, double>) {
+      for (size_t i = 0; i < N; ++i) Check(name + "_" + sfx[i], a[i]);
+    }
+  }
+};
+
+template <class T>
+void CheckValues(const T&, const std::string&) {}
+void CheckValues(const GroundTruth& row, const std::string& where) {
+  VisitAll(row, FiniteCheck{&where});
+}
+
+// seq and stamp_s rise strictly from row to row.
+template <class T>
+void CheckOrder(const T& row, const T& prev, size_t prev_line, const std::string& where) {
+  const std::string prev_row = " (line " + std::to_string(prev_line) + ": ";
+  if (row.seq == prev.seq) {
+    throw RecordingError(where + ": duplicated seq " + std::to_string(row.seq) + prev_row +
+                         "the same seq)");
+  }
+  if (row.seq < prev.seq) {
+    throw RecordingError(where + ": seq " + std::to_string(row.seq) + " goes backwards" + prev_row +
+                         "seq " + std::to_string(prev.seq) + "); rows must be in recording order");
+  }
+  if (!(row.stamp_s > prev.stamp_s)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, ": stamp_s %.17g is not after the previous row's %.17g",
+                  row.stamp_s, prev.stamp_s);
+    throw RecordingError(where + buf + prev_row + "seq " + std::to_string(prev.seq) + ")");
+  }
+}
 
 std::vector<std::string> SplitCsv(const std::string& line) {
   std::vector<std::string> cells;
@@ -247,11 +314,14 @@ void CsvWriter<T>::Write(const T& row) {
 
 template <class T>
 void CsvWriter<T>::Flush() {
-  std::fflush(file_);
+  if (std::fflush(file_) != 0 || std::ferror(file_)) {
+    const int err = errno;
+    throw RecordingError(path_ + ": write failed: " + (err ? std::strerror(err) : "I/O error"));
+  }
 }
 
 template <class T>
-std::vector<T> ReadCsv(const std::string& path) {
+std::vector<T> ReadCsv(const std::string& path, std::vector<std::string>* warnings) {
   std::ifstream in(path);
   if (!in) throw RecordingError(path + ": cannot open recording");
   const auto names = CsvColumns<T>();
@@ -266,12 +336,25 @@ std::vector<T> ReadCsv(const std::string& path) {
                          (i < names.size() ? names[i] : std::string("<end>")) + "')");
   }
   std::vector<T> rows;
-  size_t line_no = 1;
+  size_t line_no = 1, prev_line = 0;
   while (std::getline(in, line)) {
     ++line_no;
+    const std::string where = path + ":" + std::to_string(line_no);
+    if (in.eof()) {  // no end of line: the writer stopped inside this row
+      if (line.empty()) break;
+      const std::string text = where + ": last row is cut off (no end of line; " +
+                               std::to_string(SplitCsv(line).size()) + " of " +
+                               std::to_string(names.size()) + " columns), skipped; using the " +
+                               std::to_string(rows.size()) + " complete rows before it";
+      if (warnings) {
+        warnings->push_back(text);
+      } else {
+        GetLogger("recording")->warn("{}", text);
+      }
+      break;
+    }
     if (line.empty()) continue;
     const auto cells = SplitCsv(line);
-    const std::string where = path + ":" + std::to_string(line_no);
     if (cells.size() != names.size()) {
       throw RecordingError(where + ": " + std::to_string(cells.size()) + " columns, expected " +
                            std::to_string(names.size()));
@@ -279,7 +362,10 @@ std::vector<T> ReadCsv(const std::string& path) {
     T row{};
     size_t col = 0;
     VisitAll(row, RowReader{&cells, &names, &col, &where});
+    CheckValues(row, where);
+    if (!rows.empty()) CheckOrder(row, rows.back(), prev_line, where);
     rows.push_back(row);
+    prev_line = line_no;
   }
   return rows;
 }
@@ -287,7 +373,7 @@ std::vector<T> ReadCsv(const std::string& path) {
 #define LEGWHEEL_INSTANTIATE(T)                      \
   template std::vector<std::string> CsvColumns<T>(); \
   template class CsvWriter<T>;                       \
-  template std::vector<T> ReadCsv<T>(const std::string&);
+  template std::vector<T> ReadCsv<T>(const std::string&, std::vector<std::string>*);
 LEGWHEEL_INSTANTIATE(SensorSample)
 LEGWHEEL_INSTANTIATE(GroundTruth)
 LEGWHEEL_INSTANTIATE(MotorCommand)

@@ -13,6 +13,11 @@ Stats ComputeStats(std::vector<double> v) {
   Stats s;
   s.count = static_cast<long>(v.size());
   if (v.empty()) return s;
+  if (std::any_of(v.begin(), v.end(), [](double x) { return std::isnan(x); })) {
+    // NaN has no order (sorting it is undefined): every statistic is NaN, written as null.
+    s.mean = s.rms = s.p50 = s.p90 = s.p99 = s.max = std::nan("");
+    return s;
+  }
   std::sort(v.begin(), v.end());
   double sum = 0.0, sq = 0.0;
   for (double x : v) {
@@ -65,15 +70,32 @@ void MatchEvents(const std::vector<long>& truth_edges, const std::vector<long>& 
   }
 }
 
-void StatsJson(std::ostringstream& o, const std::string& pad, const char* name, const Stats& s,
-               bool last = false) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "%s\"%s\": {\"count\": %ld, \"mean\": %.6g, \"rms\": %.6g, \"p50\": %.6g, "
-                "\"p90\": %.6g, \"p99\": %.6g, \"max\": %.6g}%s\n",
-                pad.c_str(), name, s.count, s.mean, s.rms, s.p50, s.p90, s.p99, s.max,
-                last ? "" : ",");
-  o << buf;
+// JSON numbers: a non-finite value (NaN in the inputs, e.g. a recording with NaN contact
+// points) is written as null and its key listed, so the output always parses.
+struct JsonNumbers {
+  std::vector<std::string> non_finite;  ///< keys (path/name) whose value was not finite
+
+  std::string Put(const std::string& key, double v, const char* fmt) {
+    if (!std::isfinite(v)) {
+      non_finite.push_back(key);
+      return "null";
+    }
+    char buf[64];
+    std::snprintf(buf, sizeof buf, fmt, v);
+    return buf;
+  }
+  std::string G(const std::string& key, double v) { return Put(key, v, "%.6g"); }
+  std::string F(const std::string& key, double v) { return Put(key, v, "%.6f"); }
+};
+
+void StatsJson(std::ostringstream& o, JsonNumbers& num, const std::string& pad,
+               const std::string& path, const char* name, const Stats& s, bool last = false) {
+  const std::string k = path + name + ".";
+  o << pad << "\"" << name << "\": {\"count\": " << s.count
+    << ", \"mean\": " << num.G(k + "mean", s.mean) << ", \"rms\": " << num.G(k + "rms", s.rms)
+    << ", \"p50\": " << num.G(k + "p50", s.p50) << ", \"p90\": " << num.G(k + "p90", s.p90)
+    << ", \"p99\": " << num.G(k + "p99", s.p99) << ", \"max\": " << num.G(k + "max", s.max) << "}"
+    << (last ? "" : ",") << "\n";
 }
 
 }  // namespace
@@ -182,49 +204,58 @@ EvaluationResult Evaluate(const std::vector<GroundTruth>& truth,
 
 std::string ToJson(const EvaluationResult& r, int indent) {
   const std::string p1(indent, ' ');
+  JsonNumbers num;
   std::ostringstream o;
-  char buf[256];
   o << "{\n";
-  std::snprintf(buf, sizeof buf,
-                "%s\"samples\": %ld,\n%s\"t_begin_s\": %.6f,\n%s\"t_end_s\": %.6f,\n", p1.c_str(),
-                r.samples, p1.c_str(), r.t_begin_s, p1.c_str(), r.t_end_s);
-  o << buf;
+  o << p1 << "\"samples\": " << r.samples << ",\n";
+  o << p1 << "\"t_begin_s\": " << num.F("t_begin_s", r.t_begin_s) << ",\n";
+  o << p1 << "\"t_end_s\": " << num.F("t_end_s", r.t_end_s) << ",\n";
   o << p1 << "\"leg_accuracy\": {";
   for (int l = 0; l < kNumLegs; ++l) {
-    std::snprintf(buf, sizeof buf, "\"%s\": %.6f%s", kLegNames[l], r.leg_accuracy[l],
-                  l + 1 < kNumLegs ? ", " : "");
-    o << buf;
+    o << "\"" << kLegNames[l]
+      << "\": " << num.F(std::string("leg_accuracy.") + kLegNames[l], r.leg_accuracy[l])
+      << (l + 1 < kNumLegs ? ", " : "");
   }
   o << "},\n";
-  std::snprintf(buf, sizeof buf,
-                "%s\"single_leg_accuracy\": %.6f,\n%s\"overall_accuracy\": %.6f,\n%s\"precision\": "
-                "%.6f,\n%s\"recall\": %.6f,\n",
-                p1.c_str(), r.single_leg_accuracy, p1.c_str(), r.overall_accuracy, p1.c_str(),
-                r.precision, p1.c_str(), r.recall);
-  o << buf;
+  o << p1 << "\"single_leg_accuracy\": " << num.F("single_leg_accuracy", r.single_leg_accuracy)
+    << ",\n";
+  o << p1 << "\"overall_accuracy\": " << num.F("overall_accuracy", r.overall_accuracy) << ",\n";
+  o << p1 << "\"precision\": " << num.F("precision", r.precision) << ",\n";
+  o << p1 << "\"recall\": " << num.F("recall", r.recall) << ",\n";
   for (int which = 0; which < 2; ++which) {
     const EventDelays& ev = which == 0 ? r.touchdown : r.liftoff;
-    o << p1 << "\"" << (which == 0 ? "touchdown" : "liftoff") << "\": {\n";
-    std::snprintf(buf, sizeof buf, "%s%s\"true_events\": %ld,\n%s%s\"matched\": %ld,\n", p1.c_str(),
-                  p1.c_str(), ev.true_events, p1.c_str(), p1.c_str(), ev.matched);
-    o << buf;
-    StatsJson(o, p1 + p1, "delay_ms", ev.delay_ms, true);
+    const std::string name = which == 0 ? "touchdown" : "liftoff";
+    o << p1 << "\"" << name << "\": {\n";
+    o << p1 << p1 << "\"true_events\": " << ev.true_events << ",\n";
+    o << p1 << p1 << "\"matched\": " << ev.matched << ",\n";
+    StatsJson(o, num, p1 + p1, name + ".", "delay_ms", ev.delay_ms, true);
     o << p1 << "},\n";
   }
-  StatsJson(o, p1, "point_error_m", r.point_error_m);
-  std::snprintf(
-      buf, sizeof buf,
-      "%s\"point_rms_m\": %.6g,\n%s\"point_coverage\": %.6f,\n%s\"segment_agreement\": %.6f,\n",
-      p1.c_str(), r.point_error_m.rms, p1.c_str(), r.point_coverage, p1.c_str(),
-      r.segment_agreement);
-  o << buf;
-  StatsJson(o, p1, "point_error_all_correct_m", r.point_error_all_correct_m);
-  StatsJson(o, p1, "point_error_misdetected_m", r.point_error_misdetected_m);
+  StatsJson(o, num, p1, "", "point_error_m", r.point_error_m);
+  o << p1 << "\"point_rms_m\": " << num.G("point_rms_m", r.point_error_m.rms) << ",\n";
+  o << p1 << "\"point_coverage\": " << num.F("point_coverage", r.point_coverage) << ",\n";
+  o << p1 << "\"segment_agreement\": " << num.F("segment_agreement", r.segment_agreement) << ",\n";
+  StatsJson(o, num, p1, "", "point_error_all_correct_m", r.point_error_all_correct_m);
+  StatsJson(o, num, p1, "", "point_error_misdetected_m", r.point_error_misdetected_m);
   o << p1 << "\"point_error_leg_m\": {\n";
-  for (int l = 0; l < kNumLegs; ++l)
-    StatsJson(o, p1 + p1, kLegNames[l], r.point_error_leg_m[l], l + 1 == kNumLegs);
+  for (int l = 0; l < kNumLegs; ++l) {
+    StatsJson(o, num, p1 + p1, "point_error_leg_m.", kLegNames[l], r.point_error_leg_m[l],
+              l + 1 == kNumLegs);
+  }
   o << p1 << "},\n";
-  StatsJson(o, p1, "compute_time_us", r.compute_time_us, true);
+  StatsJson(o, num, p1, "", "compute_time_us", r.compute_time_us);
+  // Always present: the keys written as null because their value was not finite, and why.
+  o << p1 << "\"non_finite\": [";
+  for (size_t i = 0; i < num.non_finite.size(); ++i) {
+    o << (i ? ", " : "") << "\"" << num.non_finite[i] << "\"";
+  }
+  o << "],\n";
+  o << p1 << "\"non_finite_reason\": "
+    << (num.non_finite.empty()
+            ? std::string("null")
+            : std::string("\"NaN or infinite values in the inputs (estimates or truth); these "
+                          "keys are null\""))
+    << "\n";
   o << "}";
   return o.str();
 }

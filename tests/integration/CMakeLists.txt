@@ -13,6 +13,8 @@ endif()
 # for the offline replay); SIM_TESTS also the sim_server executable.
 set(DDS_TESTS dds_service_test.cpp sim_server_dds_test.cpp)
 set(SIM_TESTS sim_server_dds_test.cpp)
+# Tests that start sim_server, estimator_replay and model_info (command-line checks, recordings).
+set(PROCESS_TESTS cli_checks_test.cpp recording_survival_test.cpp)
 
 file(GLOB INTEGRATION_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${INTEGRATION_TESTS})
@@ -22,6 +24,9 @@ foreach(src ${INTEGRATION_TESTS})
     continue()
   endif()
   if(base IN_LIST SIM_TESTS AND NOT TARGET sim_server)
+    continue()
+  endif()
+  if(base IN_LIST PROCESS_TESTS AND NOT (TARGET sim_server AND TARGET estimator_replay))
     continue()
   endif()
   add_executable(${name} ${src})
@@ -38,6 +43,17 @@ foreach(src ${INTEGRATION_TESTS})
     if(TARGET sim_server)  # sim_server records the 5 s trot / is the process under test
       target_compile_definitions(${name} PRIVATE SIM_SERVER_PATH="$<TARGET_FILE:sim_server>")
       add_dependencies(${name} sim_server)
+    endif()
+  endif()
+  if(base IN_LIST PROCESS_TESTS)
+    target_compile_definitions(${name} PRIVATE SIM_SERVER_PATH="$<TARGET_FILE:sim_server>"
+      ESTIMATOR_REPLAY_PATH="$<TARGET_FILE:estimator_replay>"
+      MODEL_INFO_PATH="$<TARGET_FILE:model_info>")
+    add_dependencies(${name} sim_server estimator_replay model_info)
+    if(TARGET estimator_service)
+      target_compile_definitions(${name} PRIVATE LEGWHEEL_TEST_WITH_DDS
+        ESTIMATOR_SERVICE_PATH="$<TARGET_FILE:estimator_service>")
+      add_dependencies(${name} estimator_service)
     endif()
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${labels} TIMEOUT 300)

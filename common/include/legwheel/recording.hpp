@@ -25,6 +25,8 @@ std::vector<std::string> CsvColumns();
 
 /// Appends rows of T to a CSV file; writes the header on construction.
 /// Write() does not allocate (buffered stdio). Throws RecordingError if the file cannot be made.
+/// Rows reach the file when the stdio buffer fills or at Flush(); a process killed between two
+/// flushes leaves the file ending in a cut row, which ReadCsv skips with a warning.
 template <class T>
 class CsvWriter {
  public:
@@ -33,7 +35,10 @@ class CsvWriter {
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
   void Write(const T& row);
+  /// Writes the buffered rows to the file. Does not allocate. Throws RecordingError naming the
+  /// file when a write failed (now or since the last Flush, e.g. a full disk).
   void Flush();
+  const std::string& path() const { return path_; }
 
  private:
   std::FILE* file_ = nullptr;
@@ -41,9 +46,15 @@ class CsvWriter {
 };
 
 /// Reads a whole CSV recording of T. Throws RecordingError naming the file, line and column
-/// when the header does not match CsvColumns<T>() or a value does not parse.
+/// when the header does not match CsvColumns<T>(), a value does not parse or is out of its
+/// range (unsigned values with a sign, flags other than 0 / 1, segments and states outside
+/// their enums, any non-finite ground-truth value), or the rows are not in order: seq and
+/// stamp_s must rise strictly from row to row (a duplicated, shuffled or reversed recording is
+/// refused, naming the row). A last row without its end of line (the writer was killed or the
+/// disk was full) is skipped: the rows before it are returned and one warning naming the file
+/// and line goes to *warnings, or to the "recording" logger when warnings is null.
 template <class T>
-std::vector<T> ReadCsv(const std::string& path);
+std::vector<T> ReadCsv(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
 /// Standard file names inside a recording folder.
 constexpr const char* kSensorsCsv = "sensors.csv";

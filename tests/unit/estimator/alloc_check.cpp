@@ -1,72 +1,26 @@
-// The estimator step allocates no heap memory after initialisation: this binary replaces the
-// global operator new/delete and malloc/calloc/realloc with counting versions.
+// The estimator step allocates no heap memory after initialisation: this binary counts every
+// malloc / calloc / realloc (operator new included) through tests/unit/alloc_counter.hpp.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <random>
+#include <vector>
 
+#include "../alloc_counter.hpp"
 #include "legwheel/estimator/estimator.hpp"
 #include "model_sim.hpp"
 #include "test_common.hpp"
 
-extern "C" void* __libc_malloc(size_t);
-extern "C" void* __libc_calloc(size_t, size_t);
-extern "C" void* __libc_realloc(void*, size_t);
-extern "C" void __libc_free(void*);
-
-namespace {
-std::atomic<long> g_allocs{0};
-std::atomic<bool> g_counting{false};
-inline void Count() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocs.fetch_add(1);
-}
-}  // namespace
-
-extern "C" void* malloc(size_t n) {
-  Count();
-  return __libc_malloc(n);
-}
-extern "C" void* calloc(size_t a, size_t b) {
-  Count();
-  return __libc_calloc(a, b);
-}
-extern "C" void* realloc(void* p, size_t n) {
-  Count();
-  return __libc_realloc(p, n);
-}
-extern "C" void free(void* p) { __libc_free(p); }
-
-void* operator new(size_t n) {
-  Count();
-  void* p = __libc_malloc(n ? n : 1);
-  if (!p) throw std::bad_alloc();
-  return p;
-}
-void* operator new[](size_t n) { return operator new(n); }
-void* operator new(size_t n, const std::nothrow_t&) noexcept {
-  Count();
-  return __libc_malloc(n ? n : 1);
-}
-void* operator new[](size_t n, const std::nothrow_t&) noexcept {
-  Count();
-  return __libc_malloc(n ? n : 1);
-}
-void operator delete(void* p) noexcept { __libc_free(p); }
-void operator delete[](void* p) noexcept { __libc_free(p); }
-void operator delete(void* p, size_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, size_t) noexcept { __libc_free(p); }
+using legwheel::test::AllocCount;
 
 namespace legwheel {
 namespace {
 
 TEST(EstimatorAlloc, CounterWorks) {
-  g_allocs = 0;
-  g_counting = true;
+  AllocCount counting;
   auto* v = new std::vector<int>(100);
-  g_counting = false;
+  const long n = counting.Stop();
   delete v;
-  EXPECT_GE(g_allocs.load(), 2);
+  EXPECT_GE(n, 2) << "counted by " << test::AllocCounterMethod();
 }
 
 void RunSteps(SearchMode mode, DetectorMode det) {
@@ -96,8 +50,7 @@ void RunSteps(SearchMode mode, DetectorMode det) {
   Estimator est(robot, cfg);
   ContactEstimate out;
   est.Step(samples[0], &out);  // first sample outside the counted region (initialisation)
-  g_allocs = 0;
-  g_counting = true;
+  AllocCount counting;
   int stance4 = 0;
   for (size_t k = 1; k < samples.size(); ++k) {
     est.Step(samples[k], &out);
@@ -107,8 +60,7 @@ void RunSteps(SearchMode mode, DetectorMode det) {
   }
   est.Reset();
   est.Step(samples[1], &out);
-  g_counting = false;
-  EXPECT_EQ(g_allocs.load(), 0);
+  EXPECT_EQ(counting.Stop(), 0) << "counted by " << test::AllocCounterMethod();
   EXPECT_GT(stance4, 10);
 }
 
@@ -129,15 +81,13 @@ TEST(EstimatorAlloc, StepDoesNotAllocateWheelStopFallback) {
   s.q_WB = {1.0, 0.0, 0.0, 0.0};
   s.accel_B = {0.0, 0.0, 9.81};
   est.Step(s, &out);
-  g_allocs = 0;
-  g_counting = true;
+  AllocCount counting;
   for (int k = 1; k < 100; ++k) {
     s.seq = k;
     s.stamp_s = k * 1e-3;
     est.Step(s, &out);
   }
-  g_counting = false;
-  EXPECT_EQ(g_allocs.load(), 0);
+  EXPECT_EQ(counting.Stop(), 0) << "counted by " << test::AllocCounterMethod();
   int n = 0;
   for (const auto& l : out.legs) n += l.state == ContactState::kStance;
   EXPECT_EQ(n, 4);  // the fallback path ran

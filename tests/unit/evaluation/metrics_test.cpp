@@ -79,5 +79,32 @@ TEST(Metrics, CycleTrimAndEmpty) {
   EXPECT_THROW(Evaluate(truth, est, opt), std::invalid_argument);
 }
 
+TEST(Metrics, JsonWritesNonFiniteValuesAsNullAndListsThem) {
+  std::vector<GroundTruth> truth;
+  std::vector<ContactEstimate> est;
+  Make(&truth, &est);
+  est[300].legs[1].p_contact_H[0] = std::nan("");  // one NaN contact point
+  EvaluationOptions opt;
+  opt.settle_time_s = 0.1;
+  const EvaluationResult r = Evaluate(truth, est, opt);
+  ASSERT_TRUE(std::isnan(r.point_error_m.rms));
+  const std::string json = ToJson(r);
+  EXPECT_EQ(json.find("nan"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"point_rms_m\": null"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"non_finite\": [\"point_error_m.mean\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"non_finite_reason\": \"NaN"), std::string::npos) << json;
+}
+
+TEST(Metrics, JsonOfFiniteResultListsNothingNonFinite) {
+  std::vector<GroundTruth> truth;
+  std::vector<ContactEstimate> est;
+  Make(&truth, &est);
+  EvaluationOptions opt;
+  opt.settle_time_s = 0.1;
+  const std::string json = ToJson(Evaluate(truth, est, opt));
+  EXPECT_NE(json.find("\"non_finite\": []"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"non_finite_reason\": null"), std::string::npos) << json;
+}
+
 }  // namespace
 }  // namespace legwheel

@@ -22,7 +22,7 @@ struct Stats {
   long count = 0;
   double mean = 0.0, p50 = 0.0, p90 = 0.0, p99 = 0.0, max = 0.0, rms = 0.0;
 };
-/// Stats of `values` (empty: all zero, count 0).
+/// Stats of `values` (empty: all zero, count 0; any NaN: every statistic NaN).
 Stats ComputeStats(std::vector<double> values);
 
 struct EventDelays {

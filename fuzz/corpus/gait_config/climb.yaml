@@ -1,0 +1,1 @@
+../../../gaits/data/climb.yaml

@@ -1,0 +1,1 @@
+../../../gaits/data/trot.yaml

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# The sanitizer job (run by scripts/test.sh after the normal tests), each build in its own folder:
+#   address: ASan + UBSan (-fsanitize=address,undefined -fno-sanitize-recover=undefined) in
+#            build-asan: every unit test and the DDS integration tests (real processes, real
+#            Cyclone DDS on loopback); benchmarks not built.
+#   thread:  TSan in build-tsan, the transport and service tests (listener threads, the
+#            estimate queue); only their targets are built (no Bullet, no benchmarks).
+# Usage: scripts/test_sanitizers.sh [address] [thread]   (default: both)
+# Suppressions (library findings only, each commented): tests/sanitizers/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ROOT=$PWD
+JOBS=${JOBS:-$(nproc)}
+SUPP=$ROOT/tests/sanitizers
+WHICH=("$@")
+((${#WHICH[@]})) || WHICH=(address thread)
+
+configure() {  # dir, cmake args...
+  local dir=$1
+  shift
+  mkdir -p "$dir"
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLEGWHEEL_BUILD_BENCH=OFF "$@" \
+    >"$dir/configure.log" 2>&1 || {
+    cat "$dir/configure.log"
+    exit 1
+  }
+}
+
+elapsed() { echo "$(($(date +%s) - $1)) s"; }
+
+run_address() {
+  local dir=${ASAN_BUILD_DIR:-build-asan} t0
+  t0=$(date +%s)
+  configure "$dir" -DLEGWHEEL_SANITIZE=address
+  cmake --build "$dir" -j"$JOBS"
+  echo "test_sanitizers: ASan+UBSan build $(elapsed "$t0")"
+  export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=$SUPP/ubsan.supp
+  export LSAN_OPTIONS=suppressions=$SUPP/lsan.supp:print_suppressions=0
+  local t1
+  t1=$(date +%s)
+  # Everything but the Fast DDS interop test, which runs below with one ASan check off.
+  ctest --test-dir "$dir" --output-on-failure --timeout 900 -j2 -E '^dds_fastdds_interop$'
+  # libfastrtps 2.9 (Debian, not ours): RTPSReader::~RTPSReader deletes through a base pointer
+  # of another size (new-delete-type-mismatch) when the Fast DDS subscriber shuts down. ASan
+  # cannot suppress that check by file, so it is switched off for this one test only.
+  ASAN_OPTIONS=$ASAN_OPTIONS:new_delete_type_mismatch=0 \
+    ctest --test-dir "$dir" --output-on-failure --timeout 300 -R '^dds_fastdds_interop$'
+  echo "test_sanitizers: ASan+UBSan tests $(elapsed "$t1") (total $(elapsed "$t0"))"
+}
+
+run_thread() {
+  local dir=${TSAN_BUILD_DIR:-build-tsan} t0
+  t0=$(date +%s)
+  configure "$dir" -DLEGWHEEL_SANITIZE=thread -DLEGWHEEL_WITH_SIM=OFF
+  cmake --build "$dir" -j"$JOBS" --target transport_tests transport_alloc_tests \
+    dds_service_test estimator_service
+  echo "test_sanitizers: TSan build $(elapsed "$t0")"
+  export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$SUPP/tsan.supp
+  local t1
+  t1=$(date +%s)
+  # The DDS-labelled tests of the built executables (the wire and interop scripts need more).
+  ctest --test-dir "$dir" --output-on-failure --timeout 900 -j2 -L dds \
+    -E 'NOT_BUILT|^dds_wire_names_tshark$|^dds_fastdds_interop$'
+  echo "test_sanitizers: TSan tests $(elapsed "$t1") (total $(elapsed "$t0"))"
+}
+
+for w in "${WHICH[@]}"; do
+  case $w in
+    address) run_address ;;
+    thread) run_thread ;;
+    *) echo "test_sanitizers: unknown sanitizer '$w' (address or thread)" >&2; exit 2 ;;
+  esac
+done
