@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, builds, runs every test under ctest, then
-# the sanitizer job (ASan+UBSan, TSan: scripts/test_sanitizers.sh) and a short run of every fuzz
-# target (scripts/fuzz.sh, 30 s each). LEGWHEEL_QUICK_TEST=1 stops after the normal tests.
+# the ASan + UBSan job (scripts/test_sanitizers.sh address) and a short run of every fuzz target
+# (scripts/fuzz.sh, 30 s each). The TSan job is a separate command, to keep this one inside
+# CI's time: scripts/test_sanitizers.sh thread. LEGWHEEL_QUICK_TEST=1 stops after the normal
+# tests; LEGWHEEL_TSAN=1 adds the TSan job here.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 t0=$(date +%s)
@@ -12,7 +14,11 @@ ctest --test-dir "$BUILD_DIR" --output-on-failure --timeout 600 -j2
 echo "test: normal build and tests $(($(date +%s) - t0)) s"
 if [ "${LEGWHEEL_QUICK_TEST:-0}" = 1 ]; then exit 0; fi
 t1=$(date +%s)
-scripts/test_sanitizers.sh address thread
+if [ "${LEGWHEEL_TSAN:-0}" = 1 ]; then
+  scripts/test_sanitizers.sh address thread
+else
+  scripts/test_sanitizers.sh address
+fi
 echo "test: sanitizers $(($(date +%s) - t1)) s"
 t2=$(date +%s)
 scripts/fuzz.sh --time "${LEGWHEEL_FUZZ_TIME:-30}"

@@ -28,6 +28,10 @@ configure() {  # dir, cmake args...
 
 elapsed() { echo "$(($(date +%s) - $1)) s"; }
 
+# Tests with a wall-clock budget (the sanitizers' 2-5x slowdown breaks the budget, not the code;
+# they run in the normal build): 500 fast-mode ticks in < 0.45 s; no realtime tick blocked > 1 ms.
+TIMED_TESTS='SimLoopTest.FastDoesNotSleep|ServiceTest.EstimatorKilledAndRestartedDuringRealtimeRun|SimServerDdsTest.RealtimeSurvivesEstimatorRestartWithoutBlocking'
+
 run_address() {
   local dir=${ASAN_BUILD_DIR:-build-asan} t0
   t0=$(date +%s)
@@ -40,7 +44,8 @@ run_address() {
   local t1
   t1=$(date +%s)
   # Everything but the Fast DDS interop test, which runs below with one ASan check off.
-  ctest --test-dir "$dir" --output-on-failure --timeout 900 -j2 -E '^dds_fastdds_interop$'
+  ctest --test-dir "$dir" --output-on-failure --timeout 900 -j2 \
+    -E "^dds_fastdds_interop\$|$TIMED_TESTS"
   # libfastrtps 2.9 (Debian, not ours): RTPSReader::~RTPSReader deletes through a base pointer
   # of another size (new-delete-type-mismatch) when the Fast DDS subscriber shuts down. ASan
   # cannot suppress that check by file, so it is switched off for this one test only.
@@ -61,7 +66,7 @@ run_thread() {
   t1=$(date +%s)
   # The DDS-labelled tests of the built executables (the wire and interop scripts need more).
   ctest --test-dir "$dir" --output-on-failure --timeout 900 -j2 -L dds \
-    -E 'NOT_BUILT|^dds_wire_names_tshark$|^dds_fastdds_interop$'
+    -E "NOT_BUILT|^dds_wire_names_tshark\$|^dds_fastdds_interop\$|$TIMED_TESTS"
   echo "test_sanitizers: TSan tests $(elapsed "$t1") (total $(elapsed "$t0"))"
 }
 

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "legwheel/cli_checks.hpp"
 #include "legwheel/sim/scripted_source.hpp"
 #include "legwheel/sim/sim_config.hpp"
 #include "legwheel/sim/simulation.hpp"
@@ -207,14 +208,15 @@ int main(int argc, char** argv) {
   std::string variants_arg = "default";
   app.add_option("--duration", duration,
                  "sim seconds per case (sweep: at most 1.2 s; roll: at least 5.5 s; climb: at "
-                 "least 30 s, the stairs start at ~10 s; energy: 2 s)");
+                 "least 30 s, the stairs start at ~10 s; energy: 2 s)")
+      ->check(cli::FiniteRange(0.001, 1e4));
   app.add_option("--sim-config", sim_path, "base simulation YAML");
   app.add_option("--cases", cases_arg,
                  "comma list of stand,sweep,walk,hybrid,trot,climb,wheel,roll,energy");
   app.add_option("--variants", variants_arg, "comma list of variant names, 'default' or 'all'");
   double amp_deg = 70.0;
   app.add_option("--energy-amplitude", amp_deg, "energy case: release angle beta, deg")
-      ->check(CLI::Range(1.0, 120.0));
+      ->check(cli::FiniteRange(1.0, 120.0));
   app.add_option("--repeat", repeat, "runs per case; the fastest CPU time is shown")
       ->check(CLI::Range(1, 100));
   CLI11_PARSE(app, argc, argv);

@@ -79,16 +79,20 @@ TEST(Metrics, CycleTrimAndEmpty) {
   EXPECT_THROW(Evaluate(truth, est, opt), std::invalid_argument);
 }
 
-TEST(Metrics, JsonWritesNonFiniteValuesAsNullAndListsThem) {
+// ToJson of the known sequence, evaluated after 0.1 s, with leg 1's estimated contact point at
+// sample `nan_at` set to NaN (-1: none).
+std::string KnownSequenceJson(int nan_at) {
   std::vector<GroundTruth> truth;
   std::vector<ContactEstimate> est;
   Make(&truth, &est);
-  est[300].legs[1].p_contact_H[0] = std::nan("");  // one NaN contact point
+  if (nan_at >= 0) est[nan_at].legs[1].p_contact_H[0] = std::nan("");
   EvaluationOptions opt;
   opt.settle_time_s = 0.1;
-  const EvaluationResult r = Evaluate(truth, est, opt);
-  ASSERT_TRUE(std::isnan(r.point_error_m.rms));
-  const std::string json = ToJson(r);
+  return ToJson(Evaluate(truth, est, opt));
+}
+
+TEST(Metrics, JsonWritesNonFiniteValuesAsNullAndListsThem) {
+  const std::string json = KnownSequenceJson(300);
   EXPECT_EQ(json.find("nan"), std::string::npos) << json;
   EXPECT_NE(json.find("\"point_rms_m\": null"), std::string::npos) << json;
   EXPECT_NE(json.find("\"non_finite\": [\"point_error_m.mean\""), std::string::npos) << json;
@@ -96,12 +100,7 @@ TEST(Metrics, JsonWritesNonFiniteValuesAsNullAndListsThem) {
 }
 
 TEST(Metrics, JsonOfFiniteResultListsNothingNonFinite) {
-  std::vector<GroundTruth> truth;
-  std::vector<ContactEstimate> est;
-  Make(&truth, &est);
-  EvaluationOptions opt;
-  opt.settle_time_s = 0.1;
-  const std::string json = ToJson(Evaluate(truth, est, opt));
+  const std::string json = KnownSequenceJson(-1);
   EXPECT_NE(json.find("\"non_finite\": []"), std::string::npos) << json;
   EXPECT_NE(json.find("\"non_finite_reason\": null"), std::string::npos) << json;
 }
