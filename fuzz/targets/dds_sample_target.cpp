@@ -3,8 +3,8 @@
 // deserialisation into the generated type -> the transport's conversion -> validation -> one
 // estimator step.
 #include <dds/dds.h>
-#include <dds/ddsrt/endian.h>
 #include <dds/ddsi/ddsi_cdrstream.h>
+#include <dds/ddsrt/endian.h>
 
 #include <memory>
 #include <vector>
