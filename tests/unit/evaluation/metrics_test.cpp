@@ -79,5 +79,31 @@ TEST(Metrics, CycleTrimAndEmpty) {
   EXPECT_THROW(Evaluate(truth, est, opt), std::invalid_argument);
 }
 
+// ToJson of the known sequence, evaluated after 0.1 s, with leg 1's estimated contact point at
+// sample `nan_at` set to NaN (-1: none).
+std::string KnownSequenceJson(int nan_at) {
+  std::vector<GroundTruth> truth;
+  std::vector<ContactEstimate> est;
+  Make(&truth, &est);
+  if (nan_at >= 0) est[nan_at].legs[1].p_contact_H[0] = std::nan("");
+  EvaluationOptions opt;
+  opt.settle_time_s = 0.1;
+  return ToJson(Evaluate(truth, est, opt));
+}
+
+TEST(Metrics, JsonWritesNonFiniteValuesAsNullAndListsThem) {
+  const std::string json = KnownSequenceJson(300);
+  EXPECT_EQ(json.find("nan"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"point_rms_m\": null"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"non_finite\": [\"point_error_m.mean\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"non_finite_reason\": \"NaN"), std::string::npos) << json;
+}
+
+TEST(Metrics, JsonOfFiniteResultListsNothingNonFinite) {
+  const std::string json = KnownSequenceJson(-1);
+  EXPECT_NE(json.find("\"non_finite\": []"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"non_finite_reason\": null"), std::string::npos) << json;
+}
+
 }  // namespace
 }  // namespace legwheel
