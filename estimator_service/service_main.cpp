@@ -1,6 +1,9 @@
 // estimator_service: the contact estimator as its own process. Needs only the robot description
 // and the estimator config; subscribes to rt/<ns>/sensor_sample, runs the estimator per sample,
-// publishes rt/<ns>/contact_estimate. On a gap in sequence numbers the observer is reset.
+// publishes rt/<ns>/contact_estimate. Degrades as EstimatorLink says: a short seq gap (at most
+// --bridge-gap lost samples) is bridged with interpolated samples (no observer reset); a
+// longer one resets the observer; when behind, it answers only the newest sample and drops a
+// stale backlog (--max-backlog); a resent sample is answered again with the same estimate.
 // SIGINT/SIGTERM: clean shutdown, counters printed.
 //
 //   estimator_service --robot config/robot.yaml --config config/estimator.yaml
@@ -16,6 +19,7 @@
 #include "legwheel/logging.hpp"
 #include "legwheel/robot_description.hpp"
 #include "legwheel/transport/estimator_link.hpp"
+#include "legwheel/transport/gap_bridge.hpp"
 
 namespace {
 
@@ -42,6 +46,7 @@ int main(int argc, char** argv) {
   options.domain_id = legwheel::transport::DefaultDomainId();
   std::string log_level = "info";
   double stats_period_s = 10.0;
+  legwheel::transport::EstimatorLinkOptions link_options;
   app.add_option("--robot", robot_path, "robot description YAML")->capture_default_str();
   app.add_option("--config", config_path, "estimator config YAML")->capture_default_str();
   app.add_option("--domain", options.domain_id, "DDS domain id (default: ROS_DOMAIN_ID or 0)")
@@ -55,6 +60,18 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--stats-period", stats_period_s, "seconds between counter log lines (0: off)")
       ->capture_default_str();
+  app.add_option("--bridge-gap", link_options.bridge_max_samples,
+                 "bridge a seq gap of at most this many lost samples without resetting")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 50));
+  app.add_option("--max-backlog", link_options.backlog_max_samples,
+                 "a longer queue of unanswered samples is stale: dropped but for the newest")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  app.add_option("--outage-log", link_options.outage_log_s,
+                 "log a silence of the simulator longer than this, s")
+      ->capture_default_str()
+      ->check(CLI::Range(0.001, 60.0));
   CLI11_PARSE(app, argc, argv);
 
   auto log = legwheel::GetLogger("estimator_service");
@@ -63,7 +80,7 @@ int main(int argc, char** argv) {
     const legwheel::RobotDescription robot = legwheel::LoadRobotDescription(robot_path);
     const legwheel::EstimatorConfig config = legwheel::LoadEstimatorConfig(config_path);
     legwheel::Estimator estimator(robot, config);
-    legwheel::transport::EstimatorLink link(options, LimitsFrom(config));
+    legwheel::transport::EstimatorLink link(options, LimitsFrom(config), link_options);
 
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);
@@ -74,33 +91,48 @@ int main(int argc, char** argv) {
     using Clock = std::chrono::steady_clock;
     auto next_stats = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                          std::chrono::duration<double>(stats_period_s));
-    legwheel::SensorSample sample;
-    legwheel::ContactEstimate estimate;
-    uint64_t resets = 0;
+    legwheel::SensorSample sample, previous, bridged;
+    legwheel::ContactEstimate estimate, scratch;
+    legwheel::transport::SampleInfo info;
+    bool have_previous = false;
+    uint64_t resets = 0, bridged_samples = 0;
     while (!g_stop) {
-      const legwheel::transport::SampleEvent event = link.NextSample(0.1, &sample);
-      if (event != legwheel::transport::SampleEvent::kTimeout) {
-        if (event == legwheel::transport::SampleEvent::kGap) {
+      using legwheel::transport::SampleEvent;
+      const SampleEvent event = link.NextSample(0.1, &sample, &info);
+      if (event == SampleEvent::kDuplicate) {
+        link.Publish(estimate);  // the simulator resent a sample: same answer
+      } else if (event != SampleEvent::kTimeout) {
+        const auto t0 = Clock::now();
+        if (event == SampleEvent::kGap) {
           estimator.Reset();
           ++resets;
+        } else if (info.missing > 0 && have_previous) {
+          // Short gap: step over interpolated samples so the observer keeps its time base.
+          const double n = static_cast<double>(info.missing + 1);
+          for (uint64_t i = 1; i <= info.missing; ++i) {
+            legwheel::transport::InterpolateSample(previous, sample, i / n, &bridged);
+            estimator.Step(bridged, &scratch);
+          }
+          bridged_samples += info.missing;
         }
-        const auto t0 = Clock::now();
         estimator.Step(sample, &estimate);
-        if (!(estimate.compute_time_us > 0.0)) {
+        if (!(estimate.compute_time_us > 0.0) || info.missing > 0) {
           estimate.compute_time_us =
               std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
         }
-        if (event == legwheel::transport::SampleEvent::kGap)
-          estimate.status |= legwheel::kEstimateReset;
-        link.Publish(estimate);
+        if (event == SampleEvent::kGap) estimate.status |= legwheel::kEstimateReset;
+        if (!info.superseded) link.Publish(estimate);
+        previous = sample;
+        have_previous = true;
       }
       if (stats_period_s > 0.0 && Clock::now() >= next_stats) {
         const auto c = link.counters();
         log->info(
-            "samples received {}, accepted {}, rejected {}, other robot {}, seq gaps {}; "
-            "estimates published {}",
+            "samples received {}, accepted {}, rejected {}, other robot {}, seq gaps {}, "
+            "bridged {}, superseded {}, dropped {}; estimates published {}",
             c.samples_received, c.samples_accepted, c.samples_rejected, c.samples_foreign,
-            c.seq_gaps, c.estimates_published);
+            c.seq_gaps, c.gaps_bridged, c.samples_superseded, c.samples_dropped,
+            c.estimates_published);
         next_stats += std::chrono::duration_cast<Clock::duration>(
             std::chrono::duration<double>(stats_period_s));
       }
@@ -108,10 +140,19 @@ int main(int argc, char** argv) {
     const auto c = link.counters();
     log->info(
         "shutting down: samples received {}, accepted {}, rejected {}, other robot id {}, "
-        "seq gaps {} (samples missing {}), observer resets {}, estimates published {}, "
-        "publish failures {}",
+        "seq gaps {} (samples missing {}), observer resets {}, gaps bridged {} ({} samples "
+        "interpolated), superseded (stepped, not answered) {}, stale backlogs dropped {} ({} "
+        "samples), resent samples answered again {}, simulator restarts {}, outages {}, "
+        "estimates published {}, publish failures {}",
         c.samples_received, c.samples_accepted, c.samples_rejected, c.samples_foreign, c.seq_gaps,
-        c.samples_missing, resets, c.estimates_published, c.publish_failures);
+        c.samples_missing, resets, c.gaps_bridged, bridged_samples, c.samples_superseded,
+        c.backlog_drops, c.samples_dropped, c.duplicates, c.restarts, c.outages,
+        c.estimates_published, c.publish_failures);
+    const legwheel::transport::LatencySummary rx = link.ReceiveDelayStats();
+    log->info(
+        "latency breakdown: sample written by the simulator -> taken here p50 {:.1f} us, p99 "
+        "{:.1f} us, max {:.1f} us ({} samples)",
+        rx.p50_us, rx.p99_us, rx.max_us, rx.count);
     return 0;
   } catch (const legwheel::ConfigError& e) {
     log->critical("configuration error: {}", e.what());

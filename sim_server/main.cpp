@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <optional>
 
@@ -41,7 +42,7 @@ int main(int argc, char** argv) {
                  "log progress every this many simulated seconds (0: off)")
       ->check(CLI::Range(0.0, 1e6));
 #ifdef LEGWHEEL_WITH_DDS
-  // DDS (issue 6): clock mode and where to talk; "offline" runs without DDS.
+  // DDS: clock mode and where to talk; "offline" runs without DDS.
   std::string mode = "offline";
   transport::TransportOptions dds;
   dds.domain_id = transport::DefaultDomainId();
@@ -61,6 +62,18 @@ int main(int argc, char** argv) {
   app.add_option("--rt-priority", loop_options.realtime_priority,
                  "realtime: SCHED_FIFO priority of the simulation thread (0 = off)")
       ->check(CLI::Range(0, 99));
+  bool no_handshake = false;
+  app.add_flag("--no-start-handshake", no_handshake,
+               "realtime/fast: start the clock without waiting for the estimator's first answer");
+  app.add_option("--max-estimate-age", loop_options.max_estimate_age_s,
+                 "an estimate arriving later than this after its sample is stale, s")
+      ->check(CLI::Range(1e-4, 60.0));
+  app.add_option("--outage-log", loop_options.outage_log_s,
+                 "log a silence of the estimator longer than this, s")
+      ->check(CLI::Range(1e-3, 60.0));
+  app.add_option("--max-catchup", loop_options.max_catchup_s,
+                 "realtime: catch up when late by at most this, else re-synchronise, s")
+      ->check(CLI::Range(0.0, 60.0));
 #endif
   CLI11_PARSE(app, argc, argv);
 
@@ -95,11 +108,13 @@ int main(int argc, char** argv) {
     std::optional<CsvWriter<GroundTruth>> truth_csv;
     std::optional<CsvWriter<MotorCommand>> commands_csv;
     std::optional<CsvWriter<ContactEstimate>> estimates_csv;
+    std::ofstream arrivals_csv;
 #ifdef LEGWHEEL_WITH_DDS
     std::unique_ptr<transport::SimLoop> loop;
     if (mode != "offline") {
       loop_options.mode = transport::ParseClockMode(mode);
       dds.publish_clock = !no_clock;
+      loop_options.start_handshake = !no_handshake;
       loop = std::make_unique<transport::SimLoop>(dds, loop_options);
     }
     constexpr int kMaxEstimatesPerTick = 64;
@@ -112,7 +127,12 @@ int main(int argc, char** argv) {
       truth_csv.emplace((dir / kTruthCsv).string());
       commands_csv.emplace((dir / kCommandsCsv).string());
 #ifdef LEGWHEEL_WITH_DDS
-      if (loop) estimates_csv.emplace((dir / kEstimatesCsv).string());
+      if (loop) {
+        estimates_csv.emplace((dir / kEstimatesCsv).string());
+        // When each estimate arrived (the seq just published), for scoring the controller's view.
+        arrivals_csv.open((dir / "estimate_arrivals.csv").string());
+        arrivals_csv << "seq,received_at_seq\n";
+      }
 #endif
     }
     log->info("scenario {} for {} s, dt {} s, {} solver iterations, seed {}", scenario, duration_s,
@@ -143,7 +163,10 @@ int main(int argc, char** argv) {
       if (loop) {
         const int n = loop->Tick(out.sensors, out.truth, estimates.data(), kMaxEstimatesPerTick);
         if (estimates_csv) {
-          for (int i = 0; i < n; ++i) estimates_csv->Write(estimates[i]);
+          for (int i = 0; i < n; ++i) {
+            estimates_csv->Write(estimates[i]);
+            arrivals_csv << estimates[i].seq << ',' << out.sensors.seq << '\n';
+          }
         }
       }
 #endif
@@ -161,15 +184,22 @@ int main(int argc, char** argv) {
     if (loop) {
       const int n = loop->Finish(0.5, estimates.data(), kMaxEstimatesPerTick);
       if (estimates_csv) {
-        for (int i = 0; i < n; ++i) estimates_csv->Write(estimates[i]);
+        const uint64_t after_last = loop->bridge().counters().samples_published;
+        for (int i = 0; i < n; ++i) {
+          estimates_csv->Write(estimates[i]);
+          arrivals_csv << estimates[i].seq << ',' << after_last << '\n';
+        }
       }
       const transport::LatencySummary lat = loop->bridge().LatencyStats();
       const transport::SimLoopStats st = loop->stats();
+      const transport::SimBridgeCounters bc = loop->bridge().counters();
       log->info(
-          "DDS: {} estimates for {} samples; e2e latency p50 {:.1f} us, p99 {:.1f} us, max "
-          "{:.1f} us; deadline misses {}, bridge-blocked ticks {}",
-          loop->bridge().counters().estimates_received, st.ticks, lat.p50_us, lat.p99_us,
-          lat.max_us, st.deadline_misses, st.bridge_blocked_ticks);
+          "DDS: {} estimates for {} samples ({} stale); e2e latency p50 {:.1f} us, p99 {:.1f} "
+          "us, max {:.1f} us; deadline misses {} (re-syncs {}, {:.3f} s lost), bridge-blocked "
+          "ticks {}; estimator outages {} ({:.3f} s in all)",
+          bc.estimates_received, st.ticks, bc.estimates_stale, lat.p50_us, lat.p99_us, lat.max_us,
+          st.deadline_misses, st.resyncs, st.wall_lost_s, st.bridge_blocked_ticks, st.outages,
+          st.outage_total_s);
     }
 #endif
     if (!record_dir.empty()) {

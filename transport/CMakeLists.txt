@@ -11,6 +11,7 @@ add_library(legwheel_transport
   src/dds_util.cpp
   src/endpoints.cpp
   src/estimator_link.cpp
+  src/gap_bridge.cpp
   src/latency_stats.cpp
   src/participant.cpp
   src/sample_validation.cpp

@@ -17,6 +17,8 @@ PAPER = {"walk": (0.9916, 0.9676), "hybrid": (0.9504, 0.8028), "trot": (0.9730, 
          "climb": (0.9260, 0.7924)}
 PAPER_TROT_RMS_M = 0.0173
 TARGET_TROT_RMS_M = 0.010
+# EstimateStatus bit the simulator sets on an estimate that arrived too late (types.hpp).
+ESTIMATE_STALE_BIT = 1 << 4
 
 
 def _load_json(path):
@@ -49,16 +51,31 @@ def _stats(values):
 
 
 def dds_equals_replay(dds, replay):
-    """Largest absolute difference between the DDS estimates and the offline replay over every
-    numeric column except the compute time, and whether every sample was answered."""
-    n = min(len(dds["seq"]), len(replay["seq"]))
+    """Compares the DDS estimates with the offline replay sample by sample, matched by seq
+    (not by row: a realtime run may lack some seqs or hold a seq twice). Returns the largest
+    absolute difference over every numeric column except the compute time and the status bits
+    the transport adds (stale), and how many seqs were answered, missing or repeated."""
+    rseq = replay["seq"].astype(np.int64)
+    dseq = dds["seq"].astype(np.int64)
+    row_of = {int(s): i for i, s in enumerate(rseq)}
+    uniq, first = np.unique(dseq, return_index=True)
+    rows = np.array([row_of.get(int(s), -1) for s in uniq], dtype=np.int64)
+    known = rows >= 0
+    d_idx, r_idx = first[known], rows[known]
     worst = 0.0
     for name, col in replay.items():
-        if name == "compute_time_us" or name not in dds:
+        if name in ("compute_time_us", "status") or name not in dds or d_idx.size == 0:
             continue
-        diff = np.abs(dds[name][:n] - col[:n])
-        worst = max(worst, float(np.nanmax(diff)) if n else 0.0)
-    return {"dds_estimates": int(len(dds["seq"])), "replay_estimates": int(len(replay["seq"])),
+        diff = np.abs(dds[name][d_idx] - col[r_idx])
+        worst = max(worst, float(np.nanmax(diff)))
+    if "status" in dds and d_idx.size:
+        mask = ~np.int64(ESTIMATE_STALE_BIT)
+        ds = dds["status"][d_idx].astype(np.int64) & mask
+        rs = replay["status"][r_idx].astype(np.int64) & mask
+        worst = max(worst, float(np.max(np.abs(ds - rs))))
+    return {"dds_estimates": int(len(dseq)), "replay_estimates": int(len(rseq)),
+            "matched_by_seq": int(d_idx.size), "missing_seqs": int(len(rseq) - d_idx.size),
+            "repeated_seqs": int(len(dseq) - len(uniq)), "unknown_seqs": int((~known).sum()),
             "max_abs_difference": worst}
 
 

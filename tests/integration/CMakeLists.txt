@@ -48,6 +48,11 @@ if(HAVE_DDS)
   add_executable(dds_peer dds_peer.cpp)
   target_link_libraries(dds_peer PRIVATE legwheel_transport_internal CLI11::CLI11)
 
+  # Delay, jitter, loss and outages between two network namespaces (TUN devices), for the
+  # impairment harness scripts/net/impair_matrix.py (this kernel has no netem).
+  add_executable(link_emulator link_emulator.cpp)
+  target_link_libraries(link_emulator PRIVATE CLI11::CLI11)
+
   # Wire check with an independent RTPS decoder (tshark's dissector): topic and type names on
   # the wire are the ROS 2 ones, and an independent CDR decoder reads the standard payloads.
   # Skipped (exit 77) when tshark is missing or cannot capture.
@@ -83,4 +88,22 @@ if(TARGET sim_server AND TARGET estimator_replay)
   add_test(NAME install_uses_installed_data
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_check.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(install_uses_installed_data PROPERTIES LABELS integration TIMEOUT 120)
+endif()
+
+# Two hosts over a real link: sim_server and estimator_service in two network namespaces joined
+# by a veth pair (scripts/net/netlab.py), lockstep trot 3 s, every sample answered and equal to
+# the offline replay. Then the short impairment matrix: veth and 10 % loss each way (through
+# link_emulator), lockstep 3 s; the loss run must finish within 2x the veth run's loop time with
+# no sample over 50 ms. Skipped (exit 77, reason printed) where namespaces cannot be made (not
+# root, no `ip netns`); the namespaces are deleted on every exit path.
+if(HAVE_DDS AND TARGET sim_server AND TARGET estimator_service AND TARGET estimator_replay
+   AND TARGET estimate_score)
+  set(NETNS_MATRIX ${CMAKE_SOURCE_DIR}/scripts/net/impair_matrix.py --build-dir ${CMAKE_BINARY_DIR}
+      --modes lockstep --duration 3 --check-replay)
+  add_test(NAME netns_lockstep_two_hosts_equals_replay COMMAND ${NETNS_MATRIX} --cases veth)
+  add_test(NAME netns_impair_matrix_short_loss10_lockstep
+    COMMAND ${NETNS_MATRIX} --cases veth,loss10 --max-wall-ratio 2 --max-e2e-ms 50)
+  set_tests_properties(netns_lockstep_two_hosts_equals_replay
+    netns_impair_matrix_short_loss10_lockstep PROPERTIES
+    LABELS "dds;integration;netns" SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK netns)
 endif()

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -194,10 +195,17 @@ TEST_F(ServiceTest, EstimatorKilledAndRestartedDuringRealtimeRun) {
   const int n = bridge.PollEstimates(got, 256);
   answers.insert(answers.end(), got, got + n);
 
+  // When the estimator falls behind it answers only the newest sample it holds (older ones
+  // are stepped, not answered), so not every seq is answered; the answers must keep coming.
   int before = 0, after = 0;
+  uint64_t prev_seq = 0, longest_hole = 0;
   const ContactEstimate* first_after = nullptr;
   for (const ContactEstimate& e : answers) {
-    if (e.seq < kKill) ++before;
+    if (e.seq < kKill) {
+      ++before;
+      longest_hole = std::max(longest_hole, e.seq - prev_seq);
+      prev_seq = e.seq;
+    }
     if (e.seq >= kRestart) {
       ++after;
       if (!first_after) first_after = &e;
@@ -207,11 +215,12 @@ TEST_F(ServiceTest, EstimatorKilledAndRestartedDuringRealtimeRun) {
   std::printf(
       "realtime: per-tick bridge work us p50 %.1f p99 %.1f max %.1f, overruns %d (blocked %d, "
       "the rest preempted by other load); "
-      "answers before kill %d, after restart %d; e2e %s\n",
-      w.p50_us, w.p99_us, w.max_us, overruns, blocked_overruns, before, after,
-      transport::LatencyJson(bridge.LatencyStats()).c_str());
-  EXPECT_GT(before, kKill * 9 / 10);
-  EXPECT_GT(after, (kTicks - kRestart) / 2) << service->Log();
+      "answers before kill %d (longest hole %d samples), after restart %d; e2e %s\n",
+      w.p50_us, w.p99_us, w.max_us, overruns, blocked_overruns, before,
+      static_cast<int>(longest_hole), after, transport::LatencyJson(bridge.LatencyStats()).c_str());
+  EXPECT_GT(before, kKill / 4);
+  EXPECT_LT(longest_hole, 100u) << "a 100 ms hole in the answers before the kill";
+  EXPECT_GT(after, (kTicks - kRestart) / 4) << service->Log();
   ASSERT_NE(first_after, nullptr);
   EXPECT_TRUE(first_after->status & kEstimateWarmUp) << "first seq " << first_after->seq;
   // Never late because of the estimator: the bridge never blocked past the tick (preemption by
@@ -241,6 +250,39 @@ TEST_F(ServiceTest, SeqGapResetsObserverAndIsCounted) {
   ASSERT_EQ(service->Wait(10.0), 0);
   const std::string log = service->Log();
   EXPECT_NE(log.find("seq gaps 1 (samples missing 300), observer resets 1"), std::string::npos)
+      << log;
+}
+
+// A gap of 3 lost samples (within --bridge-gap, default 5) is bridged: no observer reset, no
+// warm-up, and the states after it equal those of the uninterrupted stream.
+TEST_F(ServiceTest, ShortSeqGapIsBridgedWithoutObserverReset) {
+  auto service = StartService(options_.ns, 0);
+  transport::SimBridge bridge(options_);
+  ASSERT_TRUE(bridge.WaitForEstimator(30.0));
+  const std::vector<SensorSample> all = test::MakeTrotSamples(900);
+  std::vector<SensorSample> run(all.begin(), all.begin() + 300);
+  run.insert(run.end(), all.begin() + 303, all.end());  // seqs 300..302 lost
+  std::vector<ContactEstimate> answers;
+  Lockstep(&bridge, run, &answers);
+  ASSERT_EQ(answers.size(), 897u);
+  EXPECT_FALSE(answers[300].status & kEstimateReset) << answers[300].status;
+  EXPECT_FALSE(answers[300].status & kEstimateWarmUp) << answers[300].status;
+  Estimator full(LoadRobotDescription(kConfigDir + "/robot.yaml"),
+                 LoadEstimatorConfig(kConfigDir + "/estimator.yaml"));
+  ContactEstimate e;
+  int differ = 0;
+  for (size_t k = 0; k < all.size(); ++k) {
+    full.Step(all[k], &e);
+    if (k < 303) continue;
+    const ContactEstimate& d = answers[k - 3];
+    for (int i = 0; i < kNumLegs; ++i) differ += d.legs[i].state != e.legs[i].state;
+  }
+  EXPECT_EQ(differ, 0) << "leg states after the bridged gap differ from the full stream";
+  service->Signal(SIGTERM);
+  ASSERT_EQ(service->Wait(10.0), 0);
+  const std::string log = service->Log();
+  EXPECT_NE(log.find("observer resets 0, gaps bridged 1 (3 samples interpolated)"),
+            std::string::npos)
       << log;
 }
 

@@ -1,5 +1,7 @@
 #include "legwheel/transport/estimator_link.hpp"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 
 #include "legwheel/logging.hpp"
@@ -7,15 +9,43 @@
 #include "legwheel/transport/participant.hpp"
 
 namespace legwheel::transport {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Samples taken from DDS, not yet handed on; larger than the reader's history.
+constexpr size_t kQueue = 128;
+static_assert(kQueue > static_cast<size_t>(qos::kSensorSampleReader.depth), "queue too small");
+
+int64_t WallNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+double SecondsBetween(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+}  // namespace
 
 struct EstimatorLink::Impl {
-  Impl(const TransportOptions& options, const SampleLimits& lim)
+  Impl(const TransportOptions& options, const SampleLimits& lim, const EstimatorLinkOptions& lo)
       : participant(options),
         limits(lim),
+        link(lo),
         samples(participant, participant.TopicName(topic::kSensorSample), qos::kSensorSampleReader),
         estimates(participant, participant.TopicName(topic::kContactEstimate),
                   qos::kContactEstimateWriter),
-        log(GetLogger("transport")) {}
+        log(GetLogger("transport")) {
+    if (link.bridge_max_samples < 0 || link.backlog_max_samples < 1 || !(link.outage_log_s > 0.0)) {
+      throw TransportError("EstimatorLinkOptions: bridge_max_samples must be >= 0 (got " +
+                           std::to_string(link.bridge_max_samples) +
+                           "), backlog_max_samples >= 1 (got " +
+                           std::to_string(link.backlog_max_samples) + "), outage_log_s > 0 (got " +
+                           std::to_string(link.outage_log_s) + ")");
+    }
+  }
 
   // Answers a rejected sample so a lockstep simulator is not left waiting.
   void PublishRejected(const SensorSample& s) {
@@ -31,51 +61,167 @@ struct EstimatorLink::Impl {
     }
   }
 
+  // Moves every sample of our robot id that DDS holds into the queue (no wait); samples of
+  // other robot ids are counted and logged here. Returns how many were queued.
+  size_t Fill() {
+    size_t n = 0;
+    SampleMeta meta;
+    const uint32_t own = participant.options().robot_id;
+    while (count < kQueue) {
+      SensorSample& slot = queue[(head + count) % kQueue];
+      if (!samples.Take(&slot, &meta)) break;
+      ++counters.samples_received;
+      if (slot.robot_id != own) {
+        ++counters.samples_foreign;
+        uint64_t suppressed = 0;
+        if (foreign_log.Allow(Clock::now(), &suppressed)) {
+          log->warn(
+              "ignoring sample seq {} of robot id {} on {} (this service is robot id {}); "
+              "{} more ignored since the last report",
+              slot.seq, slot.robot_id, samples.topic_name(), own, suppressed);
+        }
+        continue;
+      }
+      written_ns[(head + count) % kQueue] = meta.source_time_ns;
+      ++count;
+      ++n;
+    }
+    return n;
+  }
+
+  // Drops all but the newest queued sample when the queue is a stale backlog.
+  void DropStaleBacklog(Clock::time_point now) {
+    if (count <= static_cast<size_t>(link.backlog_max_samples)) return;
+    const size_t dropped = count - 1;
+    const SensorSample& oldest = queue[head];
+    const SensorSample& newest = queue[(head + count - 1) % kQueue];
+    ++counters.backlog_drops;
+    counters.samples_dropped += dropped;
+    uint64_t suppressed = 0;
+    if (backlog_log.Allow(now, &suppressed)) {
+      log->warn(
+          "estimator behind: {} samples queued (seq {}..{}, {:.3f} s of sensor time); dropped "
+          "{} stale ones, continuing with the newest ({} more backlog drops since the last "
+          "report)",
+          count, oldest.seq, newest.seq, newest.stamp_s - oldest.stamp_s, dropped, suppressed);
+    }
+    head = (head + dropped) % kQueue;
+    count = 1;
+    backlog_dropped = true;
+  }
+
+  // Logs the end of a silence (once) with its length.
+  void NoteArrival(const SensorSample& s, Clock::time_point now) {
+    if (have_arrival && in_outage) {
+      ++counters.outages;
+      log->warn("sensor samples resumed after {:.3f} s without any (last seq {}, now seq {})",
+                SecondsBetween(last_arrival, now), expected_seq - 1, s.seq);
+    }
+    in_outage = false;
+    have_arrival = true;
+    last_arrival = now;
+  }
+
+  // Logs the start of a silence (once).
+  void CheckSilence(Clock::time_point now) {
+    if (!have_arrival || in_outage) return;
+    if (SecondsBetween(last_arrival, now) > link.outage_log_s) {
+      in_outage = true;
+      log->warn("no sensor sample for {:.3f} s (last seq {}); simulator stopped or link down",
+                SecondsBetween(last_arrival, now), expected_seq - 1);
+    }
+  }
+
+  // Classifies a valid sample of our robot id against the previous one.
+  SampleEvent Classify(const SensorSample& s, Clock::time_point now, SampleInfo* info) {
+    if (!have_seq) return SampleEvent::kSample;
+    if (s.seq == expected_seq) return SampleEvent::kSample;
+    if (s.seq + 1 == expected_seq) {
+      ++counters.duplicates;
+      return SampleEvent::kDuplicate;
+    }
+    uint64_t suppressed = 0;
+    if (s.seq < expected_seq) {
+      ++counters.restarts;
+      ++counters.seq_gaps;
+      log->warn("simulator restarted: seq went back from {} to {}; resetting the observer",
+                expected_seq - 1, s.seq);
+      return SampleEvent::kGap;
+    }
+    info->missing = s.seq - expected_seq;
+    counters.samples_missing += info->missing;
+    if (!backlog_dropped && info->missing <= static_cast<uint64_t>(link.bridge_max_samples)) {
+      ++counters.gaps_bridged;
+      return SampleEvent::kSample;
+    }
+    ++counters.seq_gaps;
+    if (gap_log.Allow(now, &suppressed)) {
+      log->warn(
+          "sequence gap: expected seq {}, got {} ({} samples missing); resetting the observer "
+          "({} more gaps since the last report)",
+          expected_seq, s.seq, info->missing, suppressed);
+    }
+    return SampleEvent::kGap;
+  }
+
   Participant participant;
   SampleLimits limits;
+  EstimatorLinkOptions link;
   Reader<SensorSample> samples;
   Writer<ContactEstimate> estimates;
   std::shared_ptr<spdlog::logger> log;
   EstimatorLinkCounters counters;
   bool have_seq = false;
   uint64_t expected_seq = 0;
+  std::array<SensorSample, kQueue> queue{};
+  std::array<int64_t, kQueue> written_ns{};  // DDS source timestamps of the queued samples
+  int64_t head_written_ns = 0;               // ... of the sample just taken off the queue
+  LatencyHistogram receive_delay;
+  size_t head = 0, count = 0;
+  bool backlog_dropped = false;  // the queue's head follows a dropped backlog
+  bool have_arrival = false, in_outage = false;
+  Clock::time_point last_arrival{};
   ContactEstimate rejected;
   ContactEstimate out;
   RateLimiter reject_log{1.0};
   RateLimiter gap_log{1.0};
+  RateLimiter backlog_log{1.0};
   RateLimiter foreign_log{5.0};
 };
 
-EstimatorLink::EstimatorLink(const TransportOptions& options, const SampleLimits& limits)
-    : impl_(std::make_unique<Impl>(options, limits)) {}
+EstimatorLink::EstimatorLink(const TransportOptions& options, const SampleLimits& limits,
+                             const EstimatorLinkOptions& link_options)
+    : impl_(std::make_unique<Impl>(options, limits, link_options)) {}
 
 EstimatorLink::~EstimatorLink() = default;
 
-SampleEvent EstimatorLink::NextSample(double timeout_s, SensorSample* out) {
+SampleEvent EstimatorLink::NextSample(double timeout_s, SensorSample* out, SampleInfo* info) {
   Impl& m = *impl_;
-  using Clock = std::chrono::steady_clock;
+  SampleInfo scratch;
+  if (info == nullptr) info = &scratch;
+  *info = SampleInfo{};
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(timeout_s));
   for (;;) {
-    if (!m.samples.Take(out)) {
-      const double left_s = std::chrono::duration<double>(deadline - Clock::now()).count();
-      if (left_s <= 0.0 || !m.samples.Wait(left_s)) return SampleEvent::kTimeout;
-      continue;
+    if (m.count == 0) {
+      if (m.Fill() == 0) {
+        const auto now = Clock::now();
+        m.CheckSilence(now);
+        const double left_s = SecondsBetween(now, deadline);
+        if (left_s <= 0.0 || !m.samples.Wait(std::min(left_s, m.link.outage_log_s))) {
+          if (Clock::now() >= deadline) return SampleEvent::kTimeout;
+        }
+        continue;
+      }
+      m.DropStaleBacklog(Clock::now());
     }
-    ++m.counters.samples_received;
+    *out = m.queue[m.head];
+    m.head_written_ns = m.written_ns[m.head];
+    m.head = (m.head + 1) % kQueue;
+    --m.count;
     const auto now = Clock::now();
     uint64_t suppressed = 0;
-    if (out->robot_id != m.participant.options().robot_id) {
-      ++m.counters.samples_foreign;
-      if (m.foreign_log.Allow(now, &suppressed)) {
-        m.log->warn(
-            "ignoring sample seq {} of robot id {} on {} (this service is robot id {}); "
-            "{} more ignored since the last report",
-            out->seq, out->robot_id, m.samples.topic_name(), m.participant.options().robot_id,
-            suppressed);
-      }
-      continue;
-    }
+    m.NoteArrival(*out, now);
     const SampleCheck check = ValidateSample(*out, m.limits);
     if (!check.ok) {
       ++m.counters.samples_rejected;
@@ -97,21 +243,16 @@ SampleEvent EstimatorLink::NextSample(double timeout_s, SensorSample* out) {
       m.expected_seq = out->seq + 1;
       continue;
     }
-    SampleEvent event = SampleEvent::kSample;
-    if (m.have_seq && out->seq != m.expected_seq) {
-      event = SampleEvent::kGap;
-      ++m.counters.seq_gaps;
-      if (out->seq > m.expected_seq) m.counters.samples_missing += out->seq - m.expected_seq;
-      if (m.gap_log.Allow(now, &suppressed)) {
-        m.log->warn(
-            "sequence gap: expected seq {}, got {}; resetting the observer "
-            "({} more gaps since the last report)",
-            m.expected_seq, out->seq, suppressed);
-      }
-    }
+    const SampleEvent event = m.Classify(*out, now, info);
+    m.backlog_dropped = false;
+    if (event == SampleEvent::kDuplicate) return event;
     m.have_seq = true;
     m.expected_seq = out->seq + 1;
     ++m.counters.samples_accepted;
+    m.receive_delay.Add(1e-3 * static_cast<double>(WallNs() - m.head_written_ns));
+    if (m.count == 0 && m.Fill() > 0) m.DropStaleBacklog(now);
+    info->superseded = m.count > 0;
+    if (info->superseded) ++m.counters.samples_superseded;
     return event;
   }
 }
@@ -131,6 +272,8 @@ bool EstimatorLink::Publish(const ContactEstimate& estimate) {
 void EstimatorLink::ForgetSequence() { impl_->have_seq = false; }
 
 EstimatorLinkCounters EstimatorLink::counters() const { return impl_->counters; }
+
+LatencySummary EstimatorLink::ReceiveDelayStats() const { return impl_->receive_delay.Summary(); }
 
 int EstimatorLink::MatchedSampleWriters() const { return impl_->samples.MatchedWriters(); }
 

@@ -2,7 +2,9 @@
 
 #include <array>
 #include <chrono>
+#include <climits>
 #include <condition_variable>
+#include <cstdint>
 #include <cstring>
 #include <mutex>
 #include <thread>
@@ -16,6 +18,12 @@ namespace legwheel::transport {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+int64_t WallNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
 
 int64_t NowNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
@@ -78,34 +86,51 @@ struct SimBridge::Impl {
       const dds_return_t n = dds_take(reader, buf, info, kTakeBatch, kTakeBatch);
       if (n <= 0) return;
       const int64_t arrival_ns = NowNs();
+      const int64_t arrival_wall_ns = WallNs();
       // Convert outside the lock: the simulation thread only ever waits for the queue push.
       int valid = 0;
       for (int i = 0; i < n; ++i) {
-        if (info[i].valid_data) detail::FromDds(take_samples[i], &batch[valid++]);
+        if (!info[i].valid_data) continue;
+        written_ns[valid] = info[i].source_timestamp;
+        detail::FromDds(take_samples[i], &batch[valid++]);
       }
       {
         std::lock_guard<std::mutex> lock(mutex);
         for (int i = 0; i < valid; ++i) {
-          const ContactEstimate& e = batch[i];
+          ContactEstimate& e = batch[i];
           if (e.robot_id != participant.options().robot_id) {
             ++counters.estimates_foreign;
             continue;
           }
+          PublishRecord& rec = publish_ring[e.seq % kPublishRing];
+          if (!rec.valid && rec.seq == e.seq && rec.t_ns != 0) {
+            ++counters.estimates_duplicate;  // answer to a resent sample, already answered
+            continue;
+          }
           ++counters.estimates_received;
           last_seq_received = e.seq;
+          counters.last_seq_received = e.seq;
+          counters.last_status = e.status;
+          counters.last_arrival_ns = arrival_ns;
           if (e.status & kEstimateBadInput) ++counters.estimates_bad_input;
-          PublishRecord& rec = publish_ring[e.seq % kPublishRing];
           if (rec.valid && rec.seq == e.seq) {
-            latency.Add(1e-3 * static_cast<double>(arrival_ns - rec.t_ns));
+            const int64_t age_ns = arrival_ns - rec.t_ns;
+            latency.Add(1e-3 * static_cast<double>(age_ns));
             compute.Add(e.compute_time_us);
             rec.valid = false;
+            if (age_ns > max_age_ns) {
+              e.status |= kEstimateStale;
+              ++counters.estimates_stale;
+            }
           } else {
             ++counters.estimates_unmatched;
           }
+          transit.Add(1e-3 * static_cast<double>(arrival_wall_ns - written_ns[i]));
           if (arrival_count == kArrivalRing) {
             ++counters.estimates_dropped;
             continue;
           }
+          arrival_at_ns[(arrival_head + arrival_count) % kArrivalRing] = arrival_ns;
           arrival_ring[(arrival_head + arrival_count) % kArrivalRing] = e;
           ++arrival_count;
         }
@@ -119,6 +144,7 @@ struct SimBridge::Impl {
   bool PopLocked(ContactEstimate* out) {
     if (arrival_count == 0) return false;
     *out = arrival_ring[arrival_head];
+    popped_arrival_ns = arrival_at_ns[arrival_head];
     arrival_head = (arrival_head + 1) % kArrivalRing;
     --arrival_count;
     return true;
@@ -146,12 +172,17 @@ struct SimBridge::Impl {
   std::condition_variable arrived;
   std::array<PublishRecord, kPublishRing> publish_ring{};
   std::array<ContactEstimate, kArrivalRing> arrival_ring{};
+  std::array<int64_t, kArrivalRing> arrival_at_ns{};  // steady clock, per queued estimate
+  int64_t popped_arrival_ns = 0;
+  LatencyHistogram sample_write, transit, wake;
   size_t arrival_head = 0, arrival_count = 0;
   LatencyHistogram latency, compute;
   SimBridgeCounters counters;
   uint64_t last_seq_published = 0, last_seq_received = 0;
+  int64_t max_age_ns = INT64_MAX;
   std::array<detail::DdsContactEstimate, kTakeBatch> take_samples;  // listener thread only
   std::array<ContactEstimate, kTakeBatch> batch;                    // listener thread only
+  std::array<int64_t, kTakeBatch> written_ns{};                     // listener thread only
 
   dds_listener_t* listener = nullptr;
   std::unique_ptr<detail::RawReader> estimates;
@@ -191,7 +222,9 @@ bool SimBridge::Publish(const SensorSample& sample, const GroundTruth& truth) {
     rec.valid = true;
     m.last_seq_published = sample.seq;
   }
+  const int64_t w0 = NowNs();
   bool ok = m.samples.Write(m.sample_out);
+  const int64_t w1 = NowNs();
   ok = m.truth.Write(truth, o.robot_id) && ok;
   if (m.imu) {
     detail::ToImu(m.sample_out, detail::ImuCovariance{}, m.imu_frame.data(), &m.imu_msg);
@@ -204,9 +237,24 @@ bool SimBridge::Publish(const SensorSample& sample, const GroundTruth& truth) {
     ok = dds_write(m.clock->writer, &m.clock_msg) == DDS_RETCODE_OK && ok;
   }
   std::lock_guard<std::mutex> lock(m.mutex);
+  m.sample_write.Add(1e-3 * static_cast<double>(w1 - w0));
   ++m.counters.samples_published;
   if (!ok) ++m.counters.publish_failures;
   return ok;
+}
+
+bool SimBridge::Resend() {
+  Impl& m = *impl_;
+  const bool ok = m.samples.Write(m.sample_out);
+  std::lock_guard<std::mutex> lock(m.mutex);
+  ++m.counters.samples_resent;
+  if (!ok) ++m.counters.publish_failures;
+  return ok;
+}
+
+void SimBridge::SetMaxEstimateAge(double age_s) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->max_age_ns = age_s > 0.0 && age_s < 1e9 ? static_cast<int64_t>(age_s * 1e9) : INT64_MAX;
 }
 
 bool SimBridge::WaitForEstimate(uint64_t seq, double timeout_s, ContactEstimate* out) {
@@ -216,7 +264,10 @@ bool SimBridge::WaitForEstimate(uint64_t seq, double timeout_s, ContactEstimate*
   std::unique_lock<std::mutex> lock(m.mutex);
   for (;;) {
     while (m.PopLocked(out)) {
-      if (out->seq == seq) return true;  // older (or stray) answers are consumed and dropped
+      if (out->seq == seq) {  // older (or stray) answers are consumed and dropped
+        m.wake.Add(1e-3 * static_cast<double>(NowNs() - m.popped_arrival_ns));
+        return true;
+      }
     }
     if (m.arrived.wait_until(lock, deadline) == std::cv_status::timeout && m.arrival_count == 0) {
       ++m.counters.wait_timeouts;
@@ -241,6 +292,11 @@ LatencySummary SimBridge::LatencyStats() const {
 LatencySummary SimBridge::ComputeTimeStats() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->compute.Summary();
+}
+
+LatencyBreakdown SimBridge::BreakdownStats() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return {impl_->sample_write.Summary(), impl_->transit.Summary(), impl_->wake.Summary()};
 }
 
 SimBridgeCounters SimBridge::counters() const {

@@ -4,6 +4,7 @@
 #include <sched.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <thread>
@@ -55,14 +56,24 @@ const char* ClockModeName(ClockMode mode) {
 SimLoop::SimLoop(const TransportOptions& transport, const SimLoopOptions& options)
     : options_(options), bridge_(transport) {
   if (!(options_.period_s > 0.0)) throw TransportError("SimLoop period_s must be > 0");
+  if (!(options_.handshake_resend_s > 0.0) || !(options_.outage_log_s > 0.0) ||
+      !(options_.max_estimate_age_s > 0.0) || !(options_.max_catchup_s >= 0.0)) {
+    throw TransportError(
+        "SimLoopOptions: handshake_resend_s, outage_log_s and max_estimate_age_s must be > 0, "
+        "max_catchup_s >= 0 (got " +
+        Trim(options_.handshake_resend_s) + ", " + Trim(options_.outage_log_s) + ", " +
+        Trim(options_.max_estimate_age_s) + ", " + Trim(options_.max_catchup_s) + ")");
+  }
+  bridge_.SetMaxEstimateAge(options_.max_estimate_age_s);
 }
 
 SimLoop::~SimLoop() = default;
 
 void SimLoop::Start() {
-  if (options_.mode == ClockMode::kLockstep &&
-      !bridge_.WaitForEstimator(options_.connect_timeout_s)) {
-    throw TransportError("lockstep: no estimator_service connected within " +
+  const bool handshake = options_.mode == ClockMode::kLockstep || options_.start_handshake;
+  if (handshake && !bridge_.WaitForEstimator(options_.connect_timeout_s)) {
+    throw TransportError(std::string(ClockModeName(options_.mode)) +
+                         ": no estimator_service connected within " +
                          Trim(options_.connect_timeout_s) + " s (" + bridge_.DescribeLink() +
                          "); start estimator_service with the same --domain and --namespace");
   }
@@ -80,6 +91,88 @@ void SimLoop::Start() {
     }
   }
   next_deadline_ = Clock::now() + Seconds(options_.period_s);
+  started_ = Clock::now();
+}
+
+// The first sample of a handshaken run: published, then resent until its estimate comes back
+// (a sample written before the estimator's reader has matched our writer is never delivered).
+void SimLoop::Handshake(const SensorSample& sample, ContactEstimate* out) {
+  const auto t0 = Clock::now();
+  const auto deadline = t0 + Seconds(options_.connect_timeout_s);
+  while (!bridge_.WaitForEstimate(sample.seq, options_.handshake_resend_s, out)) {
+    if (Clock::now() >= deadline) {
+      throw TransportError(std::string(ClockModeName(options_.mode)) +
+                           ": start handshake: no estimate for the first sample (seq " +
+                           std::to_string(sample.seq) + ") within " +
+                           Trim(options_.connect_timeout_s) + " s (" + bridge_.DescribeLink() +
+                           "); is estimator_service still running?");
+    }
+    bridge_.Resend();
+  }
+  handshaken_ = true;
+  stats_.handshake_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (bridge_.counters().samples_resent > 0) {
+    GetLogger("transport")
+        ->info("start handshake: first sample seq {} answered after {:.3f} s ({} resends)",
+               sample.seq, stats_.handshake_s, bridge_.counters().samples_resent);
+  }
+}
+
+// realtime: sleep to the next deadline; a late tick does not sleep, so the ticks after it
+// catch up; further behind than max_catchup_s the clock is re-synchronised (reported).
+void SimLoop::Pace(Clock::time_point t1) {
+  if (t1 > next_deadline_) {
+    ++stats_.deadline_misses;
+    const auto late = t1 - next_deadline_;
+    lateness_us_.Add(std::chrono::duration<double, std::micro>(late).count());
+    if (late > Seconds(options_.max_catchup_s)) {
+      const double late_s = std::chrono::duration<double>(late).count();
+      ++stats_.resyncs;
+      stats_.wall_lost_s += late_s;
+      uint64_t suppressed = 0;
+      if (resync_log_.Allow(t1, &suppressed)) {
+        GetLogger("transport")
+            ->warn(
+                "realtime: {:.3f} s behind the wall clock at tick {}; re-synchronised (the "
+                "simulation is slower than real time here); {:.3f} s lost so far in {} "
+                "re-syncs",
+                late_s, stats_.ticks, stats_.wall_lost_s, stats_.resyncs);
+      }
+      next_deadline_ = t1;
+    }
+  } else {
+    std::this_thread::sleep_until(next_deadline_);
+  }
+  next_deadline_ += Seconds(options_.period_s);
+}
+
+// Logs once when the estimates stop for longer than outage_log_s, and once when they resume.
+void SimLoop::WatchOutage(Clock::time_point now) {
+  const SimBridgeCounters c = bridge_.counters();
+  if (c.last_arrival_ns == 0) return;
+  const int64_t now_ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch()).count();
+  if (!in_outage_) {
+    if (now_ns - c.last_arrival_ns > static_cast<int64_t>(options_.outage_log_s * 1e9)) {
+      in_outage_ = true;
+      outage_from_ns_ = c.last_arrival_ns;
+      received_before_outage_ = c.estimates_received;
+      GetLogger("transport")
+          ->warn("no estimate for {:.3f} s (last for seq {}); estimator stopped or link down",
+                 1e-9 * static_cast<double>(now_ns - c.last_arrival_ns), c.last_seq_received);
+    }
+    return;
+  }
+  if (c.estimates_received == received_before_outage_) return;
+  in_outage_ = false;
+  const double length_s = 1e-9 * static_cast<double>(c.last_arrival_ns - outage_from_ns_);
+  ++stats_.outages;
+  stats_.outage_total_s += length_s;
+  stats_.outage_max_s = std::max(stats_.outage_max_s, length_s);
+  GetLogger("transport")
+      ->warn("estimates resumed after a {:.3f} s outage (now seq {}){}", length_s,
+             c.last_seq_received,
+             (c.last_status & kEstimateReset) ? "; the estimator restarted its observer" : "");
 }
 
 int SimLoop::Tick(const SensorSample& sample, const GroundTruth& truth, ContactEstimate* out,
@@ -87,7 +180,16 @@ int SimLoop::Tick(const SensorSample& sample, const GroundTruth& truth, ContactE
   const long switches0 = VoluntarySwitches();
   const auto t0 = Clock::now();
   bridge_.Publish(sample, truth);
+  last_seq_ = sample.seq;
   ++stats_.ticks;
+  const bool handshake = options_.mode == ClockMode::kLockstep || options_.start_handshake;
+  if (handshake && !handshaken_) {
+    if (capacity < 1) throw TransportError("SimLoop::Tick: capacity must be >= 1");
+    Handshake(sample, out);
+    next_deadline_ = Clock::now() + Seconds(options_.period_s);
+    last_tick_ = Clock::now();
+    return 1;
+  }
   if (options_.mode == ClockMode::kLockstep) {
     if (capacity < 1) throw TransportError("SimLoop::Tick: capacity must be >= 1");
     if (!bridge_.WaitForEstimate(sample.seq, options_.estimate_timeout_s, out)) {
@@ -95,7 +197,8 @@ int SimLoop::Tick(const SensorSample& sample, const GroundTruth& truth, ContactE
                            " within " + Trim(options_.estimate_timeout_s) + " s (" +
                            bridge_.DescribeLink() + "); is estimator_service still running?");
     }
-    work_us_.Add(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    last_tick_ = Clock::now();
+    work_us_.Add(std::chrono::duration<double, std::micro>(last_tick_ - t0).count());
     return 1;
   }
   const int n = bridge_.PollEstimates(out, capacity);
@@ -105,16 +208,9 @@ int SimLoop::Tick(const SensorSample& sample, const GroundTruth& truth, ContactE
   if (work_us > 1e6 * options_.period_s && VoluntarySwitches() > switches0) {
     ++stats_.bridge_blocked_ticks;
   }
-  if (options_.mode == ClockMode::kRealtime) {
-    if (t1 > next_deadline_) {
-      ++stats_.deadline_misses;
-      // More than a whole period late: resynchronise instead of bursting to catch up.
-      if (t1 - next_deadline_ > Seconds(options_.period_s)) next_deadline_ = t1;
-    } else {
-      std::this_thread::sleep_until(next_deadline_);
-    }
-    next_deadline_ += Seconds(options_.period_s);
-  }
+  WatchOutage(t1);
+  if (options_.mode == ClockMode::kRealtime) Pace(t1);
+  last_tick_ = Clock::now();
   return n;
 }
 
@@ -124,10 +220,21 @@ int SimLoop::Finish(double grace_s, ContactEstimate* out, int capacity) {
   int n = 0;
   const uint64_t wanted = bridge_.counters().samples_published;
   while (n < capacity) {
-    n += bridge_.PollEstimates(out + n, capacity - n);
+    // Counters first, then poll: whatever the counters saw has been queued before the poll.
     const SimBridgeCounters c = bridge_.counters();
-    if (c.estimates_received + c.estimates_unmatched >= wanted || Clock::now() >= deadline) break;
+    n += bridge_.PollEstimates(out + n, capacity - n);
+    const bool newest_answered = c.last_arrival_ns != 0 && c.last_seq_received == last_seq_;
+    if (c.estimates_received + c.estimates_unmatched >= wanted || newest_answered ||
+        Clock::now() >= deadline) {
+      break;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  if (in_outage_) {
+    const SimBridgeCounters c = bridge_.counters();
+    GetLogger("transport")
+        ->warn("run ended during an estimator outage: no estimate since seq {} ({} samples)",
+               c.last_seq_received, last_seq_ - c.last_seq_received);
   }
   return n;
 }
@@ -135,16 +242,22 @@ int SimLoop::Finish(double grace_s, ContactEstimate* out, int capacity) {
 SimLoopStats SimLoop::stats() const {
   SimLoopStats s = stats_;
   s.bridge_work_us = work_us_.Summary();
+  s.lateness_us = lateness_us_.Summary();
   return s;
 }
 
 std::string SimLoop::SummaryJsonMembers() const {
   const SimBridgeCounters c = bridge_.counters();
   const SimLoopStats s = stats();
+  const LatencyBreakdown b = bridge_.BreakdownStats();
   auto u = [](uint64_t v) { return std::to_string(v); };
+  auto d = [](double v) { return Trim(v); };
   return std::string("\"clock_mode\": \"") + ClockModeName(options_.mode) + "\", " +
          "\"e2e_latency_us\": " + LatencyJson(bridge_.LatencyStats()) + ", " +
          "\"estimator_compute_us\": " + LatencyJson(bridge_.ComputeTimeStats()) + ", " +
+         "\"latency_breakdown_us\": {\"sample_write\": " + LatencyJson(b.sample_write_us) +
+         ", \"estimate_transit\": " + LatencyJson(b.estimate_transit_us) +
+         ", \"sim_wake\": " + LatencyJson(b.wake_us) + "}, " +
          "\"dds\": {\"domain\": " + u(bridge_.options().domain_id) + ", \"namespace\": \"" +
          bridge_.options().ns + "\", \"robot_id\": " + u(bridge_.options().robot_id) +
          ", \"samples_published\": " + u(c.samples_published) +
@@ -153,10 +266,19 @@ std::string SimLoop::SummaryJsonMembers() const {
          ", \"estimates_bad_input\": " + u(c.estimates_bad_input) +
          ", \"estimates_foreign\": " + u(c.estimates_foreign) +
          ", \"estimates_unmatched\": " + u(c.estimates_unmatched) +
-         ", \"estimates_dropped\": " + u(c.estimates_dropped) + ", \"ticks\": " + u(s.ticks) +
+         ", \"estimates_dropped\": " + u(c.estimates_dropped) +
+         ", \"estimates_duplicate\": " + u(c.estimates_duplicate) +
+         ", \"estimates_stale\": " + u(c.estimates_stale) +
+         ", \"max_estimate_age_s\": " + d(options_.max_estimate_age_s) +
+         ", \"samples_resent\": " + u(c.samples_resent) + ", \"handshake_s\": " + d(s.handshake_s) +
+         ", \"outages\": " + u(s.outages) + ", \"outage_total_s\": " + d(s.outage_total_s) +
+         ", \"outage_max_s\": " + d(s.outage_max_s) + ", \"ticks\": " + u(s.ticks) +
          ", \"deadline_misses\": " + u(s.deadline_misses) +
          ", \"bridge_blocked_ticks\": " + u(s.bridge_blocked_ticks) +
          ", \"realtime_priority_applied\": " + (s.realtime_priority_applied ? "true" : "false") +
+         ", \"lateness_us\": " + LatencyJson(s.lateness_us) +
+         ", \"run_wall_s\": " + d(std::chrono::duration<double>(last_tick_ - started_).count()) +
+         ", \"resyncs\": " + u(s.resyncs) + ", \"wall_lost_s\": " + d(s.wall_lost_s) +
          ", \"bridge_work_us\": " + LatencyJson(s.bridge_work_us) + "}";
 }
 

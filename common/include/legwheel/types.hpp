@@ -103,6 +103,7 @@ enum EstimateStatus : uint32_t {
   kEstimateBadInput = 1u << 1,      ///< the sample had NaN/inf/out-of-range fields; state kept
   kEstimateReset = 1u << 2,         ///< observer re-initialised at this sample
   kEstimateNotLocalised = 1u << 3,  ///< localisation skipped or ill-posed
+  kEstimateStale = 1u << 4,  ///< set by the simulator: arrived later than its max estimate age
 };
 
 /// The estimator's answer to one sensor sample.

@@ -31,9 +31,24 @@ struct SimBridgeCounters {
   uint64_t estimates_received = 0;   ///< estimates of this robot id
   uint64_t estimates_foreign = 0;    ///< estimates of another robot id, ignored
   uint64_t estimates_unmatched = 0;  ///< no publish record for that seq (too old / not ours)
+  uint64_t estimates_duplicate =
+      0;                         ///< a second answer to an answered seq (sample resent): dropped
+  uint64_t estimates_stale = 0;  ///< arrived later than the max estimate age: kEstimateStale set
   uint64_t estimates_bad_input = 0;  ///< answers with kEstimateBadInput (sample rejected)
   uint64_t estimates_dropped = 0;    ///< arrival ring full (poll more often)
   uint64_t wait_timeouts = 0;        ///< WaitForEstimate calls that timed out
+  uint64_t samples_resent = 0;       ///< Resend() calls
+  uint64_t last_seq_received = 0;    ///< seq of the latest estimate received (if any)
+  uint32_t last_status = 0;          ///< its status bits
+  int64_t last_arrival_ns = 0;       ///< its arrival, steady clock ns (0: none yet)
+};
+
+/// Where the time of one lockstep round trip goes, as seen by the simulator (us).
+struct LatencyBreakdown {
+  LatencySummary sample_write_us;      ///< Publish(): the sensor_sample write itself
+  LatencySummary estimate_transit_us;  ///< estimator's write (source timestamp, wall clock) ->
+                                       ///< arrival here; one machine or synchronised clocks
+  LatencySummary wake_us;              ///< arrival -> WaitForEstimate() returning it
 };
 
 class SimBridge {
@@ -58,6 +73,14 @@ class SimBridge {
   /// writers); returns false if any write failed (counted).
   bool Publish(const SensorSample& sample, const GroundTruth& truth);
 
+  /// Publishes the last sensor sample again (same seq; only sensor_sample), for the start
+  /// handshake. The estimator answers a repeated seq with the same estimate.
+  bool Resend();
+
+  /// An estimate arriving more than `age_s` after its sample was published is marked
+  /// kEstimateStale and counted (estimates_stale). Default: never (infinity).
+  void SetMaxEstimateAge(double age_s);
+
   /// Waits up to `timeout_s` for the estimate answering sample `seq`; estimates of older seqs
   /// that arrive meanwhile are consumed (they count for latency). True and *out filled if it
   /// came; false on timeout (counted).
@@ -71,6 +94,8 @@ class SimBridge {
   LatencySummary LatencyStats() const;
   /// The estimator's own compute time (ContactEstimate::compute_time_us) over the same estimates.
   LatencySummary ComputeTimeStats() const;
+  /// The per-hop timing (see LatencyBreakdown).
+  LatencyBreakdown BreakdownStats() const;
   /// Snapshot of the counters (thread-safe).
   SimBridgeCounters counters() const;
 

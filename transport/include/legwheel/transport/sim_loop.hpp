@@ -3,8 +3,14 @@
 //  - lockstep: Start() waits for the estimator; Tick() publishes sample k and waits for its
 //    estimate (timeout -> TransportError with a clear message). Deterministic, nothing lost.
 //  - realtime: Tick() publishes, takes whatever estimates have arrived, then sleeps until the
-//    next 1 ms boundary of the wall clock. Never waits for the estimator; late ticks are counted.
+//    next 1 ms boundary of the wall clock. Never waits for the estimator; a late tick is
+//    counted and the following ticks catch up (no sleep) until back on the wall clock; beyond
+//    max_catchup_s the clock is re-synchronised and the wall time lost is reported.
 //  - fast: like realtime without the sleep.
+// With start_handshake (every mode), Start() waits for the estimator and the first Tick()
+// waits for the answer to its sample, resending it until answered, so no sample is lost to
+// discovery. Estimates older than max_estimate_age_s are marked kEstimateStale and counted; a
+// silence of the estimator longer than outage_log_s and its end are logged once, with length.
 #pragma once
 
 #include <chrono>
@@ -13,6 +19,7 @@
 #include <string>
 
 #include "legwheel/transport/latency_stats.hpp"
+#include "legwheel/transport/sample_validation.hpp"
 #include "legwheel/transport/sim_bridge.hpp"
 #include "legwheel/transport/transport_options.hpp"
 #include "legwheel/types.hpp"
@@ -36,6 +43,14 @@ struct SimLoopOptions {
   /// 4000 ticks at load 4 on 2 cores: 113 -> 11 misses; `chrt -f 20` on the whole process: 2).
   /// Needs CAP_SYS_NICE (root or `ulimit -r`); a warning otherwise.
   int realtime_priority = 0;
+  /// realtime/fast: Start() waits for the estimator (throws after connect_timeout_s) and the
+  /// first Tick() waits for its answer, resending every handshake_resend_s. Lockstep always
+  /// handshakes its first sample this way.
+  bool start_handshake = false;
+  double handshake_resend_s = 0.05;  ///< resend period of the first sample, s
+  double max_estimate_age_s = 0.02;  ///< older estimates are stale (kEstimateStale), s
+  double outage_log_s = 0.1;         ///< no estimate for longer than this: an outage, s
+  double max_catchup_s = 0.1;        ///< realtime: further behind the wall clock re-syncs, s
 };
 
 /// Timing of the loop itself (realtime mode: was the 1 kHz deadline kept, and was the bridge
@@ -48,6 +63,12 @@ struct SimLoopStats {
                                       ///< fault; expected 0
   LatencySummary bridge_work_us;      ///< per-tick publish + poll time, us
   bool realtime_priority_applied = false;  ///< SCHED_FIFO was granted
+  LatencySummary lateness_us;              ///< realtime: how late the late ticks ended, us
+  uint64_t resyncs = 0;                    ///< realtime: clock re-synchronised (too far behind)
+  double wall_lost_s = 0.0;                ///< realtime: wall time given up by those re-syncs
+  uint64_t outages = 0;                    ///< estimator silences longer than outage_log_s
+  double outage_total_s = 0.0, outage_max_s = 0.0;  ///< their lengths (ended ones), s
+  double handshake_s = 0.0;                         ///< first sample published -> answered, s
 };
 
 class SimLoop {
@@ -87,11 +108,22 @@ class SimLoop {
   const SimLoopOptions& options() const { return options_; }
 
  private:
+  void Handshake(const SensorSample& sample, ContactEstimate* out);
+  void Pace(std::chrono::steady_clock::time_point t1);
+  void WatchOutage(std::chrono::steady_clock::time_point now);
+
   SimLoopOptions options_;
   SimBridge bridge_;
   std::chrono::steady_clock::time_point next_deadline_{};
-  LatencyHistogram work_us_;
+  std::chrono::steady_clock::time_point started_{}, last_tick_{};  // Start() .. last Tick()
+  LatencyHistogram work_us_, lateness_us_;
   SimLoopStats stats_;
+  RateLimiter resync_log_{1.0};
+  bool handshaken_ = false;
+  bool in_outage_ = false;
+  uint64_t last_seq_ = 0;
+  int64_t outage_from_ns_ = 0;  // arrival of the last estimate before the outage
+  uint64_t received_before_outage_ = 0;
 };
 
 }  // namespace legwheel::transport

@@ -1,0 +1,267 @@
+#!/usr/bin/python3
+"""impair_matrix: sim_server and estimator_service on two "hosts" (network namespaces) over an
+impaired link, for every case x clock mode, and a table of what the controller would get.
+
+    impair_matrix.py [--cases veth,delay1,delay5,loss1,loss10,outage2] [--modes lockstep,realtime]
+                     [--duration 10] [--out DIR] [--build-dir build] [--check-replay]
+                     [--cyclone-base docker/cyclonedds.xml] [--max-wall-ratio R --max-e2e-ms M]
+
+Cases: veth (plain veth pair); the others run through link_emulator (TUN, no netem): delay1
+(1 ms each way), delay5 (5 +- 1 ms), loss1 / loss10 (1 % / 10 % of packets each way), outage2
+(link down for 2 s, 3 s into the run). Writes DIR/matrix.md and DIR/matrix.json: wall time of
+the DDS loop, e2e latency, deadline misses, samples never answered, observer resets, stale
+estimates, and the accuracy of the controller's view (estimate_score). --check-replay: every
+lockstep run must answer every sample and equal the offline replay (by seq). --max-wall-ratio /
+--max-e2e-ms: lockstep runs of a loss case must finish within R x the veth run's loop wall time
+and no sample may take longer than M ms. Exit 77 when namespaces are not available here
+(the reason is printed), 1 when a check fails.
+"""
+import argparse
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(ROOT, "scripts", "report"))
+
+import netlab  # noqa: E402
+
+CASES = {
+    "veth": {},
+    "delay1": {"delay_ms": 1.0},
+    "delay5": {"delay_ms": 5.0, "jitter_ms": 1.0},
+    "loss1": {"loss": 0.01},
+    "loss10": {"loss": 0.10},
+    "outage2": {"outage_s": 2.0, "outage_at_s": 3.0},
+}
+DOMAIN = 7
+NS = "net"
+
+
+def estimator_counters(log_text):
+    """The numbers of estimator_service's shutdown line."""
+    m = re.search(r"shutting down: (.*)", log_text)
+    if not m:
+        return {}
+    line = m.group(1)
+    keys = {"resets": r"observer resets (\d+)", "gaps_bridged": r"gaps bridged (\d+)",
+            "superseded": r"superseded \(stepped, not answered\) (\d+)",
+            "backlog_dropped": r"stale backlogs dropped \d+ \((\d+) samples\)",
+            "seq_gaps": r"seq gaps (\d+)", "samples_missing": r"samples missing (\d+)",
+            "outages": r"outages (\d+)", "restarts": r"simulator restarts (\d+)"}
+    out = {}
+    for k, rx in keys.items():
+        mm = re.search(rx, line)
+        out[k] = int(mm.group(1)) if mm else None
+    return out
+
+
+def run_one(args, bins, case, mode, work):
+    params = dict(CASES[case])
+    outage_at = params.pop("outage_at_s", None)
+    emulated = case != "veth"
+    tag = f"{case[:5]}{mode[0]}{os.getpid() % 1000}"
+    rec = os.path.join(work, f"{case}_{mode}")
+    os.makedirs(rec, exist_ok=True)
+    xml = netlab.cyclone_xml(args.cyclone_base, os.path.join(rec, "cyclonedds.xml"))
+    env = dict(os.environ, CYCLONEDDS_URI="file://" + xml)
+    row = {"case": case, "mode": mode}
+    with netlab.NetLab(tag, emulator=bins["link_emulator"] if emulated else None,
+                       log_dir=rec, **params) as lab:
+        est = lab.popen("est", [bins["estimator_service"], "--domain", str(DOMAIN), "--namespace",
+                                NS, "--robot", args.robot, "--config", args.estimator_config,
+                                "--stats-period", "0"], os.path.join(rec, "estimator.log"), env)
+        sim_cmd = [bins["sim_server"], "--scenario", "trot", "--duration", str(args.duration),
+                   "--mode", mode, "--domain", str(DOMAIN), "--namespace", NS, "--record", rec,
+                   "--connect-timeout", "30", "--estimate-timeout", "10"]
+        t0 = time.time()
+        sim = lab.popen("sim", sim_cmd, os.path.join(rec, "sim_server.log"), env)
+        if outage_at is not None:
+            time.sleep(outage_at)
+            lab.outage()
+        try:
+            rc = sim.wait(timeout=max(120.0, 60.0 * args.duration))
+        except subprocess.TimeoutExpired:
+            sim.kill()
+            rc = -999
+        row["process_wall_s"] = round(time.time() - t0, 2)
+        est.send_signal(signal.SIGINT)
+        try:
+            est.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            est.kill()
+    row["sim_exit"] = rc
+    with open(os.path.join(rec, "estimator.log")) as f:
+        row["estimator"] = estimator_counters(f.read())
+    if rc != 0:
+        with open(os.path.join(rec, "sim_server.log")) as f:
+            row["error"] = f.read()[-600:]
+        return row, rec
+    with open(os.path.join(rec, "summary.json")) as f:
+        summ = json.load(f)
+    dds = summ["dds"]
+    row["samples"] = summ["samples"]
+    row["loop_wall_s"] = dds.get("run_wall_s")
+    row["e2e_latency_us"] = summ["e2e_latency_us"]
+    for k in ("deadline_misses", "estimates_received", "estimates_stale", "outages",
+              "outage_max_s", "resyncs", "wall_lost_s", "samples_resent", "handshake_s"):
+        row[k] = dds.get(k)
+    sc = subprocess.run([bins["estimate_score"], rec, "--settle", "2"], capture_output=True,
+                        text=True)
+    if sc.returncode == 0:
+        with open(os.path.join(rec, "dds_metrics.json")) as f:
+            m = json.load(f)
+        row["seqs_answered"] = m["seqs_answered"]
+        row["lost_samples"] = summ["samples"] - m["seqs_answered"]
+        for way in ("answered", "controller_view"):
+            row[way] = {k: m[way][k] for k in ("single_leg_accuracy", "overall_accuracy",
+                                               "coverage")}
+    else:
+        row["score_error"] = sc.stderr[-400:]
+    if args.check_replay and mode == "lockstep":
+        rep = subprocess.run([bins["estimator_replay"], rec, "--prefix", "replay_", "--robot",
+                              args.robot, "--config", args.estimator_config],
+                             capture_output=True, text=True)
+        if rep.returncode == 0:
+            import plots  # noqa: E402 - numpy, only when checking
+            import report  # noqa: E402
+            row["dds_vs_replay"] = report.dds_equals_replay(
+                plots.load_csv(os.path.join(rec, "estimates.csv")),
+                plots.load_csv(os.path.join(rec, "replay_estimates.csv")))
+        else:
+            row["dds_vs_replay"] = {"error": rep.stderr[-400:]}
+    return row, rec
+
+
+def fmt(v, spec):
+    return "n/a" if v is None else format(v, spec)
+
+
+def markdown(rows, duration):
+    L = [f"# Two hosts over an impaired link: trot {duration:g} s\n",
+         "| link | mode | loop wall s | e2e p50 / p99 / max ms | deadline misses | lost samples | "
+         "observer resets | stale | outages (max s) | controller view single-leg / overall "
+         "(coverage) | answered single-leg / overall (coverage) |",
+         "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        if r.get("sim_exit") != 0:
+            L.append(f"| {r['case']} | {r['mode']} | failed (exit {r.get('sim_exit')}) |"
+                     + " |" * 8)
+            continue
+        e = r["e2e_latency_us"]
+        cv, an = r.get("controller_view", {}), r.get("answered", {})
+        L.append(
+            f"| {r['case']} | {r['mode']} | {fmt(r['loop_wall_s'], '.1f')} | "
+            f"{e['p50'] / 1e3:.2f} / {e['p99'] / 1e3:.2f} / {e['max'] / 1e3:.1f} | "
+            f"{r['deadline_misses']} | {r.get('lost_samples')} | "
+            f"{(r['estimator'] or {}).get('resets')} | {r['estimates_stale']} | "
+            f"{r['outages']} ({fmt(r['outage_max_s'], '.2f')}) | "
+            f"{100 * cv.get('single_leg_accuracy', 0):.2f} / "
+            f"{100 * cv.get('overall_accuracy', 0):.2f} % ({100 * cv.get('coverage', 0):.1f} %) | "
+            f"{100 * an.get('single_leg_accuracy', 0):.2f} / "
+            f"{100 * an.get('overall_accuracy', 0):.2f} % ({100 * an.get('coverage', 0):.1f} %) |")
+    L.append("\nloop wall: sim_server's DDS loop (handshake to last tick); e2e: sample published "
+             "to its estimate received (p99 is capped at 50 ms by the histogram, max is exact); "
+             "lost: samples never answered; controller view: every sample scored against the "
+             "newest estimate received before it (estimate_score), warm-up included.")
+    return "\n".join(L) + "\n"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--cases", default=",".join(CASES))
+    ap.add_argument("--modes", default="lockstep,realtime")
+    ap.add_argument("--duration", type=float, default=10.0)
+    ap.add_argument("--out", default="")
+    ap.add_argument("--build-dir", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--robot", default=os.path.join(ROOT, "config", "robot.yaml"))
+    ap.add_argument("--estimator-config", default=os.path.join(ROOT, "config", "estimator.yaml"))
+    ap.add_argument("--cyclone-base", default=os.path.join(ROOT, "docker", "cyclonedds.xml"))
+    ap.add_argument("--check-replay", action="store_true")
+    ap.add_argument("--max-wall-ratio", type=float, default=0.0)
+    ap.add_argument("--max-e2e-ms", type=float, default=0.0)
+    args = ap.parse_args()
+    cases = [c for c in args.cases.split(",") if c]
+    modes = [m for m in args.modes.split(",") if m]
+    bad = [c for c in cases if c not in CASES] + [m for m in modes if m not in ("lockstep",
+                                                                              "realtime")]
+    if bad:
+        ap.error(f"unknown case or mode {bad}; cases: {', '.join(CASES)}; modes: lockstep, "
+                 "realtime")
+    why = netlab.why_not_available()
+    if why:
+        print(f"SKIP: {why}")
+        return 77
+    b = args.build_dir
+    bins = {"sim_server": f"{b}/sim_server/sim_server",
+            "estimator_service": f"{b}/estimator_service/estimator_service",
+            "estimator_replay": f"{b}/estimator_service/estimator_replay",
+            "estimate_score": f"{b}/evaluation/estimate_score",
+            "link_emulator": f"{b}/tests/integration/link_emulator"}
+    for name, path in bins.items():
+        if not os.access(path, os.X_OK):
+            print(f"FAIL: {name} not built ({path})")
+            return 1
+    out = args.out or tempfile.mkdtemp(prefix="legwheel_impair_")
+    os.makedirs(out, exist_ok=True)
+    rows, failures = [], []
+    for case in cases:
+        for mode in modes:
+            print(f"[impair] {case} {mode} ...", flush=True)
+            row, rec = run_one(args, bins, case, mode, out)
+            rows.append(row)
+            print(f"[impair] {case} {mode}: exit {row['sim_exit']}, loop wall "
+                  f"{row.get('loop_wall_s')} s, lost {row.get('lost_samples')}, e2e "
+                  f"{row.get('e2e_latency_us')}, controller view {row.get('controller_view')}",
+                  flush=True)
+            if row["sim_exit"] != 0:
+                failures.append(f"{case} {mode}: sim_server exit {row['sim_exit']} ({rec})")
+                continue
+            if args.check_replay and mode == "lockstep":
+                q = row.get("dds_vs_replay", {})
+                if (q.get("max_abs_difference", 1.0) > 1e-9 or q.get("missing_seqs", 1) != 0
+                        or q.get("matched_by_seq") != row["samples"]):
+                    failures.append(f"{case} lockstep: not every sample answered and equal to the "
+                                    f"replay: {q} ({rec})")
+    base = {r["mode"]: r for r in rows if r["case"] == "veth" and r.get("sim_exit") == 0}
+    for r in rows:
+        if r.get("sim_exit") != 0 or r["mode"] != "lockstep" or not r["case"].startswith("loss"):
+            continue
+        if args.max_wall_ratio > 0 and "lockstep" in base:
+            ratio = r["loop_wall_s"] / base["lockstep"]["loop_wall_s"]
+            r["wall_ratio_to_veth"] = ratio
+            if ratio > args.max_wall_ratio:
+                failures.append(f"{r['case']} lockstep: loop wall {r['loop_wall_s']:.1f} s is "
+                                f"{ratio:.2f} x the veth run (limit {args.max_wall_ratio:g} x)")
+        if args.max_e2e_ms > 0 and r["e2e_latency_us"]["max"] > 1e3 * args.max_e2e_ms:
+            failures.append(f"{r['case']} lockstep: a sample took "
+                            f"{r['e2e_latency_us']['max'] / 1e3:.1f} ms (limit "
+                            f"{args.max_e2e_ms:g} ms)")
+    with open(os.path.join(out, "matrix.json"), "w") as f:
+        json.dump({"duration_s": args.duration, "cyclone_base": args.cyclone_base,
+                   "rows": rows}, f, indent=2)
+    with open(os.path.join(out, "matrix.md"), "w") as f:
+        f.write(markdown(rows, args.duration))
+    print(open(os.path.join(out, "matrix.md")).read())
+    for x in failures:
+        print("FAIL:", x)
+    if failures or args.out:
+        print(f"results in {out}")
+    else:  # a temporary folder: keep only the tables
+        import shutil
+        keep = os.path.join(tempfile.gettempdir(), f"impair_matrix_{os.getpid()}.md")
+        shutil.copy(os.path.join(out, "matrix.md"), keep)
+        shutil.rmtree(out, ignore_errors=True)
+        print(f"table kept in {keep}")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,101 @@
+#!/usr/bin/python3
+"""soak: sim_server (realtime) and estimator_service over loopback for a long run, sampling the
+resident memory (VmRSS) of both every 10 s. Memory is flat when the RSS at the end is within
+1 % of the RSS at 1 min (the first minute is start-up: allocator pools, DDS discovery).
+
+    soak.py [--minutes 60] [--build-dir build] [--out DIR]
+
+Prints RSS at 1 min and at the end per process and the change; writes DIR/soak.csv
+(t_s, sim_rss_kB, est_rss_kB) and DIR/soak.json. Exits 1 if a process died or grew > 1 %.
+"""
+import argparse
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def rss_kb(pid):
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            for line in f:
+                if line.startswith("VmRSS:"):
+                    return int(line.split()[1])
+    except OSError:
+        return None
+    return None
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--minutes", type=float, default=60.0)
+    ap.add_argument("--build-dir", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--out", default="")
+    ap.add_argument("--domain", type=int, default=150 + os.getpid() % 60)
+    a = ap.parse_args()
+    if a.minutes < 2:
+        ap.error("--minutes must be >= 2 (the reference is the RSS at 1 min)")
+    out = a.out or tempfile.mkdtemp(prefix="legwheel_soak_")
+    os.makedirs(out, exist_ok=True)
+    env = dict(os.environ,
+               CYCLONEDDS_URI="file://" + os.path.join(ROOT, "config", "cyclonedds_local.xml"))
+    common = ["--domain", str(a.domain), "--namespace", "soak"]
+    est = subprocess.Popen([f"{a.build_dir}/estimator_service/estimator_service", *common,
+                            "--stats-period", "600"], env=env,
+                           stdout=open(os.path.join(out, "estimator.log"), "w"),
+                           stderr=subprocess.STDOUT)
+    sim = subprocess.Popen([f"{a.build_dir}/sim_server/sim_server", "--scenario", "trot",
+                            "--duration", str(60.0 * a.minutes + 30.0), "--mode", "realtime",
+                            *common, "--progress", "600"], env=env,
+                           stdout=open(os.path.join(out, "sim_server.log"), "w"),
+                           stderr=subprocess.STDOUT)
+    samples = []
+    t0 = time.time()
+    try:
+        with open(os.path.join(out, "soak.csv"), "w") as f:
+            f.write("t_s,sim_rss_kB,est_rss_kB\n")
+            while time.time() - t0 < 60.0 * a.minutes:
+                time.sleep(10.0)
+                s, e = rss_kb(sim.pid), rss_kb(est.pid)
+                if s is None or e is None or sim.poll() is not None or est.poll() is not None:
+                    print("FAIL: a process exited during the soak")
+                    return 1
+                t = time.time() - t0
+                samples.append((t, s, e))
+                f.write(f"{t:.0f},{s},{e}\n")
+                f.flush()
+    finally:
+        for p in (sim, est):
+            if p.poll() is None:
+                p.send_signal(signal.SIGINT)
+                try:
+                    p.wait(timeout=10)
+                except subprocess.TimeoutExpired:
+                    p.kill()
+    ref = min(samples, key=lambda r: abs(r[0] - 60.0))
+    end = samples[-1]
+    res = {"minutes": a.minutes, "t_ref_s": ref[0], "t_end_s": end[0]}
+    bad = []
+    for i, name in ((1, "sim_server"), (2, "estimator_service")):
+        change = 100.0 * (end[i] - ref[i]) / ref[i]
+        res[name] = {"rss_1min_kB": ref[i], "rss_end_kB": end[i], "change_pct": change,
+                     "rss_max_kB": max(r[i] for r in samples)}
+        print(f"{name}: RSS {ref[i]} kB at {ref[0]:.0f} s, {end[i]} kB at {end[0]:.0f} s "
+              f"({change:+.2f} %)")
+        if abs(change) > 1.0:
+            bad.append(name)
+    with open(os.path.join(out, "soak.json"), "w") as f:
+        json.dump(res, f, indent=2)
+    print(f"results in {out}")
+    for b in bad:
+        print(f"FAIL: {b} RSS changed by more than 1 %")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
