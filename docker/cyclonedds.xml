@@ -20,11 +20,11 @@
     </Discovery>
     <!-- Retransmission tuned for 1 kHz lockstep over a lossy link (measured with
          scripts/net/impair_matrix.py, transport/README.md): a lost sample or estimate is
-         noticed at the next heartbeat (at most 2 ms after the write while data is unacked,
+         noticed at the next heartbeat (at most 1 ms after the write while data is unacked,
          instead of 100 ms) and NACKed at once (NackDelay 0 instead of 100 ms). Idle writers
          still back off to the max interval. -->
     <Internal>
-      <HeartbeatInterval min="1 ms" minsched="1 ms" max="100 ms">2 ms</HeartbeatInterval>
+      <HeartbeatInterval min="500 us" minsched="500 us" max="100 ms">1 ms</HeartbeatInterval>
       <NackDelay>0 ms</NackDelay>
     </Internal>
   </Domain>

@@ -56,6 +56,10 @@ int main(int argc, char** argv) {
   app.add_option("--robot-id", dds.robot_id, "robot id written into every sample");
   app.add_option("--estimate-timeout", loop_options.estimate_timeout_s,
                  "lockstep: longest wait for one estimate, s");
+  app.add_option(
+         "--resend-after", loop_options.resend_min_s,
+         "lockstep: resend a sample unanswered for max(this, round trip mean + 4 deviations), s")
+      ->check(CLI::Range(1e-4, 10.0));
   app.add_option("--connect-timeout", loop_options.connect_timeout_s,
                  "lockstep: longest wait for estimator_service at start, s");
   app.add_flag("--no-clock", no_clock, "do not publish rosgraph_msgs/Clock on rt/clock");

@@ -16,6 +16,9 @@ using Clock = std::chrono::steady_clock;
 // Samples taken from DDS, not yet handed on; larger than the reader's history.
 constexpr size_t kQueue = 128;
 static_assert(kQueue > static_cast<size_t>(qos::kSensorSampleReader.depth), "queue too small");
+// A seq at most this far behind is a late copy of a resent sample; further back (or seq 0 / 1)
+// the simulator restarted.
+constexpr uint64_t kLateDuplicateWindow = 1000;
 
 int64_t WallNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -141,6 +144,10 @@ struct EstimatorLink::Impl {
       return SampleEvent::kDuplicate;
     }
     uint64_t suppressed = 0;
+    if (s.seq < expected_seq && s.seq > 1 && expected_seq - s.seq <= kLateDuplicateWindow) {
+      ++counters.duplicates;  // a late copy of an older resent sample: nothing to do
+      return SampleEvent::kLateDuplicate;
+    }
     if (s.seq < expected_seq) {
       ++counters.restarts;
       ++counters.seq_gaps;
@@ -244,6 +251,7 @@ SampleEvent EstimatorLink::NextSample(double timeout_s, SensorSample* out, Sampl
       continue;
     }
     const SampleEvent event = m.Classify(*out, now, info);
+    if (event == SampleEvent::kLateDuplicate) continue;
     m.backlog_dropped = false;
     if (event == SampleEvent::kDuplicate) return event;
     m.have_seq = true;

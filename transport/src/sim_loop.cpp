@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <thread>
@@ -64,7 +65,9 @@ SimLoop::SimLoop(const TransportOptions& transport, const SimLoopOptions& option
         Trim(options_.handshake_resend_s) + ", " + Trim(options_.outage_log_s) + ", " +
         Trim(options_.max_estimate_age_s) + ", " + Trim(options_.max_catchup_s) + ")");
   }
-  bridge_.SetMaxEstimateAge(options_.max_estimate_age_s);
+  // Lockstep: the simulated clock waits for every estimate, so none is ever stale.
+  bridge_.SetMaxEstimateAge(options_.mode == ClockMode::kLockstep ? 0.0
+                                                                  : options_.max_estimate_age_s);
 }
 
 SimLoop::~SimLoop() = default;
@@ -192,10 +195,28 @@ int SimLoop::Tick(const SensorSample& sample, const GroundTruth& truth, ContactE
   }
   if (options_.mode == ClockMode::kLockstep) {
     if (capacity < 1) throw TransportError("SimLoop::Tick: capacity must be >= 1");
-    if (!bridge_.WaitForEstimate(sample.seq, options_.estimate_timeout_s, out)) {
-      throw TransportError("lockstep: no estimate for sample seq " + std::to_string(sample.seq) +
-                           " within " + Trim(options_.estimate_timeout_s) + " s (" +
-                           bridge_.DescribeLink() + "); is estimator_service still running?");
+    // Best-effort samples and estimates: a round trip that takes much longer than usual lost a
+    // packet; resend the sample (the estimator answers a repeated seq with the same estimate).
+    const auto give_up = t0 + Seconds(options_.estimate_timeout_s);
+    bool resent = false;
+    for (;;) {
+      const double resend_s = std::max(options_.resend_min_s, rtt_mean_s_ + 4.0 * rtt_dev_s_);
+      const double left_s = std::chrono::duration<double>(give_up - Clock::now()).count();
+      if (bridge_.WaitForEstimate(sample.seq, std::min(resend_s, std::max(left_s, 0.0)), out)) {
+        break;
+      }
+      if (Clock::now() >= give_up) {
+        throw TransportError("lockstep: no estimate for sample seq " + std::to_string(sample.seq) +
+                             " within " + Trim(options_.estimate_timeout_s) + " s (" +
+                             bridge_.DescribeLink() + "); is estimator_service still running?");
+      }
+      bridge_.Resend();
+      resent = true;
+    }
+    if (!resent) {  // undisturbed round trips set the resend time (as TCP's RTO)
+      const double err_s = std::chrono::duration<double>(Clock::now() - t0).count() - rtt_mean_s_;
+      rtt_mean_s_ += err_s / 8.0;
+      rtt_dev_s_ += (std::abs(err_s) - rtt_dev_s_) / 4.0;
     }
     last_tick_ = Clock::now();
     work_us_.Add(std::chrono::duration<double, std::micro>(last_tick_ - t0).count());

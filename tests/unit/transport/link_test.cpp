@@ -100,7 +100,7 @@ TEST_F(LinkTest, SeqGapIsReportedAndCounted) {
   SimBridge bridge(options_);
   test::EchoEstimator estimator(options_);
   ASSERT_TRUE(bridge.WaitForEstimator(5.0));
-  const uint64_t seqs[] = {0, 1, 2, 3, 13, 14, 15, 5};  // forward gap of 9, then a restart
+  const uint64_t seqs[] = {0, 1, 2, 3, 13, 14, 15, 0};  // forward gap of 9, then a restart
   for (uint64_t k : seqs) {
     ASSERT_TRUE(bridge.Publish(test::MakeSample(k), test::MakeTruth(k)));
     ContactEstimate e;

@@ -40,6 +40,7 @@ enum class SampleEvent {
   kGap,        ///< *out holds a valid sample whose seq does not follow the previous one (long gap,
                ///< stale backlog dropped, or the simulator restarted): reset before using it
   kDuplicate,  ///< *out repeats the previous seq (the simulator resent it): answer it again
+  kLateDuplicate,  ///< internal: a late copy of an older seq, skipped (never returned)
 };
 
 /// More about the sample NextSample() returned.
@@ -67,7 +68,7 @@ struct EstimatorLinkCounters {
   uint64_t samples_superseded = 0;  ///< handed on with SampleInfo::superseded (not answered)
   uint64_t backlog_drops = 0;       ///< times a stale backlog was dropped
   uint64_t samples_dropped = 0;     ///< samples in those backlogs (never handed on)
-  uint64_t duplicates = 0;          ///< kDuplicate events
+  uint64_t duplicates = 0;          ///< kDuplicate events and late copies of older seqs
   uint64_t restarts = 0;            ///< seq went backwards (simulator restarted)
   uint64_t outages = 0;             ///< silences longer than outage_log_s that ended
   uint64_t estimates_published = 0;

@@ -1,7 +1,8 @@
 // The simulator's clock modes on top of SimBridge, so sim_server's main() only calls
 // Start() once, Tick() after every simulation step and Finish() at the end:
 //  - lockstep: Start() waits for the estimator; Tick() publishes sample k and waits for its
-//    estimate (timeout -> TransportError with a clear message). Deterministic, nothing lost.
+//    estimate, resending the sample when the answer is late (a lost packet), up to
+//    estimate_timeout_s (then TransportError with a clear message). Deterministic, nothing lost.
 //  - realtime: Tick() publishes, takes whatever estimates have arrived, then sleeps until the
 //    next 1 ms boundary of the wall clock. Never waits for the estimator; a late tick is
 //    counted and the following ticks catch up (no sleep) until back on the wall clock; beyond
@@ -37,6 +38,9 @@ struct SimLoopOptions {
   ClockMode mode = ClockMode::kLockstep;
   double period_s = 0.001;          ///< realtime tick period (1 kHz), s
   double estimate_timeout_s = 1.0;  ///< lockstep: longest wait for one estimate, s
+  /// lockstep: a sample unanswered for max(this, mean + 4 x mean deviation of the undisturbed
+  /// round trips) is resent, s
+  double resend_min_s = 0.0005;
   double connect_timeout_s = 30.0;  ///< lockstep: longest wait for the estimator at Start(), s
   /// realtime: SCHED_FIFO priority (1..99) of the thread calling Start()/Tick(); 0 = leave the
   /// scheduling alone. On a loaded machine this is what keeps the 1 kHz deadline (measured,
@@ -48,7 +52,7 @@ struct SimLoopOptions {
   /// handshakes its first sample this way.
   bool start_handshake = false;
   double handshake_resend_s = 0.05;  ///< resend period of the first sample, s
-  double max_estimate_age_s = 0.02;  ///< older estimates are stale (kEstimateStale), s
+  double max_estimate_age_s = 0.02;  ///< realtime/fast: older estimates are stale, s
   double outage_log_s = 0.1;         ///< no estimate for longer than this: an outage, s
   double max_catchup_s = 0.1;        ///< realtime: further behind the wall clock re-syncs, s
 };
@@ -122,6 +126,8 @@ class SimLoop {
   bool handshaken_ = false;
   bool in_outage_ = false;
   uint64_t last_seq_ = 0;
+  double rtt_mean_s_ = 0.0005;  // lockstep round trips without resend: smoothed mean, s
+  double rtt_dev_s_ = 0.0;      // ... and smoothed mean deviation, s
   int64_t outage_from_ns_ = 0;  // arrival of the last estimate before the outage
   uint64_t received_before_outage_ = 0;
 };

@@ -60,26 +60,28 @@ struct QosProfile {
 };
 
 /// QoS per topic, chosen so that
-///  - lockstep loses nothing: every project topic is RELIABLE;
-///  - realtime never blocks the simulator: every writer is KEEP_LAST with a small depth, so
-///    Cyclone's writer history never exceeds its throttling watermark and dds_write returns
-///    at once even when the estimator is slow or dead (old samples are overwritten instead);
-///  - ROS 2 tools match: a RELIABLE writer serves both the ROS default profile (RELIABLE,
-///    KEEP_LAST 10) and the sensor_data profile (BEST_EFFORT, KEEP_LAST 5) readers.
+///  - the 1 kHz loop never waits for a retransmission: sensor_sample and contact_estimate are
+///    BEST_EFFORT. Reliable delivery is in order, so one lost packet held every later sample
+///    back until a heartbeat / NACK / retransmit cycle repaired it (at 10 % loss: 45 ms per
+///    sample on average, up to the 1 s estimate timeout). Instead, lockstep resends a sample
+///    whose estimate is late (the estimator answers a repeated seq with the same estimate) and
+///    realtime bridges or resets on the gap (EstimatorLink);
+///  - realtime never blocks the simulator: every writer is KEEP_LAST with a small depth;
+///  - ROS 2 tools match the standard topics: those writers are RELIABLE, which serves both the
+///    ROS default profile (RELIABLE, KEEP_LAST 10) and sensor_data (BEST_EFFORT, KEEP_LAST 5).
+///    A ROS 2 reader of sensor_sample / contact_estimate needs the sensor_data profile.
 namespace qos {
-/// sensor_sample writer (sim): the ROS default profile.
-constexpr QosProfile kSensorSample{true, 10};
-/// sensor_sample reader (estimator): 100 samples (100 ms at 1 kHz) absorb a scheduling hiccup
-/// of the estimator without losing samples; a reader further behind loses the oldest, which
-/// shows up as a seq gap (observer reset, counted).
-constexpr QosProfile kSensorSampleReader{true, 100};
+/// sensor_sample writer (sim).
+constexpr QosProfile kSensorSample{false, 10};
+/// sensor_sample reader (estimator): 100 samples (100 ms at 1 kHz) of history; a reader further
+/// behind loses the oldest (EstimatorLink drops a backlog beyond its limit anyway).
+constexpr QosProfile kSensorSampleReader{false, 100};
 /// ground_truth: evaluation consumers only; same as the ROS default profile.
 constexpr QosProfile kGroundTruth{true, 10};
-/// contact_estimate writer (estimator): ROS default profile.
-constexpr QosProfile kContactEstimateWriter{true, 10};
-/// contact_estimate reader (sim): deeper, so a realtime tick that drains late loses no estimate
-/// (the latency statistics must see every answer).
-constexpr QosProfile kContactEstimateReader{true, 256};
+/// contact_estimate writer (estimator).
+constexpr QosProfile kContactEstimateWriter{false, 10};
+/// contact_estimate reader (sim): deep, so a realtime tick that drains late loses no estimate.
+constexpr QosProfile kContactEstimateReader{false, 256};
 /// sensor_msgs/Imu and JointState writers: reliable (serves sensor_data readers too), depth 5 as
 /// the sensor_data profile.
 constexpr QosProfile kRosSensor{true, 5};
