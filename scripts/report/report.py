@@ -136,6 +136,8 @@ def write_report(out_dir, folders, model_info, robot_yaml, estimator_yaml, seed)
         dds = plots.load_csv(os.path.join(folder, "estimates.csv"))
         replay = plots.load_csv(os.path.join(folder, "replay_estimates.csv"))
         eq = dds_equals_replay(dds, replay)
+        dds_path = os.path.join(folder, "dds_metrics.json")
+        scored = _load_json(dds_path) if os.path.exists(dds_path) else None
         compute = _stats(dds["compute_time_us"])
         entry = {"sim": {k: sim.get(k) for k in (
                      "duration_s", "samples", "realtime_factor", "max_loop_closure_error_m",
@@ -144,6 +146,10 @@ def write_report(out_dir, folders, model_info, robot_yaml, estimator_yaml, seed)
                  "e2e_latency_us": sim.get("e2e_latency_us"),
                  "estimator_compute_us": compute,
                  "dds_vs_replay": eq,
+                 "dds_scored": None if scored is None else {
+                     way: {k: scored[way][k] for k in ("single_leg_accuracy", "overall_accuracy",
+                                                       "coverage", "samples")}
+                     for way in ("answered", "controller_view")},
                  "evaluated_span_s": [met["final"]["t_begin_s"], met["final"]["t_end_s"]]}
         for detector in ("paper", "final"):
             m = met[detector]
@@ -243,14 +249,30 @@ def _markdown(summary, rows, figures, folders, thresholds, out_dir):
     # Timing
     L.append("## Compute time and end-to-end latency\n")
     L.append("| gait | estimator step p50 / p99 / max | DDS sample-to-estimate p50 / p99 / max | "
-             "answered / samples | DDS = replay (max abs diff) |")
+             "seqs answered / samples | DDS = replay by seq (max abs diff) |")
     L.append("|---|---|---|---|---|")
     for name, r in rows.items():
         c, e, q = r["estimator_compute_us"], r.get("e2e_latency_us") or {}, r["dds_vs_replay"]
         L.append(f"| {name} | {c['p50']:.1f} / {c['p99']:.1f} / {c['max']:.1f} us | "
                  f"{e.get('p50', 0):.1f} / {e.get('p99', 0):.1f} / {e.get('max', 0):.1f} us | "
-                 f"{q['dds_estimates']} / {r['sim']['samples']} | {q['max_abs_difference']:.3g} |")
+                 f"{q['matched_by_seq']} / {r['sim']['samples']} | {q['max_abs_difference']:.3g} |")
     L.append("")
+    if any(r.get("dds_scored") for r in rows.values()):
+        L.append("Scored over DDS (estimate_score, by seq, warm-up included): the answered "
+                 "samples with their own estimates, and every sample with the newest estimate the "
+                 "simulator had received before it (what a controller there would use).\n")
+        L.append("| gait | answered: single-leg / overall (coverage) | controller's view: "
+                 "single-leg / overall (coverage) |")
+        L.append("|---|---|---|")
+        for name, r in rows.items():
+            d = r.get("dds_scored")
+            if not d:
+                continue
+            a, c = d["answered"], d["controller_view"]
+            L.append(f"| {name} | {_pct(a['single_leg_accuracy'])} / {_pct(a['overall_accuracy'])} "
+                     f"({_pct(a['coverage'])}) | {_pct(c['single_leg_accuracy'])} / "
+                     f"{_pct(c['overall_accuracy'])} ({_pct(c['coverage'])}) |")
+        L.append("")
     # Simulation
     L.append("## The simulated runs\n")
     L.append("| gait | simulated | commanded / mean speed | fell | steps climbed | "
