@@ -210,10 +210,14 @@ bool SimBridge::WaitForEstimator(double timeout_s) {
 }
 
 bool SimBridge::Publish(const SensorSample& sample, const GroundTruth& truth) {
+  const bool ok = PublishSample(sample);
+  return PublishSecondary(truth) && ok;
+}
+
+bool SimBridge::PublishSample(const SensorSample& sample) {
   Impl& m = *impl_;
-  const TransportOptions& o = m.participant.options();
   m.sample_out = sample;
-  m.sample_out.robot_id = o.robot_id;
+  m.sample_out.robot_id = m.participant.options().robot_id;
   {
     std::lock_guard<std::mutex> lock(m.mutex);
     Impl::PublishRecord& rec = m.publish_ring[sample.seq % kPublishRing];
@@ -223,9 +227,19 @@ bool SimBridge::Publish(const SensorSample& sample, const GroundTruth& truth) {
     m.last_seq_published = sample.seq;
   }
   const int64_t w0 = NowNs();
-  bool ok = m.samples.Write(m.sample_out);
+  const bool ok = m.samples.Write(m.sample_out);
   const int64_t w1 = NowNs();
-  ok = m.truth.Write(truth, o.robot_id) && ok;
+  std::lock_guard<std::mutex> lock(m.mutex);
+  m.sample_write.Add(1e-3 * static_cast<double>(w1 - w0));
+  ++m.counters.samples_published;
+  if (!ok) ++m.counters.publish_failures;
+  return ok;
+}
+
+bool SimBridge::PublishSecondary(const GroundTruth& truth) {
+  Impl& m = *impl_;
+  const TransportOptions& o = m.participant.options();
+  bool ok = m.truth.Write(truth, o.robot_id);
   if (m.imu) {
     detail::ToImu(m.sample_out, detail::ImuCovariance{}, m.imu_frame.data(), &m.imu_msg);
     ok = dds_write(m.imu->writer, &m.imu_msg) == DDS_RETCODE_OK && ok;
@@ -233,13 +247,13 @@ bool SimBridge::Publish(const SensorSample& sample, const GroundTruth& truth) {
     ok = dds_write(m.joints->writer, &m.joint_msg) == DDS_RETCODE_OK && ok;
   }
   if (m.clock) {
-    m.clock_msg.clock = detail::ToRosTime(sample.stamp_s);
+    m.clock_msg.clock = detail::ToRosTime(m.sample_out.stamp_s);
     ok = dds_write(m.clock->writer, &m.clock_msg) == DDS_RETCODE_OK && ok;
   }
-  std::lock_guard<std::mutex> lock(m.mutex);
-  m.sample_write.Add(1e-3 * static_cast<double>(w1 - w0));
-  ++m.counters.samples_published;
-  if (!ok) ++m.counters.publish_failures;
+  if (!ok) {
+    std::lock_guard<std::mutex> lock(m.mutex);
+    ++m.counters.publish_failures;
+  }
   return ok;
 }
 

@@ -182,7 +182,13 @@ int SimLoop::Tick(const SensorSample& sample, const GroundTruth& truth, ContactE
                   int capacity) {
   const long switches0 = VoluntarySwitches();
   const auto t0 = Clock::now();
-  bridge_.Publish(sample, truth);
+  // Lockstep: the secondary topics go out after the estimate is in, off the critical path.
+  const bool lockstep = options_.mode == ClockMode::kLockstep && handshaken_;
+  if (lockstep) {
+    bridge_.PublishSample(sample);
+  } else {
+    bridge_.Publish(sample, truth);
+  }
   last_seq_ = sample.seq;
   ++stats_.ticks;
   const bool handshake = options_.mode == ClockMode::kLockstep || options_.start_handshake;
@@ -200,7 +206,10 @@ int SimLoop::Tick(const SensorSample& sample, const GroundTruth& truth, ContactE
     const auto give_up = t0 + Seconds(options_.estimate_timeout_s);
     bool resent = false;
     for (;;) {
-      const double resend_s = std::max(options_.resend_min_s, rtt_mean_s_ + 4.0 * rtt_dev_s_);
+      // A load spike inflates the deviation: never wait more than 3 mean round trips.
+      const double resend_s = std::max(
+          options_.resend_min_s,
+          std::min(rtt_mean_s_ + 4.0 * rtt_dev_s_, 3.0 * rtt_mean_s_ + options_.resend_min_s));
       const double left_s = std::chrono::duration<double>(give_up - Clock::now()).count();
       if (bridge_.WaitForEstimate(sample.seq, std::min(resend_s, std::max(left_s, 0.0)), out)) {
         break;
@@ -218,6 +227,7 @@ int SimLoop::Tick(const SensorSample& sample, const GroundTruth& truth, ContactE
       rtt_mean_s_ += err_s / 8.0;
       rtt_dev_s_ += (std::abs(err_s) - rtt_dev_s_) / 4.0;
     }
+    bridge_.PublishSecondary(truth);
     last_tick_ = Clock::now();
     work_us_.Add(std::chrono::duration<double, std::micro>(last_tick_ - t0).count());
     return 1;

@@ -36,55 +36,57 @@ class DegradationTest : public ::testing::Test {
     }
     std::this_thread::sleep_for(milliseconds(200));
   }
+  // A simulator side and an estimator link (default options), connected.
+  void Connect() {
+    bridge_ = std::make_unique<SimBridge>(options_);
+    link_ = std::make_unique<EstimatorLink>(options_, SampleLimits{});
+    ASSERT_TRUE(bridge_->WaitForEstimator(5.0));
+  }
   TransportOptions options_;
+  std::unique_ptr<SimBridge> bridge_;
+  std::unique_ptr<EstimatorLink> link_;
 };
 
 TEST_F(DegradationTest, StaleBacklogIsDroppedAndTheNewestHandedOnWithReset) {
-  SimBridge bridge(options_);
-  EstimatorLink link(options_, SampleLimits{});  // backlog_max_samples 20
-  ASSERT_TRUE(bridge.WaitForEstimator(5.0));
+  Connect();  // backlog_max_samples 20, bridge_max_samples 5
   SensorSample s;
   SampleInfo info;
-  PublishRange(&bridge, 0, 1);
-  ASSERT_EQ(link.NextSample(2.0, &s, &info), SampleEvent::kSample);
-  PublishRange(&bridge, 1, 61);  // 60 samples queue up while "the estimator is stopped"
-  EXPECT_EQ(link.NextSample(2.0, &s, &info), SampleEvent::kGap);
+  PublishRange(bridge_.get(), 0, 1);
+  ASSERT_EQ(link_->NextSample(2.0, &s, &info), SampleEvent::kSample);
+  PublishRange(bridge_.get(), 1, 61);  // 60 samples queue up while "the estimator is stopped"
+  EXPECT_EQ(link_->NextSample(2.0, &s, &info), SampleEvent::kGap);
   EXPECT_EQ(s.seq, 60u);
   EXPECT_EQ(info.missing, 59u);
   EXPECT_FALSE(info.superseded);
-  EXPECT_EQ(link.counters().backlog_drops, 1u);
-  EXPECT_EQ(link.counters().samples_dropped, 59u);
-  EXPECT_EQ(link.NextSample(0.05, &s, &info), SampleEvent::kTimeout);
+  EXPECT_EQ(link_->counters().backlog_drops, 1u);
+  EXPECT_EQ(link_->counters().samples_dropped, 59u);
+  EXPECT_EQ(link_->NextSample(0.05, &s, &info), SampleEvent::kTimeout);
 }
 
 TEST_F(DegradationTest, SmallBacklogIsSteppedButOnlyItsNewestAnswered) {
-  SimBridge bridge(options_);
-  EstimatorLink link(options_, SampleLimits{});
-  ASSERT_TRUE(bridge.WaitForEstimator(5.0));
+  Connect();  // backlog_max_samples 20, bridge_max_samples 5
   SensorSample s;
   SampleInfo info;
-  PublishRange(&bridge, 0, 1);
-  ASSERT_EQ(link.NextSample(2.0, &s, &info), SampleEvent::kSample);
-  PublishRange(&bridge, 1, 6);
+  PublishRange(bridge_.get(), 0, 1);
+  ASSERT_EQ(link_->NextSample(2.0, &s, &info), SampleEvent::kSample);
+  PublishRange(bridge_.get(), 1, 6);
   for (uint64_t k = 1; k < 6; ++k) {
-    ASSERT_EQ(link.NextSample(2.0, &s, &info), SampleEvent::kSample) << k;
+    ASSERT_EQ(link_->NextSample(2.0, &s, &info), SampleEvent::kSample) << k;
     EXPECT_EQ(s.seq, k);
     EXPECT_EQ(info.missing, 0u);
     EXPECT_EQ(info.superseded, k < 5) << k;
   }
-  EXPECT_EQ(link.counters().samples_superseded, 4u);
-  EXPECT_EQ(link.counters().samples_dropped, 0u);
+  EXPECT_EQ(link_->counters().samples_superseded, 4u);
+  EXPECT_EQ(link_->counters().samples_dropped, 0u);
 }
 
 TEST_F(DegradationTest, ShortGapIsHandedOnForBridgingLongGapResets) {
-  SimBridge bridge(options_);
-  EstimatorLink link(options_, SampleLimits{});  // bridge_max_samples 5
-  ASSERT_TRUE(bridge.WaitForEstimator(5.0));
+  Connect();  // backlog_max_samples 20, bridge_max_samples 5
   SensorSample s;
   SampleInfo info;
   for (uint64_t k : {0u, 1u, 5u, 12u}) {  // 3 lost (bridged), then 6 lost (reset)
-    ASSERT_TRUE(bridge.Publish(test::MakeSample(k), test::MakeTruth(k)));
-    const SampleEvent ev = link.NextSample(2.0, &s, &info);
+    ASSERT_TRUE(bridge_->Publish(test::MakeSample(k), test::MakeTruth(k)));
+    const SampleEvent ev = link_->NextSample(2.0, &s, &info);
     ASSERT_EQ(s.seq, k);
     if (k == 5) {
       EXPECT_EQ(ev, SampleEvent::kSample);
@@ -96,9 +98,9 @@ TEST_F(DegradationTest, ShortGapIsHandedOnForBridgingLongGapResets) {
       EXPECT_EQ(ev, SampleEvent::kSample);
     }
   }
-  EXPECT_EQ(link.counters().gaps_bridged, 1u);
-  EXPECT_EQ(link.counters().seq_gaps, 1u);
-  EXPECT_EQ(link.counters().samples_missing, 9u);
+  EXPECT_EQ(link_->counters().gaps_bridged, 1u);
+  EXPECT_EQ(link_->counters().seq_gaps, 1u);
+  EXPECT_EQ(link_->counters().samples_missing, 9u);
 }
 
 TEST(GapBridge, InterpolatesFieldsAndKeepsTheQuaternionUnit) {
@@ -120,43 +122,39 @@ TEST(GapBridge, InterpolatesFieldsAndKeepsTheQuaternionUnit) {
 }
 
 TEST_F(DegradationTest, LateEstimateIsMarkedStaleAndCounted) {
-  SimBridge bridge(options_);
-  bridge.SetMaxEstimateAge(0.02);
-  EstimatorLink link(options_, SampleLimits{});
-  ASSERT_TRUE(bridge.WaitForEstimator(5.0));
+  Connect();
+  bridge_->SetMaxEstimateAge(0.02);
   SensorSample s;
   ContactEstimate e;
   for (uint64_t k = 0; k < 2; ++k) {
-    ASSERT_TRUE(bridge.Publish(test::MakeSample(k), test::MakeTruth(k)));
-    ASSERT_NE(link.NextSample(2.0, &s), SampleEvent::kTimeout);
+    ASSERT_TRUE(bridge_->Publish(test::MakeSample(k), test::MakeTruth(k)));
+    ASSERT_NE(link_->NextSample(2.0, &s), SampleEvent::kTimeout);
     if (k == 1) std::this_thread::sleep_for(milliseconds(40));  // answer 40 ms late
-    ASSERT_TRUE(link.Publish(test::MakeEstimate(s.seq)));
-    ASSERT_TRUE(bridge.WaitForEstimate(k, 2.0, &e));
+    ASSERT_TRUE(link_->Publish(test::MakeEstimate(s.seq)));
+    ASSERT_TRUE(bridge_->WaitForEstimate(k, 2.0, &e));
     EXPECT_EQ((e.status & kEstimateStale) != 0, k == 1) << "seq " << k;
   }
-  EXPECT_EQ(bridge.counters().estimates_stale, 1u);
+  EXPECT_EQ(bridge_->counters().estimates_stale, 1u);
 }
 
 TEST_F(DegradationTest, ResentSampleIsAnsweredAgainAndTheSecondAnswerDropped) {
-  SimBridge bridge(options_);
-  EstimatorLink link(options_, SampleLimits{});
-  ASSERT_TRUE(bridge.WaitForEstimator(5.0));
+  Connect();
   SensorSample s;
   ContactEstimate e;
-  ASSERT_TRUE(bridge.Publish(test::MakeSample(0), test::MakeTruth(0)));
-  ASSERT_EQ(link.NextSample(2.0, &s), SampleEvent::kSample);
-  ASSERT_TRUE(link.Publish(test::MakeEstimate(0)));
-  ASSERT_TRUE(bridge.WaitForEstimate(0, 2.0, &e));
-  ASSERT_TRUE(bridge.Resend());
-  ASSERT_EQ(link.NextSample(2.0, &s), SampleEvent::kDuplicate);
+  ASSERT_TRUE(bridge_->Publish(test::MakeSample(0), test::MakeTruth(0)));
+  ASSERT_EQ(link_->NextSample(2.0, &s), SampleEvent::kSample);
+  ASSERT_TRUE(link_->Publish(test::MakeEstimate(0)));
+  ASSERT_TRUE(bridge_->WaitForEstimate(0, 2.0, &e));
+  ASSERT_TRUE(bridge_->Resend());
+  ASSERT_EQ(link_->NextSample(2.0, &s), SampleEvent::kDuplicate);
   EXPECT_EQ(s.seq, 0u);
-  ASSERT_TRUE(link.Publish(test::MakeEstimate(0)));
+  ASSERT_TRUE(link_->Publish(test::MakeEstimate(0)));
   std::this_thread::sleep_for(milliseconds(200));
   ContactEstimate polled[4];
-  EXPECT_EQ(bridge.PollEstimates(polled, 4), 0);
-  EXPECT_EQ(bridge.counters().estimates_duplicate, 1u);
-  EXPECT_EQ(link.counters().duplicates, 1u);
-  EXPECT_EQ(link.counters().seq_gaps, 0u);
+  EXPECT_EQ(bridge_->PollEstimates(polled, 4), 0);
+  EXPECT_EQ(bridge_->counters().estimates_duplicate, 1u);
+  EXPECT_EQ(link_->counters().duplicates, 1u);
+  EXPECT_EQ(link_->counters().seq_gaps, 0u);
 }
 
 // The estimator starts 0.5 s after the simulator: with the start handshake the realtime loop

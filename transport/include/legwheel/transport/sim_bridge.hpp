@@ -72,6 +72,11 @@ class SimBridge {
   /// Records the publish time of sample.seq for the latency statistics. Never blocks (KEEP_LAST
   /// writers); returns false if any write failed (counted).
   bool Publish(const SensorSample& sample, const GroundTruth& truth);
+  /// The two halves of Publish(): the sample alone (the latency-critical write; records the
+  /// publish time), then ground truth, Imu, JointState and Clock for the sample last given to
+  /// PublishSample(). Lockstep writes the second half while it would otherwise wait.
+  bool PublishSample(const SensorSample& sample);
+  bool PublishSecondary(const GroundTruth& truth);
 
   /// Publishes the last sensor sample again (same seq; only sensor_sample), for the start
   /// handshake. The estimator answers a repeated seq with the same estimate.

@@ -39,7 +39,7 @@ struct SimLoopOptions {
   double period_s = 0.001;          ///< realtime tick period (1 kHz), s
   double estimate_timeout_s = 1.0;  ///< lockstep: longest wait for one estimate, s
   /// lockstep: a sample unanswered for max(this, mean + 4 x mean deviation of the undisturbed
-  /// round trips) is resent, s
+  /// round trips, at most 3 x mean + this) is resent, s
   double resend_min_s = 0.0005;
   double connect_timeout_s = 30.0;  ///< lockstep: longest wait for the estimator at Start(), s
   /// realtime: SCHED_FIFO priority (1..99) of the thread calling Start()/Tick(); 0 = leave the
