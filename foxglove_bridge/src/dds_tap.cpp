@@ -75,7 +75,9 @@ DdsTap::DdsTap(uint32_t domain, std::vector<TopicSpec> topics, Callback callback
     guard_ = Check(dds_create_guardcondition(participant_), "create guard condition");
     Check(dds_waitset_attach(waitset_, guard_, 0), "attach guard condition");
     dds_qos_t* qos = dds_create_qos();
-    dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+    // Best-effort: matches both the reliable writers and the best-effort loop topics
+    // (sensor_sample, contact_estimate; transport_options.hpp).
+    dds_qset_reliability(qos, DDS_RELIABILITY_BEST_EFFORT, DDS_SECS(1));
     dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, kReaderDepth);
     dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
     const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
