@@ -27,6 +27,8 @@ MOVE_TARGETS = {"climb_rim": (0.95, 0.85, 0.015), "transform": (0.97, 0.90, 0.01
 TRANSITION_TARGETS = (0.90, 0.75)
 MIN_LIFTOFFS = 20
 SETTLE_S = 2.0
+# EstimateStatus bit the simulator sets on an estimate that arrived too late (types.hpp).
+ESTIMATE_STALE_BIT = 1 << 4
 
 
 def _load_json(path):
@@ -59,16 +61,31 @@ def _stats(values):
 
 
 def dds_equals_replay(dds, replay):
-    """Largest absolute difference between the DDS estimates and the offline replay over every
-    numeric column except the compute time, and whether every sample was answered."""
-    n = min(len(dds["seq"]), len(replay["seq"]))
+    """Compares the DDS estimates with the offline replay sample by sample, matched by seq
+    (not by row: a realtime run may lack some seqs or hold a seq twice). Returns the largest
+    absolute difference over every numeric column except the compute time and the status bits
+    the transport adds (stale), and how many seqs were answered, missing or repeated."""
+    rseq = replay["seq"].astype(np.int64)
+    dseq = dds["seq"].astype(np.int64)
+    row_of = {int(s): i for i, s in enumerate(rseq)}
+    uniq, first = np.unique(dseq, return_index=True)
+    rows = np.array([row_of.get(int(s), -1) for s in uniq], dtype=np.int64)
+    known = rows >= 0
+    d_idx, r_idx = first[known], rows[known]
     worst = 0.0
     for name, col in replay.items():
-        if name == "compute_time_us" or name not in dds:
+        if name in ("compute_time_us", "status") or name not in dds or d_idx.size == 0:
             continue
-        diff = np.abs(dds[name][:n] - col[:n])
-        worst = max(worst, float(np.nanmax(diff)) if n else 0.0)
-    return {"dds_estimates": int(len(dds["seq"])), "replay_estimates": int(len(replay["seq"])),
+        diff = np.abs(dds[name][d_idx] - col[r_idx])
+        worst = max(worst, float(np.nanmax(diff)))
+    if "status" in dds and d_idx.size:
+        mask = ~np.int64(ESTIMATE_STALE_BIT)
+        ds = dds["status"][d_idx].astype(np.int64) & mask
+        rs = replay["status"][r_idx].astype(np.int64) & mask
+        worst = max(worst, float(np.max(np.abs(ds - rs))))
+    return {"dds_estimates": int(len(dseq)), "replay_estimates": int(len(rseq)),
+            "matched_by_seq": int(d_idx.size), "missing_seqs": int(len(rseq) - d_idx.size),
+            "repeated_seqs": int(len(dseq) - len(uniq)), "unknown_seqs": int((~known).sum()),
             "max_abs_difference": worst}
 
 
@@ -129,6 +146,8 @@ def write_report(out_dir, folders, model_info, robot_yaml, estimator_yaml, seed)
         dds = plots.load_csv(os.path.join(folder, "estimates.csv"))
         replay = plots.load_csv(os.path.join(folder, "replay_estimates.csv"))
         eq = dds_equals_replay(dds, replay)
+        dds_path = os.path.join(folder, "dds_metrics.json")
+        scored = _load_json(dds_path) if os.path.exists(dds_path) else None
         compute = _stats(dds["compute_time_us"])
         entry = {"sim": {k: sim.get(k) for k in (
                      "duration_s", "samples", "realtime_factor", "max_loop_closure_error_m",
@@ -137,6 +156,10 @@ def write_report(out_dir, folders, model_info, robot_yaml, estimator_yaml, seed)
                  "e2e_latency_us": sim.get("e2e_latency_us"),
                  "estimator_compute_us": compute,
                  "dds_vs_replay": eq,
+                 "dds_scored": None if scored is None else {
+                     way: {k: scored[way][k] for k in ("single_leg_accuracy", "overall_accuracy",
+                                                       "coverage", "samples")}
+                     for way in ("answered", "controller_view")},
                  "evaluated_span_s": [met["final"]["t_begin_s"], met["final"]["t_end_s"]]}
         for detector in ("paper", "final"):
             m = met[detector]
@@ -246,14 +269,30 @@ def _markdown(summary, rows, figures, folders, thresholds, out_dir):
     # Timing
     L.append("## Compute time and end-to-end latency\n")
     L.append("| gait | estimator step p50 / p99 / max | DDS sample-to-estimate p50 / p99 / max | "
-             "answered / samples | DDS = replay (max abs diff) |")
+             "seqs answered / samples | DDS = replay by seq (max abs diff) |")
     L.append("|---|---|---|---|---|")
     for name, r in rows.items():
         c, e, q = r["estimator_compute_us"], r.get("e2e_latency_us") or {}, r["dds_vs_replay"]
         L.append(f"| {name} | {c['p50']:.1f} / {c['p99']:.1f} / {c['max']:.1f} us | "
                  f"{e.get('p50', 0):.1f} / {e.get('p99', 0):.1f} / {e.get('max', 0):.1f} us | "
-                 f"{q['dds_estimates']} / {r['sim']['samples']} | {q['max_abs_difference']:.3g} |")
+                 f"{q['matched_by_seq']} / {r['sim']['samples']} | {q['max_abs_difference']:.3g} |")
     L.append("")
+    if any(r.get("dds_scored") for r in rows.values()):
+        L.append("Scored over DDS (estimate_score, by seq, warm-up included): the answered "
+                 "samples with their own estimates, and every sample with the newest estimate the "
+                 "simulator had received before it (what a controller there would use).\n")
+        L.append("| gait | answered: single-leg / overall (coverage) | controller's view: "
+                 "single-leg / overall (coverage) |")
+        L.append("|---|---|---|")
+        for name, r in rows.items():
+            d = r.get("dds_scored")
+            if not d:
+                continue
+            a, c = d["answered"], d["controller_view"]
+            L.append(f"| {name} | {_pct(a['single_leg_accuracy'])} / {_pct(a['overall_accuracy'])} "
+                     f"({_pct(a['coverage'])}) | {_pct(c['single_leg_accuracy'])} / "
+                     f"{_pct(c['overall_accuracy'])} ({_pct(c['coverage'])}) |")
+        L.append("")
     # Simulation
     L.append("## The simulated runs\n")
     L.append("| gait | simulated | commanded / mean speed | fell | steps climbed | "

@@ -150,11 +150,15 @@ try {
   await sleep(500);
   check(seqs.length > before + 50, `the stream stalled after the bad clients (${before} -> ${seqs.length})`);
   check(seqs.length >= 100, `only ${seqs.length} contact estimates decoded`);
+  // Lockstep resends a sample whose answer is late and the estimator answers it again, so a seq
+  // may arrive twice in a row; it never goes back, and the distinct seqs increase.
   let increasing = true;
-  for (let i = 1; i < seqs.length; i++) if (!(seqs[i] > seqs[i - 1])) { increasing = false; break; }
-  check(increasing, "contact_estimate seq values do not increase");
+  for (let i = 1; i < seqs.length; i++) if (seqs[i] < seqs[i - 1]) { increasing = false; break; }
+  const distinct = new Set(seqs).size;
+  check(increasing, "contact_estimate seq values go backwards");
+  check(distinct >= 100, `only ${distinct} distinct contact estimate seqs`);
   check(imuCount > 100 && imuFrame === `${ns}/base_link`, `imu: ${imuCount} messages, frame '${imuFrame}'`);
-  console.log(`decoded ${seqs.length} contact estimates (seq ${seqs[0]}..${seqs[seqs.length - 1]}, increasing: ${increasing}) and ${imuCount} IMU messages; ${before} before the bad clients`);
+  console.log(`decoded ${seqs.length} contact estimates (${distinct} distinct, seq ${seqs[0]}..${seqs[seqs.length - 1]}, increasing: ${increasing}) and ${imuCount} IMU messages; ${before} before the bad clients`);
 
   // Still serving: the bridge runs and a new client gets the channels.
   check(bridge.exitCode === null, `foxglove_bridge exited (${bridge.exitCode})`);
