@@ -15,14 +15,15 @@ detector:
   eps_tau_beta_nm: 1.5         # paper detector (eq. 12) on the cutoff_hz channel
   eps_force_n: 15.0
   min_drm_dtheta_m: 0.02
-  # Final detector: HMM on the Euclidean norm of (tau_beta / 2.1 N m, F_Rm / 10 N) from the
-  # 55 Hz channel; tuned on the seed-1 recordings of walk/hybrid/trot/climb (README.md).
-  final_eps_tau_beta_nm: 2.1   # 0 = eps_tau_beta_nm
+  # Final detector: HMM on the Euclidean norm of (tau_beta / 2.12 N m, F_Rm / 10 N) from the
+  # 55 Hz channel; tuned with detector_tune --search on the tuning set (walk/hybrid/trot x
+  # nominal, noise x1.5 and x2.5, payload +3 kg, seed 11; estimator_service/README.md).
+  final_eps_tau_beta_nm: 2.12   # 0 = eps_tau_beta_nm
   final_eps_force_n: 10.0      # 0 = eps_force_n
   score_euclidean: true        # sqrt(a^2 + b^2) instead of max(a, b)
-  score_slope: 5.5
-  exit_score: 1.4              # stance kept until the score falls below this (> 1: early lift-off)
-  p_touchdown: 0.05
+  score_slope: 3.6
+  exit_score: 1.39              # stance kept until the score falls below this (> 1: early lift-off)
+  p_touchdown: 0.038
   p_liftoff: 0.05
   p_enter: 0.9
   p_exit: 0.3
@@ -36,6 +37,10 @@ detector:
   stop_weight_fraction: 0.5
   stop_theta_tol_deg: 1.0
   stop_height_band_m: 0.025
+adaptation:                    # online noise and payload estimates (final detector only;
+                               # estimator_service/README.md)
+  threshold_exponent: 0.08     # final thresholds x s^this, s = encoder noise scale (>= 1)
+  mass_dead_band_kg: 0.5
 localisation:
   enabled: true
   search: fast                 # fast | brute

@@ -5,6 +5,8 @@ add_library(legwheel_estimator
   src/dynamics.cpp
   src/observer.cpp
   src/localisation.cpp
+  src/adaptation.cpp
+  src/adaptation_config.cpp
   src/estimator.cpp)
 target_include_directories(legwheel_estimator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                               PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -32,6 +32,14 @@ std::vector<legwheel::ContactEstimate> Run(const legwheel::RobotDescription& rob
     writer.Write(out[k]);
   }
   writer.Flush();
+  if (mode == legwheel::DetectorMode::kFinal && cfg.adaptation.enabled) {
+    const legwheel::AdaptationState a = est.adaptation_state();
+    legwheel::GetLogger("estimator_replay")
+        ->info(
+            "adaptation at the end: encoder noise {:.5f} rad (scale {:.2f}), payload {:.2f} kg "
+            "(raw {:.2f} kg)",
+            a.encoder_sigma_rad, a.noise_scale, a.payload_kg, a.payload_raw_kg);
+  }
   return out;
 }
 

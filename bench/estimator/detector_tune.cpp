@@ -1,61 +1,212 @@
 // detector_tune: offline tuning of the contact-state detectors over several recordings.
-// Loads every recording once (sensors.csv, truth.csv), then reads estimator config paths from
-// stdin, one per line, and prints per recording the single-leg / overall accuracy of the paper
-// and final detectors (localisation off: detection only), plus the worst margin of the final
-// detector over max(paper detector, paper Table II).
-//   detector_tune [--robot config/robot.yaml] DIR:PERIOD [DIR:PERIOD ...] < configs.txt
+// Loads every recording once (sensors.csv, truth.csv; the gait is the first path component
+// named walk|hybrid|trot|climb|wheel or starting with "<gait>__", as the robustness cells).
+//   detector_tune [--robot FILE] DIR:PERIOD [DIR:PERIOD ...] < configs.txt
+//     reads estimator config paths from stdin, one per line, and prints per recording the
+//     single-leg / overall accuracy of the paper and final detectors (localisation off:
+//     detection only), plus the worst margin of the final detector over Table II.
+//   detector_tune --search N [--start FILE] [--seed S] [--robot FILE] DIR:PERIOD ...
+//     searches the final detector's parameters (thresholds, HMM slope, exit score, transition
+//     probabilities, the noise-threshold exponent of the adaptation) over the given recordings
+//     (the tuning set: scripts/robustness run --matrix tuning --keep-recordings), N random +
+//     local steps from --start (default config/estimator.yaml), objective: the worst margin
+//     of the final overall accuracy over Table II plus a tenth of the mean margin, and prints
+//     what it chose as estimator.yaml lines.
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "legwheel/estimator/estimator.hpp"
 #include "legwheel/evaluation/metrics.hpp"
 #include "legwheel/recording.hpp"
 
+namespace {
+
+struct Rec {
+  std::string dir, gait;
+  double period = 0.0;
+  std::vector<legwheel::SensorSample> s;
+  std::vector<legwheel::GroundTruth> t;
+  double paper_single = 0.0, paper_overall = 0.0;  // Table II, 0 = none
+};
+
+std::string GaitOf(const std::string& dir) {
+  for (const char* g : {"walk", "hybrid", "trot", "climb", "wheel"}) {
+    const std::string name(g);
+    size_t pos = 0;
+    while ((pos = dir.find(name, pos)) != std::string::npos) {
+      const bool start = pos == 0 || dir[pos - 1] == '/';
+      const size_t end = pos + name.size();
+      const bool stop = end == dir.size() || dir[end] == '/' || dir.compare(end, 2, "__") == 0;
+      if (start && stop) return name;
+      pos = end;
+    }
+  }
+  return "";
+}
+
+Rec LoadRec(const std::string& arg) {
+  Rec r;
+  const auto c = arg.rfind(':');
+  r.dir = arg.substr(0, c);
+  r.period = c == std::string::npos ? 0.0 : std::stod(arg.substr(c + 1));
+  r.gait = GaitOf(r.dir);
+  const struct {
+    const char* gait;
+    double single, overall;
+  } table_ii[] = {{"walk", 0.9916, 0.9676},
+                  {"hybrid", 0.9504, 0.8028},
+                  {"trot", 0.9730, 0.8920},
+                  {"climb", 0.9260, 0.7924}};
+  for (const auto& t : table_ii) {
+    if (r.gait == t.gait) {
+      r.paper_single = t.single;
+      r.paper_overall = t.overall;
+    }
+  }
+  r.s = legwheel::ReadCsv<legwheel::SensorSample>(r.dir + "/" + legwheel::kSensorsCsv);
+  r.t = legwheel::ReadCsv<legwheel::GroundTruth>(r.dir + "/" + legwheel::kTruthCsv);
+  return r;
+}
+
+legwheel::EvaluationResult Detect(const legwheel::RobotDescription& robot,
+                                  legwheel::EstimatorConfig cfg, legwheel::DetectorMode mode,
+                                  const Rec& r) {
+  cfg.localisation.enabled = false;
+  cfg.detector.mode = mode;
+  legwheel::Estimator est(robot, cfg);
+  std::vector<legwheel::ContactEstimate> e(r.s.size());
+  for (size_t k = 0; k < r.s.size(); ++k) est.Step(r.s[k], &e[k]);
+  legwheel::EvaluationOptions opt;
+  opt.settle_time_s = 2.0;
+  opt.cycle_period_s = r.period;
+  return legwheel::Evaluate(r.t, e, opt);
+}
+
+// The search's objective: worst margin of the final detector's single-leg and overall
+// accuracy over Table II, plus a tenth of the mean overall margin (fractions). Recordings of
+// nominal conditions (a "__nominal__" cell) must not lose more than 0.2 points against
+// `nominal_floor` (the start config's figures, filled on the first call): -1e9 otherwise.
+double Objective(const legwheel::RobotDescription& robot, const legwheel::EstimatorConfig& cfg,
+                 const std::vector<Rec>& recs, std::string* detail,
+                 std::vector<std::pair<double, double>>* nominal_floor) {
+  double worst = 1e9, sum = 0.0;
+  int n = 0;
+  const bool fill = nominal_floor->empty();
+  if (fill) nominal_floor->assign(recs.size(), {0.0, 0.0});
+  for (size_t i = 0; i < recs.size(); ++i) {
+    const Rec& r = recs[i];
+    if (r.paper_overall == 0.0) continue;
+    const auto m = Detect(robot, cfg, legwheel::DetectorMode::kFinal, r);
+    if (fill) (*nominal_floor)[i] = {m.single_leg_accuracy, m.overall_accuracy};
+    if (r.dir.find("__nominal__") != std::string::npos &&
+        (m.single_leg_accuracy < (*nominal_floor)[i].first - 0.002 ||
+         m.overall_accuracy < (*nominal_floor)[i].second - 0.002))
+      return -1e9;
+    const double ms = m.single_leg_accuracy - r.paper_single;
+    const double mo = m.overall_accuracy - r.paper_overall;
+    worst = std::min(worst, std::min(ms, mo));
+    sum += mo;
+    ++n;
+    if (detail) {
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "  %-60s final %.2f / %.2f %%\n", r.dir.c_str(),
+                    100 * m.single_leg_accuracy, 100 * m.overall_accuracy);
+      *detail += buf;
+    }
+  }
+  return n ? worst + 0.1 * sum / n : 0.0;
+}
+
+struct Param {
+  const char* key;
+  double* value;
+  double lo, hi;
+  bool log_scale;
+};
+
+std::vector<Param> Params(legwheel::EstimatorConfig* c) {
+  auto& d = c->detector;
+  return {{"detector.final_eps_tau_beta_nm", &d.final_eps_tau_beta_nm, 0.8, 5.0, true},
+          {"detector.final_eps_force_n", &d.final_eps_force_n, 4.0, 30.0, true},
+          {"detector.score_slope", &d.score_slope, 1.0, 20.0, true},
+          {"detector.exit_score", &d.exit_score, 0.5, 2.5, false},
+          {"detector.p_touchdown", &d.p_touchdown, 0.005, 0.3, true},
+          {"detector.p_liftoff", &d.p_liftoff, 0.005, 0.3, true},
+          {"adaptation.threshold_exponent", &c->adaptation.threshold_exponent, 0.0, 1.5, false}};
+}
+
+int Search(const legwheel::RobotDescription& robot, const std::vector<Rec>& recs, int steps,
+           const std::string& start, unsigned seed) {
+  legwheel::EstimatorConfig best = legwheel::LoadEstimatorConfig(start);
+  std::vector<std::pair<double, double>> floor;
+  double best_obj = Objective(robot, best, recs, nullptr, &floor);
+  std::printf("start %s: objective %+.3f %%\n", start.c_str(), 100 * best_obj);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> nrm(0.0, 1.0);
+  for (int it = 0; it < steps; ++it) {
+    legwheel::EstimatorConfig cand = best;
+    auto ps = Params(&cand);
+    // Every third step a random draw of one parameter over its range, otherwise a local
+    // step of 1-3 parameters.
+    const int changes = it % 3 == 0 ? 1 : 1 + static_cast<int>(u(rng) * 3);
+    for (int k = 0; k < changes; ++k) {
+      Param& p = ps[static_cast<size_t>(u(rng) * ps.size()) % ps.size()];
+      double v;
+      if (it % 3 == 0) {
+        v = p.log_scale ? p.lo * std::pow(p.hi / p.lo, u(rng)) : p.lo + (p.hi - p.lo) * u(rng);
+      } else {
+        v = p.log_scale ? *p.value * std::exp(0.15 * nrm(rng))
+                        : *p.value + 0.08 * (p.hi - p.lo) * nrm(rng);
+      }
+      *p.value = std::min(p.hi, std::max(p.lo, v));
+    }
+    if (cand.detector.p_exit >= cand.detector.p_enter) continue;
+    const double obj = Objective(robot, cand, recs, nullptr, &floor);
+    if (obj > best_obj) {
+      best_obj = obj;
+      best = cand;
+      std::printf("step %d: objective %+.3f %%\n", it, 100 * obj);
+      std::fflush(stdout);
+    }
+  }
+  std::string detail;
+  Objective(robot, best, recs, &detail, &floor);
+  std::printf("chosen (objective %+.3f %% over %zu tuning recordings):\n%s", 100 * best_obj,
+              recs.size(), detail.c_str());
+  for (const Param& p : Params(&best)) std::printf("%s: %.4g\n", p.key, *p.value);
+  return 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   std::string robot_path = legwheel::DefaultConfigPath("robot.yaml");
-  struct Rec {
-    std::string dir, name;
-    double period = 0.0;
-    std::vector<legwheel::SensorSample> s;
-    std::vector<legwheel::GroundTruth> t;
-    double paper_single = 0.0, paper_overall = 0.0;  // Table II, 0 = none
-  };
+  std::string start = legwheel::DefaultConfigPath("estimator.yaml");
+  int search_steps = 0;
+  unsigned seed = 1;
   std::vector<Rec> recs;
   for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
+    const std::string a = argv[i];
     if (a == "--robot" && i + 1 < argc) {
       robot_path = argv[++i];
-      continue;
+    } else if (a == "--search" && i + 1 < argc) {
+      search_steps = std::atoi(argv[++i]);
+    } else if (a == "--start" && i + 1 < argc) {
+      start = argv[++i];
+    } else if (a == "--seed" && i + 1 < argc) {
+      seed = static_cast<unsigned>(std::atoi(argv[++i]));
+    } else {
+      recs.push_back(LoadRec(a));
     }
-    Rec r;
-    const auto c = a.rfind(':');
-    r.dir = a.substr(0, c);
-    r.period = c == std::string::npos ? 0.0 : std::stod(a.substr(c + 1));
-    r.name = r.dir.substr(r.dir.find_last_of('/') + 1);
-    if (r.name == "walk") {
-      r.paper_single = 0.9916;
-      r.paper_overall = 0.9676;
-    }
-    if (r.name == "hybrid") {
-      r.paper_single = 0.9504;
-      r.paper_overall = 0.8028;
-    }
-    if (r.name == "trot") {
-      r.paper_single = 0.9730;
-      r.paper_overall = 0.8920;
-    }
-    if (r.name == "climb") {
-      r.paper_single = 0.9260;
-      r.paper_overall = 0.7924;
-    }
-    r.s = legwheel::ReadCsv<legwheel::SensorSample>(r.dir + "/" + legwheel::kSensorsCsv);
-    r.t = legwheel::ReadCsv<legwheel::GroundTruth>(r.dir + "/" + legwheel::kTruthCsv);
-    recs.push_back(std::move(r));
   }
   const legwheel::RobotDescription robot = legwheel::LoadRobotDescription(robot_path);
+  if (search_steps > 0) return Search(robot, recs, search_steps, start, seed);
   std::string line;
   while (std::getline(std::cin, line)) {
     if (line.empty()) continue;
@@ -66,45 +217,25 @@ int main(int argc, char** argv) {
       std::printf("%s: %s\n", line.c_str(), e.what());
       continue;
     }
-    cfg.localisation.enabled = false;
     double worst = 1e9, sum = 0.0;
     std::string out;
     for (auto& r : recs) {
-      legwheel::EvaluationOptions opt;
-      opt.settle_time_s = 2.0;
-      opt.cycle_period_s = r.period;
-      legwheel::EvaluationResult m[2];
-      for (int mode = 0; mode < 2; ++mode) {
-        cfg.detector.mode =
-            mode == 0 ? legwheel::DetectorMode::kPaper : legwheel::DetectorMode::kFinal;
-        legwheel::Estimator est(robot, cfg);
-        std::vector<legwheel::ContactEstimate> e(r.s.size());
-        for (size_t k = 0; k < r.s.size(); ++k) est.Step(r.s[k], &e[k]);
-        if (std::getenv("DT_DEBUG")) {
-          long n = 0;
-          for (auto& x : e) n += x.legs[0].state == legwheel::ContactState::kStance;
-          std::printf("q %g %g tq %g acc %g\n", r.s[5000].motor_angle_rad[0], r.s[5000].q_WB[0],
-                      r.s[5000].motor_torque_nm[0], r.s[5000].accel_B[2]);
-          std::printf("debug %s stance %ld status %u tb %g\n", r.name.c_str(), n, e[5000].status,
-                      e[5000].legs[0].f_theta_nm);
-        }
-        m[mode] = legwheel::Evaluate(r.t, e, opt);
-      }
-      char buf[256];
-      std::snprintf(buf, sizeof buf, " %s P %.2f/%.2f F %.2f/%.2f", r.name.c_str(),
-                    100 * m[0].single_leg_accuracy, 100 * m[0].overall_accuracy,
-                    100 * m[1].single_leg_accuracy, 100 * m[1].overall_accuracy);
+      const auto mp = Detect(robot, cfg, legwheel::DetectorMode::kPaper, r);
+      const auto mf = Detect(robot, cfg, legwheel::DetectorMode::kFinal, r);
+      char buf[512];
+      std::snprintf(buf, sizeof buf, "\n  %s (%s) P %.2f/%.2f F %.2f/%.2f", r.dir.c_str(),
+                    r.gait.c_str(), 100 * mp.single_leg_accuracy, 100 * mp.overall_accuracy,
+                    100 * mf.single_leg_accuracy, 100 * mf.overall_accuracy);
       out += buf;
-      if (r.name != "wheel") {
-        const double ms =
-            m[1].single_leg_accuracy - std::max(m[0].single_leg_accuracy, r.paper_single);
-        const double mo = m[1].overall_accuracy - std::max(m[0].overall_accuracy, r.paper_overall);
+      if (r.paper_overall > 0.0) {
+        const double ms = mf.single_leg_accuracy - r.paper_single;
+        const double mo = mf.overall_accuracy - r.paper_overall;
         worst = std::min(worst, std::min(ms, mo));
-        sum += m[1].overall_accuracy;
+        sum += mf.overall_accuracy;
       }
     }
-    std::printf("%s | worst %+.2f sumO %.2f |%s\n", line.c_str(), 100 * worst, 100 * sum,
-                out.c_str());
+    std::printf("%s | worst margin over Table II %+.2f | sum overall %.2f |%s\n", line.c_str(),
+                100 * worst, 100 * sum, out.c_str());
     std::fflush(stdout);
   }
   return 0;

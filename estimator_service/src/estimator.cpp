@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "legwheel/estimator/adaptation.hpp"
 #include "legwheel/estimator/detector.hpp"
 #include "legwheel/estimator/dynamics.hpp"
 #include "legwheel/estimator/localisation.hpp"
@@ -47,6 +48,15 @@ struct Estimator::Impl {
     warmup_samples =
         static_cast<long>(std::ceil(c.observer.warmup_time_constants / lambda / c.sample_period_s));
     theta_margin = 5.0 * M_PI / 180.0;
+    // Online adaptation (adaptation.hpp): the final detector's pipeline only.
+    const AdaptationConfig& a = c.adaptation;
+    adapt = a.enabled && c.detector.mode == DetectorMode::kFinal;
+    noise_est = EncoderNoiseEstimator(c.velocity.encoder_noise_rad, a.noise_time_constant_s,
+                                      c.sample_period_s);
+    gain_schedule =
+        VelocityGainSchedule(c.velocity.encoder_noise_rad / std::sqrt(2.0),
+                             c.velocity.accel_noise_radps2, c.sample_period_s, a.noise_max_scale);
+    payload_est = PayloadEstimator(a, model.m_total, c.sample_period_s);
     Reset();
   }
 
@@ -55,6 +65,9 @@ struct Estimator::Impl {
     det_observer.Reset();
     for (auto& f : leg_filters) f = AngleRateFilter{};
     for (auto& d : detectors) d.Reset();
+    noise_est.Reset();
+    payload_est.Reset();
+    leg_fz_W.fill(0.0);
     attitude_init = false;
     samples = 0;
     have_prev_stamp = false;
@@ -135,6 +148,17 @@ struct Estimator::Impl {
     }
     const Eigen::Vector2d euler_rates = EulerRatesFromGyro(roll, pitch, w_B);
 
+    // Adaptation: encoder noise scale s >= 1 (1 at nominal noise) for the velocity filter and
+    // the final detector's thresholds.
+    noise_s = 1.0;
+    if (adapt) {
+      noise_est.Update(s.motor_angle_rad);
+      const AdaptationConfig& a = config.adaptation;
+      noise_s = std::min(a.noise_max_scale, std::max(1.0, noise_est.scale() / a.noise_dead_band));
+    }
+    const VelocityFilterGains& vgains =
+        adapt && config.adaptation.schedule_velocity_filter ? gain_schedule.At(noise_s) : gains;
+
     // 3. Encoders -> (theta, beta), filtered.
     VecQ q = VecQ::Zero(), qd = VecQ::Zero();
     q[kIdxRoll] = roll;
@@ -146,8 +170,8 @@ struct Estimator::Impl {
           ToLegAngles({s.motor_angle_rad[2 * leg], s.motor_angle_rad[2 * leg + 1]}, model.theta0);
       AngleRateFilter& ft = leg_filters[2 * leg];
       AngleRateFilter& fb = leg_filters[2 * leg + 1];
-      ft.Update(gains, a.theta_rad);
-      fb.Update(gains, a.beta_rad);
+      ft.Update(vgains, a.theta_rad);
+      fb.Update(vgains, a.beta_rad);
       q[ThetaIndex(leg)] = std::min(std::max(ft.angle, model.theta_min), model.theta_max);
       q[BetaIndex(leg)] = fb.angle;
       qd[ThetaIndex(leg)] = ft.rate;
@@ -166,6 +190,13 @@ struct Estimator::Impl {
     const double ax = f_W.x(), az = f_W.z() - model.gravity;
     p.noalias() = M * qd;
     h = dT - g + tau - M.col(kIdxX) * ax - M.col(kIdxZ) * az;
+    if (adapt) {
+      // Estimated payload dm on the body: M_tt = (m_total + dm) I and its weight, i.e. the
+      // translation rows' -m f gain -dm f.
+      const double dm = payload_est.delta_mass_kg();
+      h[kIdxX] -= dm * ax;
+      h[kIdxZ] -= dm * (az + model.gravity);
+    }
     const VecQ& tau_hat = observer.Update(p, h);
     const VecQ& tau_det = det_observer.Update(p, h);
     ++samples;
@@ -199,6 +230,9 @@ struct Estimator::Impl {
         stop_stance[leg] =
             at_stop[leg] && lowest[leg].z_W - z_min <= config.detector.stop_height_band_m;
     }
+    // Final thresholds scaled with the noise (adaptation.threshold_exponent).
+    const double thr_scale =
+        noise_s > 1.0 ? std::pow(noise_s, config.adaptation.threshold_exponent) : 1.0;
     int num_stance = 0, num_light = 0;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       LegEstimate& le = out->legs[leg];
@@ -217,7 +251,8 @@ struct Estimator::Impl {
       const double F_det = DetectorForce(tau_det[ThetaIndex(leg)], drm,
                                          config.detector.min_drm_dtheta_m, &valid_det);
       const double s_paper = DetectorScore(config.detector, le.tau_beta_nm, F);
-      const double s_final = detectors[leg].FinalScore(tau_det[BetaIndex(leg)], F_det);
+      const double s_final =
+          detectors[leg].FinalScore(tau_det[BetaIndex(leg)] / thr_scale, F_det / thr_scale);
       double prob = 0.0;
       bool st = detectors[leg].Update(s_paper, s_final, config.detector.mode, &prob);
       if (stop_stance[leg] && !st) {
@@ -250,6 +285,7 @@ struct Estimator::Impl {
       }
     }
     for (int i = 0; i < 4; ++i) out->w_body[i] = tau_hat[i];
+    if (adapt && samples > warmup_samples) UpdatePayload(q, f_W.z(), out);
 
     // 7. Localisation.
     out->residual = 0.0;
@@ -306,6 +342,28 @@ struct Estimator::Impl {
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
     last = *out;
     return status;
+  }
+
+  /// Payload estimate (PayloadEstimator): one leg per sample (round robin) gets its vertical
+  /// ground force at its lowest tyre point from its own 30 Hz wrench; the latest forces of all
+  /// legs are summed against the vertical specific force fz_W. All legs, not only the
+  /// detected stance legs: the early lift-off of the final detector would cut the lagging
+  /// tail of the 30 Hz wrench of every unloading leg, a loss proportional to the load (trot
+  /// +4 kg: 3.13 kg found over the stance legs, 3.68 kg over all legs; nominal -0.21 and
+  /// -0.03 kg). A swing leg's wrench averages to about zero.
+  void UpdatePayload(const VecQ& q, double fz_W, const ContactEstimate* out) {
+    const int leg = payload_leg;
+    payload_leg = (payload_leg + 1) % kNumLegs;
+    const LegEstimate& le = out->legs[leg];
+    const TyrePoint tp = LowestTyrePoint(leg, q[ThetaIndex(leg)], q[BetaIndex(leg)], roll, pitch);
+    leg_fz_W[leg] = VerticalGroundForceW(tp.rp.J_eta, le.f_theta_nm, le.tau_beta_nm, roll, pitch);
+    double sum = 0.0;
+    bool any = false;
+    for (int k = 0; k < kNumLegs; ++k) {
+      sum += leg_fz_W[k];
+      any = any || out->legs[k].state == ContactState::kStance;
+    }
+    payload_est.Update(sum, fz_W, any);
   }
 
   /// A leg's tyre point lowest in {W'} (world-aligned, from the estimated roll/pitch): the rim
@@ -436,6 +494,14 @@ struct Estimator::Impl {
   bool reset_pending = true;
   double theta_margin = 0.0;
   ContactEstimate last;
+  // Online adaptation (adaptation.hpp).
+  bool adapt = false;
+  EncoderNoiseEstimator noise_est;
+  VelocityGainSchedule gain_schedule;
+  PayloadEstimator payload_est;
+  std::array<double, kNumLegs> leg_fz_W{};  ///< latest vertical ground force per leg, N
+  int payload_leg = 0;
+  double noise_s = 1.0;  ///< noise scale applied in the last step
 };
 
 Estimator::Estimator(const RobotDescription& robot, const EstimatorConfig& config) {
@@ -451,5 +517,14 @@ uint32_t Estimator::Step(const SensorSample& sample, ContactEstimate* out) {
 }
 void Estimator::Reset() { impl_->Reset(); }
 const EstimatorConfig& Estimator::config() const { return impl_->config; }
+AdaptationState Estimator::adaptation_state() const {
+  AdaptationState st;
+  if (!impl_->adapt) return st;
+  st.encoder_sigma_rad = impl_->noise_est.sigma_rad();
+  st.noise_scale = impl_->noise_s;
+  st.payload_kg = impl_->payload_est.delta_mass_kg();
+  st.payload_raw_kg = impl_->payload_est.raw_delta_mass_kg();
+  return st;
+}
 
 }  // namespace legwheel

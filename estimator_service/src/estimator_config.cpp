@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "adaptation_config.hpp"
 #include "legwheel/config_reader.hpp"
 #include "legwheel/estimator/estimator.hpp"
 
@@ -10,52 +11,54 @@ namespace legwheel {
 namespace {
 
 EstimatorConfig FromReader(const ConfigReader& r) {
-  r.RejectUnknownKeys({"sample_period_s",
-                       "observer.cutoff_hz",
-                       "observer.detector_cutoff_hz",
-                       "observer.warmup_time_constants",
-                       "velocity.encoder_noise_rad",
-                       "velocity.accel_noise_radps2",
-                       "attitude.time_constant_s",
-                       "detector.mode",
-                       "detector.eps_tau_beta_nm",
-                       "detector.eps_force_n",
-                       "detector.min_drm_dtheta_m",
-                       "detector.score_slope",
-                       "detector.exit_score",
-                       "detector.p_touchdown",
-                       "detector.p_liftoff",
-                       "detector.p_enter",
-                       "detector.p_exit",
-                       "detector.min_stance_s",
-                       "detector.min_swing_s",
-                       "detector.final_eps_tau_beta_nm",
-                       "detector.final_eps_force_n",
-                       "detector.lead_gain",
-                       "detector.lead_gain_swing",
-                       "detector.score_euclidean",
-                       "detector.stop_weight_fraction",
-                       "detector.stop_theta_tol_deg",
-                       "detector.stop_height_band_m",
-                       "localisation.enabled",
-                       "localisation.search",
-                       "localisation.grid_step_deg",
-                       "localisation.upper_rim_max_deg",
-                       "localisation.roll_torque_weight",
-                       "localisation.pitch_torque_weight",
-                       "localisation.min_jacobian_cond",
-                       "localisation.friction_cone_mu",
-                       "localisation.tangential_force_weight",
-                       "localisation.height_weight",
-                       "localisation.continuity_weight",
-                       "localisation.continuity_cap_m",
-                       "localisation.refine",
-                       "localisation.refine_iterations",
-                       "localisation.stop_point_from_geometry",
-                       "limits.max_abs_torque_nm",
-                       "limits.max_abs_gyro_radps",
-                       "limits.max_abs_accel_mps2",
-                       "limits.max_stamp_gap_s"});
+  std::vector<std::string> known = {"sample_period_s",
+                                    "observer.cutoff_hz",
+                                    "observer.detector_cutoff_hz",
+                                    "observer.warmup_time_constants",
+                                    "velocity.encoder_noise_rad",
+                                    "velocity.accel_noise_radps2",
+                                    "attitude.time_constant_s",
+                                    "detector.mode",
+                                    "detector.eps_tau_beta_nm",
+                                    "detector.eps_force_n",
+                                    "detector.min_drm_dtheta_m",
+                                    "detector.score_slope",
+                                    "detector.exit_score",
+                                    "detector.p_touchdown",
+                                    "detector.p_liftoff",
+                                    "detector.p_enter",
+                                    "detector.p_exit",
+                                    "detector.min_stance_s",
+                                    "detector.min_swing_s",
+                                    "detector.final_eps_tau_beta_nm",
+                                    "detector.final_eps_force_n",
+                                    "detector.lead_gain",
+                                    "detector.lead_gain_swing",
+                                    "detector.score_euclidean",
+                                    "detector.stop_weight_fraction",
+                                    "detector.stop_theta_tol_deg",
+                                    "detector.stop_height_band_m",
+                                    "localisation.enabled",
+                                    "localisation.search",
+                                    "localisation.grid_step_deg",
+                                    "localisation.upper_rim_max_deg",
+                                    "localisation.roll_torque_weight",
+                                    "localisation.pitch_torque_weight",
+                                    "localisation.min_jacobian_cond",
+                                    "localisation.friction_cone_mu",
+                                    "localisation.tangential_force_weight",
+                                    "localisation.height_weight",
+                                    "localisation.continuity_weight",
+                                    "localisation.continuity_cap_m",
+                                    "localisation.refine",
+                                    "localisation.refine_iterations",
+                                    "localisation.stop_point_from_geometry",
+                                    "limits.max_abs_torque_nm",
+                                    "limits.max_abs_gyro_radps",
+                                    "limits.max_abs_accel_mps2",
+                                    "limits.max_stamp_gap_s"};
+  known.insert(known.end(), AdaptationKeys().begin(), AdaptationKeys().end());
+  r.RejectUnknownKeys(known);
   EstimatorConfig c;
   c.sample_period_s = r.Number("sample_period_s", 1e-5, 0.1, c.sample_period_s);
   c.observer.cutoff_hz = r.Number("observer.cutoff_hz", 0.1, 500.0, c.observer.cutoff_hz);
@@ -120,6 +123,7 @@ EstimatorConfig FromReader(const ConfigReader& r) {
   m.max_abs_gyro_radps = r.Number("limits.max_abs_gyro_radps", 1e-3, 1e4, m.max_abs_gyro_radps);
   m.max_abs_accel_mps2 = r.Number("limits.max_abs_accel_mps2", 1e-3, 1e5, m.max_abs_accel_mps2);
   m.max_stamp_gap_s = r.Number("limits.max_stamp_gap_s", 1e-4, 10.0, m.max_stamp_gap_s);
+  c.adaptation = ReadAdaptationConfig(r);
   ValidateEstimatorConfig(c);
   return c;
 }
@@ -171,6 +175,7 @@ void ValidateEstimatorConfig(const EstimatorConfig& c) {
           "localisation.min_jacobian_cond must be in [0, 1)");
   Require(l.friction_cone_mu >= 0.0, "localisation.friction_cone_mu must be >= 0");
   Require(l.refine_iterations >= 0, "localisation.refine_iterations must be >= 0");
+  ValidateAdaptationConfig(c.adaptation, Require);
 }
 
 EstimatorConfig LoadEstimatorConfig(const std::string& path) {

@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "legwheel/estimator/adaptation.hpp"
 #include "legwheel/robot_description.hpp"
 #include "legwheel/types.hpp"
 
@@ -139,6 +140,7 @@ struct EstimatorConfig {
   DetectorConfig detector;
   LocalisationConfig localisation;
   InputLimits limits;
+  AdaptationConfig adaptation;  ///< online noise and payload estimates (adaptation.hpp)
 };
 
 /// Loads and range-checks an estimator config (YAML, see config/estimator.yaml). Throws
@@ -173,6 +175,10 @@ class Estimator {
 
   /// The config in use.
   const EstimatorConfig& config() const;
+
+  /// Current noise and payload estimates (all neutral when adaptation is off or the detector
+  /// mode is paper).
+  AdaptationState adaptation_state() const;
 
   struct Impl;
 
