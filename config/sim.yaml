@@ -43,6 +43,15 @@ sensors:
   attitude_sigma: 0.00873    # rad
   encoder_sigma: 0.0015      # rad
   torque_sigma: 0.01         # N m
+  # Sensor conditions (robustness tests, scripts/robustness); these defaults are the ideal
+  # sensors above. Each sigma times its scale (>= 0, <= 20):
+  noise_scale: {encoder: 1.0, torque: 1.0, gyro: 1.0, accel: 1.0, attitude: 1.0}
+  gyro_bias_radps: 0.0       # constant bias on every gyro axis, rad/s, [-1, 1]
+  accel_bias_mps2: 0.0       # constant bias on every accelerometer axis, m/s^2, [-5, 5]
+  # Torque feedback = (1 + torque_constant_error) applied + torque_offset_nm + noise; one
+  # value for every motor or a list of 8 (order of the motor angles): N m in [-5, 5], [-0.5, 0.5]
+  torque_offset_nm: 0.0
+  torque_constant_error: 0.0
 terrain:
   type: flat                 # flat | stairs
   friction: 0.8

@@ -110,7 +110,23 @@ void RunSummary::WriteJson(const std::string& path, const std::string& scenario,
       << "\": " << (stance_total_ ? double(segment_count_[s]) / stance_total_ : 0.0);
   }
   f << "},\n";
-  f << "  \"steps_climbed\": " << StepsClimbed();
+  f << "  \"steps_climbed\": " << StepsClimbed() << ",\n";
+  // The sensor conditions of this run (config.noise), as the simulator applied them.
+  const NoiseConfig& n = config_.noise;
+  auto list = [&](const std::array<double, kNumMotors>& v) {
+    f << "[";
+    for (int m = 0; m < kNumMotors; ++m) f << (m ? ", " : "") << v[m];
+    f << "]";
+  };
+  f << "  \"sensor_conditions\": {\"noise_scale\": {\"encoder\": " << n.encoder_scale
+    << ", \"torque\": " << n.torque_scale << ", \"gyro\": " << n.gyro_scale
+    << ", \"accel\": " << n.accel_scale << ", \"attitude\": " << n.attitude_scale
+    << "}, \"gyro_bias_radps\": " << n.gyro_bias_radps
+    << ", \"accel_bias_mps2\": " << n.accel_bias_mps2 << ", \"torque_offset_nm\": ";
+  list(n.torque_offset_nm);
+  f << ", \"torque_constant_error\": ";
+  list(n.torque_constant_error);
+  f << "}";
   if (!extra_members.empty()) f << ",\n  " << extra_members;
   f << "\n}\n";
 }

@@ -41,15 +41,18 @@ void SensorModel::ReadIdeal(const RobotParts& parts, const MotorState& motors, c
 void SensorModel::ApplyConditions(SensorSample* s) {
   const NoiseConfig& n = noise_;
   for (int m = 0; m < kNumMotors; ++m) {
-    s->motor_angle_rad[m] += Noise(n.encoder_sigma);
-    s->motor_torque_nm[m] += Noise(n.torque_sigma);
+    s->motor_angle_rad[m] += Noise(n.encoder_scale * n.encoder_sigma);
+    // Torque feedback: torque-constant error and offset of this motor, then noise.
+    s->motor_torque_nm[m] = (1.0 + n.torque_constant_error[m]) * s->motor_torque_nm[m] +
+                            n.torque_offset_nm[m] + Noise(n.torque_scale * n.torque_sigma);
   }
   for (int i = 0; i < 3; ++i) {
-    s->gyro_B[i] += Noise(n.gyro_sigma);
-    s->accel_B[i] += Noise(n.accel_sigma);
+    s->gyro_B[i] += n.gyro_bias_radps + Noise(n.gyro_scale * n.gyro_sigma);
+    s->accel_B[i] += n.accel_bias_mps2 + Noise(n.accel_scale * n.accel_sigma);
   }
   // Attitude: the ideal attitude turned by a small random rotation in {B}.
-  const btVector3 dth(Noise(n.attitude_sigma), Noise(n.attitude_sigma), Noise(n.attitude_sigma));
+  const double sa = n.attitude_scale * n.attitude_sigma;
+  const btVector3 dth(Noise(sa), Noise(sa), Noise(sa));
   const double ang = dth.length();
   btQuaternion q(s->q_WB[1], s->q_WB[2], s->q_WB[3], s->q_WB[0]);
   if (ang > 0.0) q = q * btQuaternion(dth / ang, ang);

@@ -43,6 +43,15 @@ SimConfig Load(const ConfigReader& c) {
                        "sensors.attitude_sigma",
                        "sensors.encoder_sigma",
                        "sensors.torque_sigma",
+                       "sensors.noise_scale.encoder",
+                       "sensors.noise_scale.torque",
+                       "sensors.noise_scale.gyro",
+                       "sensors.noise_scale.accel",
+                       "sensors.noise_scale.attitude",
+                       "sensors.gyro_bias_radps",
+                       "sensors.accel_bias_mps2",
+                       "sensors.torque_offset_nm",
+                       "sensors.torque_constant_error",
                        "terrain.type",
                        "terrain.friction",
                        "terrain.restitution",
@@ -107,6 +116,27 @@ SimConfig Load(const ConfigReader& c) {
   n.attitude_sigma = c.Number("sensors.attitude_sigma", 0.0, 0.5, n.attitude_sigma);
   n.encoder_sigma = c.Number("sensors.encoder_sigma", 0.0, 0.5, n.encoder_sigma);
   n.torque_sigma = c.Number("sensors.torque_sigma", 0.0, 10.0, n.torque_sigma);
+  n.encoder_scale = c.Number("sensors.noise_scale.encoder", 0.0, 20.0, n.encoder_scale);
+  n.torque_scale = c.Number("sensors.noise_scale.torque", 0.0, 20.0, n.torque_scale);
+  n.gyro_scale = c.Number("sensors.noise_scale.gyro", 0.0, 20.0, n.gyro_scale);
+  n.accel_scale = c.Number("sensors.noise_scale.accel", 0.0, 20.0, n.accel_scale);
+  n.attitude_scale = c.Number("sensors.noise_scale.attitude", 0.0, 20.0, n.attitude_scale);
+  n.gyro_bias_radps = c.Number("sensors.gyro_bias_radps", -1.0, 1.0, n.gyro_bias_radps);
+  n.accel_bias_mps2 = c.Number("sensors.accel_bias_mps2", -5.0, 5.0, n.accel_bias_mps2);
+  // Per motor (a list of 8, order of motor_angle_rad), or one value for every motor.
+  auto per_motor = [&](const std::string& key, double lo, double hi,
+                       std::array<double, kNumMotors>* out) {
+    if (!c.Has(key)) return;
+    std::vector<double> vals;
+    try {
+      vals = c.Numbers(key, kNumMotors, lo, hi);
+    } catch (const ConfigError&) {
+      vals = {c.Number(key, lo, hi)};  // a scalar (its error names the range)
+    }
+    for (int m = 0; m < kNumMotors; ++m) (*out)[m] = vals.size() == 1 ? vals[0] : vals[m];
+  };
+  per_motor("sensors.torque_offset_nm", -5.0, 5.0, &n.torque_offset_nm);
+  per_motor("sensors.torque_constant_error", -0.5, 0.5, &n.torque_constant_error);
   TerrainConfig& t = s.terrain;
   t.type = c.String("terrain.type", {"flat", "stairs"}, "flat") == "stairs" ? TerrainType::kStairs
                                                                             : TerrainType::kFlat;

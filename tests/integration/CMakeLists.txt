@@ -84,3 +84,11 @@ if(TARGET sim_server AND TARGET estimator_replay)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_check.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(install_uses_installed_data PROPERTIES LABELS integration TIMEOUT 120)
 endif()
+
+# The robustness matrix command (scripts/robustness) on its tiny matrix: a table entry for
+# every cell, --resume, and 3 shards merged equal to the unsharded run.
+if(TARGET sim_server AND TARGET estimator_replay)
+  add_test(NAME robustness_tiny_matrix
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness_tiny.py ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(robustness_tiny_matrix PROPERTIES LABELS integration TIMEOUT 300)
+endif()

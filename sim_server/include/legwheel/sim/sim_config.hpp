@@ -2,8 +2,11 @@
 // sensor noise, terrain, ground-truth thresholds. Plain struct with defaults; SI units, radians.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
+
+#include "legwheel/types.hpp"
 
 namespace legwheel::sim {
 
@@ -85,6 +88,15 @@ struct NoiseConfig {
   double attitude_sigma = 0.00873;  ///< rad
   double encoder_sigma = 0.0015;    ///< rad
   double torque_sigma = 0.01;       ///< N m
+  // Sensor conditions (robustness tests; defaults = the ideal sensors of paper Table III).
+  /// Every sigma above times its scale (sensors.noise_scale.*), >= 0.
+  double encoder_scale = 1.0, torque_scale = 1.0, gyro_scale = 1.0, accel_scale = 1.0,
+         attitude_scale = 1.0;
+  double gyro_bias_radps = 0.0;  ///< constant bias on every gyro axis, rad/s
+  double accel_bias_mps2 = 0.0;  ///< constant bias on every accelerometer axis, m/s^2
+  /// Per motor [phi_R, phi_L] x legs: reported torque = (1 + error) applied + offset.
+  std::array<double, kNumMotors> torque_offset_nm{};
+  std::array<double, kNumMotors> torque_constant_error{};
 };
 
 struct StairsConfig {
