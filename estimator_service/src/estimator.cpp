@@ -68,6 +68,7 @@ struct Estimator::Impl {
     noise_est.Reset();
     payload_est.Reset();
     leg_fz_W.fill(0.0);
+    payload_tick = 0;
     attitude_init = false;
     samples = 0;
     have_prev_stamp = false;
@@ -189,6 +190,13 @@ struct Estimator::Impl {
     const Eigen::Vector3d f_W = R * Eigen::Vector3d(s.accel_B[0], s.accel_B[1], s.accel_B[2]);
     const double ax = f_W.x(), az = f_W.z() - model.gravity;
     p.noalias() = M * qd;
+    if (adapt && payload_est.delta_mass_kg() != 0.0) {
+      // The payload spread like the body: its roll and pitch inertia grow with the mass
+      // (I_body (m_body + dm) / m_body; the small roll-pitch coupling of M is left as is).
+      const double k = payload_est.delta_mass_kg() / model.m_body;
+      p[kIdxRoll] += k * model.I_body.x() * qd[kIdxRoll];
+      p[kIdxPitch] += k * model.I_body.y() * qd[kIdxPitch];
+    }
     h = dT - g + tau - M.col(kIdxX) * ax - M.col(kIdxZ) * az;
     if (adapt) {
       // Estimated payload dm on the body: M_tt = (m_total + dm) I and its weight, i.e. the
@@ -344,7 +352,7 @@ struct Estimator::Impl {
     return status;
   }
 
-  /// Payload estimate (PayloadEstimator): one leg per sample (round robin) gets its vertical
+  /// Payload estimate (PayloadEstimator): one leg (round robin) gets its vertical
   /// ground force at its lowest tyre point from its own 30 Hz wrench; the latest forces of all
   /// legs are summed against the vertical specific force fz_W. All legs, not only the
   /// detected stance legs: the early lift-off of the final detector would cut the lagging
@@ -352,11 +360,16 @@ struct Estimator::Impl {
   /// +4 kg: 3.13 kg found over the stance legs, 3.68 kg over all legs; nominal -0.21 and
   /// -0.03 kg). A swing leg's wrench averages to about zero.
   void UpdatePayload(const VecQ& q, double fz_W, const ContactEstimate* out) {
-    const int leg = payload_leg;
-    payload_leg = (payload_leg + 1) % kNumLegs;
-    const LegEstimate& le = out->legs[leg];
-    const TyrePoint tp = LowestTyrePoint(leg, q[ThetaIndex(leg)], q[BetaIndex(leg)], roll, pitch);
-    leg_fz_W[leg] = VerticalGroundForceW(tp.rp.J_eta, le.f_theta_nm, le.tau_beta_nm, roll, pitch);
+    // One leg's force every kPayloadDecimation samples (each leg every 16 ms: the estimate
+    // averages over seconds; the rim geometry is the costly part of this stage).
+    constexpr int kPayloadDecimation = 4;
+    if (++payload_tick % kPayloadDecimation == 0) {
+      const int leg = payload_leg;
+      payload_leg = (payload_leg + 1) % kNumLegs;
+      const LegEstimate& le = out->legs[leg];
+      const TyrePoint tp = LowestTyrePoint(leg, q[ThetaIndex(leg)], q[BetaIndex(leg)], roll, pitch);
+      leg_fz_W[leg] = VerticalGroundForceW(tp.rp.J_eta, le.f_theta_nm, le.tau_beta_nm, roll, pitch);
+    }
     double sum = 0.0;
     bool any = false;
     for (int k = 0; k < kNumLegs; ++k) {
@@ -501,6 +514,7 @@ struct Estimator::Impl {
   PayloadEstimator payload_est;
   std::array<double, kNumLegs> leg_fz_W{};  ///< latest vertical ground force per leg, N
   int payload_leg = 0;
+  long payload_tick = 0;
   double noise_s = 1.0;  ///< noise scale applied in the last step
 };
 
