@@ -16,14 +16,15 @@ detector:
   eps_tau_beta_nm: 1.5         # paper detector (eq. 12) on the cutoff_hz channel
   eps_force_n: 15.0
   min_drm_dtheta_m: 0.02
-  # Final detector: HMM on the Euclidean norm of (tau_beta / 2.1 N m, F_Rm / 10 N) from the
-  # 55 Hz channel; tuned on the seed-1 recordings of walk/hybrid/trot/climb (README.md).
-  final_eps_tau_beta_nm: 2.1   # 0 = eps_tau_beta_nm
+  # Final detector: HMM on the Euclidean norm of (tau_beta / 2.12 N m, F_Rm / 10 N) from the
+  # 55 Hz channel; tuned with detector_tune --search on the tuning set (walk/hybrid/trot x
+  # nominal, noise x1.5 and x2.5, payload +3 kg, seed 11; estimator_service/README.md).
+  final_eps_tau_beta_nm: 2.12   # 0 = eps_tau_beta_nm
   final_eps_force_n: 10.0      # 0 = eps_force_n
   score_euclidean: true        # sqrt(a^2 + b^2) instead of max(a, b)
-  score_slope: 5.5
-  exit_score: 1.4              # stance kept until the score falls below this (> 1: early lift-off)
-  p_touchdown: 0.05
+  score_slope: 3.6
+  exit_score: 1.39              # stance kept until the score falls below this (> 1: early lift-off)
+  p_touchdown: 0.038
   p_liftoff: 0.05
   p_enter: 0.9
   p_exit: 0.3
@@ -37,6 +38,18 @@ detector:
   stop_weight_fraction: 0.5
   stop_theta_tol_deg: 1.0
   stop_height_band_m: 0.025
+adaptation:                    # online noise and payload estimates (final detector only;
+                               # estimator_service/README.md)
+  enabled: true
+  noise_time_constant_s: 1.0   # averaging of the encoder noise variance
+  noise_dead_band: 1.1         # noise scale s = max(1, k / band), k = sigma_hat / nominal
+  noise_max_scale: 4.0         # s clamped to [1, this]
+  threshold_exponent: 0.08     # final thresholds x s^this
+  schedule_velocity_filter: true  # velocity filter gains for sigma_z = s * nominal
+  mass_time_constant_s: 3.0    # averaging of the payload estimate
+  mass_min_time_s: 2.0         # stance time before the estimate is used
+  mass_dead_band_kg: 0.5       # |payload| below this is zero (and this much is taken off)
+  mass_max_kg: 20.0            # |payload| clamp
 localisation:
   enabled: true
   search: fast                 # fast | brute

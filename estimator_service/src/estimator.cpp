@@ -20,6 +20,7 @@
 #include <cmath>
 
 #include "attitude_filter.hpp"
+#include "legwheel/estimator/adaptation.hpp"
 #include "legwheel/estimator/detector.hpp"
 #include "legwheel/estimator/dynamics.hpp"
 #include "legwheel/estimator/localisation.hpp"
@@ -81,6 +82,15 @@ struct Estimator::Impl {
     warmup_samples =
         static_cast<long>(std::ceil(c.observer.warmup_time_constants / lambda / c.sample_period_s));
     stop_tol_rad = c.detector.stop_theta_tol_rad;
+    // Online adaptation (adaptation.hpp): the final detector's pipeline only.
+    const AdaptationConfig& a = c.adaptation;
+    adapt = a.enabled && c.detector.mode == DetectorMode::kFinal;
+    noise_est = EncoderNoiseEstimator(c.velocity.encoder_noise_rad, a.noise_time_constant_s,
+                                      c.sample_period_s);
+    gain_schedule =
+        VelocityGainSchedule(c.velocity.encoder_noise_rad / std::sqrt(2.0),
+                             c.velocity.accel_noise_radps2, c.sample_period_s, a.noise_max_scale);
+    payload_est = PayloadEstimator(a, model.m_total, c.sample_period_s);
     Reset();
   }
 
@@ -90,6 +100,11 @@ struct Estimator::Impl {
     for (auto& f : leg_filters) f = AngleRateFilter{};
     for (auto& d : detectors) d.Reset();
     attitude.Reset();
+    noise_est.Reset();
+    payload_est.Reset();
+    leg_fz_W.fill(0.0);
+    payload_tick = 0;
+    noise_s = 1.0;
     samples = 0;
     have_prev_stamp = false;
     reset_pending = true;
@@ -106,6 +121,7 @@ struct Estimator::Impl {
     ComputeModelTerms(s);
     status |= UpdateObservers(s, out);
     DetectContacts(out);
+    if (adapt && samples > warmup_samples) UpdatePayload(s, out);
     status |= Localise(out);
     FinishEstimate(s, status, t0, out);
     last = *out;
@@ -156,13 +172,23 @@ struct Estimator::Impl {
   /// clamped to the joint limits, rad) and qd[theta_i, beta_i] (rad/s). q[x, z], qd[x, z]
   /// stay 0: the observer never needs the base translation or its velocity.
   void UpdateVelocities(const SensorSample& s) {
+    // Adaptation: encoder noise scale s >= 1 (1 at nominal noise) for the velocity filter and
+    // the final detector's thresholds.
+    noise_s = 1.0;
+    if (adapt) {
+      noise_est.Update(s.motor_angle_rad);
+      const AdaptationConfig& a = config.adaptation;
+      noise_s = std::min(a.noise_max_scale, std::max(1.0, noise_est.scale() / a.noise_dead_band));
+    }
+    const VelocityFilterGains& vgains =
+        adapt && config.adaptation.schedule_velocity_filter ? gain_schedule.At(noise_s) : gains;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const LegAngles a =
           ToLegAngles({s.motor_angle_rad[2 * leg], s.motor_angle_rad[2 * leg + 1]}, model.theta0);
       AngleRateFilter& ft = leg_filters[2 * leg];
       AngleRateFilter& fb = leg_filters[2 * leg + 1];
-      ft.Update(gains, a.theta_rad);
-      fb.Update(gains, a.beta_rad);
+      ft.Update(vgains, a.theta_rad);
+      fb.Update(vgains, a.beta_rad);
       q[ThetaIndex(leg)] = std::min(std::max(ft.angle, model.theta_min), model.theta_max);
       q[BetaIndex(leg)] = fb.angle;
       qd[ThetaIndex(leg)] = ft.rate;
@@ -189,6 +215,18 @@ struct Estimator::Impl {
     const double ax = f_W.x(), az = f_W.z() - model.gravity;
     p.noalias() = M * qd;
     h = dT - g + tau - M.col(kIdxX) * ax - M.col(kIdxZ) * az;
+    fz_W = f_W.z();
+    if (adapt && payload_est.delta_mass_kg() != 0.0) {
+      // Estimated payload dm on the body: M_tt = (m_total + dm) I and its weight (the
+      // translation rows' -m f gain -dm f); spread like the body, its roll and pitch inertia
+      // grow as I_body (m_body + dm) / m_body (the small roll-pitch coupling of M left as is).
+      const double dm = payload_est.delta_mass_kg();
+      h[kIdxX] -= dm * ax;
+      h[kIdxZ] -= dm * (az + model.gravity);
+      const double k = dm / model.m_body;
+      p[kIdxRoll] += k * model.I_body.x() * qd[kIdxRoll];
+      p[kIdxPitch] += k * model.I_body.y() * qd[kIdxPitch];
+    }
     const VecQ& tau_hat = observer.Update(p, h);
     det_observer.Update(p, h);
     for (int i = 0; i < 4; ++i) out->w_body[i] = tau_hat[i];
@@ -207,6 +245,8 @@ struct Estimator::Impl {
     const VecQ& tau_hat = observer.tau_hat();
     const VecQ& tau_det = det_observer.tau_hat();
     FindStopLegs(robot.linkage, model, q, stop_tol_rad, &stop);
+    const double thr_scale =
+        noise_s > 1.0 ? std::pow(noise_s, config.adaptation.threshold_exponent) : 1.0;
     const std::array<bool, kNumLegs> stop_stance =
         StopStance(config.detector, model, stop, tau_hat[kIdxZ]);
     for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -222,7 +262,9 @@ struct Estimator::Impl {
       const double F_det = DetectorForce(tau_det[ThetaIndex(leg)], drm,
                                          config.detector.min_drm_dtheta_m, &valid_det);
       paper_score[leg] = DetectorScore(config.detector, le.tau_beta_nm, F);
-      const double s_final = detectors[leg].FinalScore(tau_det[BetaIndex(leg)], F_det);
+      // Final thresholds scaled with the noise (adaptation.threshold_exponent).
+      const double s_final =
+          detectors[leg].FinalScore(tau_det[BetaIndex(leg)] / thr_scale, F_det / thr_scale);
       double prob = 0.0;
       bool st = detectors[leg].Update(paper_score[leg], s_final, config.detector.mode, &prob);
       if (stop_stance[leg] && !st) {
@@ -331,6 +373,35 @@ struct Estimator::Impl {
     le.f_contact_H = {cp.f_contact_H.x(), cp.f_contact_H.y()};
   }
 
+  /// Stage 6b (adaptation). Payload estimate (PayloadEstimator): one leg (round robin) gets its
+  /// vertical ground force at its lowest tyre point from its own 30 Hz wrench; the latest
+  /// forces of all legs are summed against the vertical specific force fz_W. All legs, not
+  /// only the detected stance legs: the early lift-off of the final detector would cut the
+  /// lagging tail of the 30 Hz wrench of every unloading leg, a loss proportional to the load
+  /// (trot +4 kg: 3.13 kg found over the stance legs, 3.68 kg over all legs; nominal -0.21 and
+  /// -0.03 kg). A swing leg's wrench averages to about zero.
+  void UpdatePayload(const SensorSample&, const ContactEstimate* out) {
+    // One leg's force every kPayloadDecimation samples (each leg every 16 ms: the estimate
+    // averages over seconds; the rim geometry is the costly part of this stage).
+    constexpr int kPayloadDecimation = 4;
+    if (++payload_tick % kPayloadDecimation == 0) {
+      const int leg = payload_leg;
+      payload_leg = (payload_leg + 1) % kNumLegs;
+      const LegEstimate& le = out->legs[leg];
+      const double r = attitude.roll_rad(), pt = attitude.pitch_rad();
+      const TyrePoint tp = LowestTyrePoint(robot.linkage, model.p_BoH_B[leg], q[ThetaIndex(leg)],
+                                           q[BetaIndex(leg)], r, pt);
+      leg_fz_W[leg] = VerticalGroundForceW(tp.rp.J_eta, le.f_theta_nm, le.tau_beta_nm, r, pt);
+    }
+    double sum = 0.0;
+    bool any = false;
+    for (int k = 0; k < kNumLegs; ++k) {
+      sum += leg_fz_W[k];
+      any = any || out->legs[k].state == ContactState::kStance;
+    }
+    payload_est.Update(sum, fz_W, any);
+  }
+
   // Set up once.
   RobotDescription robot;
   EstimatorConfig config;
@@ -363,6 +434,16 @@ struct Estimator::Impl {
   bool have_prev_stamp = false;
   bool reset_pending = true;
   ContactEstimate last;
+  // Online adaptation (adaptation.hpp).
+  bool adapt = false;
+  EncoderNoiseEstimator noise_est;
+  VelocityGainSchedule gain_schedule;
+  PayloadEstimator payload_est;
+  std::array<double, kNumLegs> leg_fz_W{};  ///< latest vertical ground force per leg, N
+  int payload_leg = 0;
+  long payload_tick = 0;
+  double noise_s = 1.0;  ///< noise scale applied in the last step
+  double fz_W = 0.0;     ///< vertical specific force of the last sample, m/s^2
 };
 
 Estimator::Estimator(const RobotDescription& robot, const EstimatorConfig& config) {
@@ -379,5 +460,14 @@ uint32_t Estimator::Step(const SensorSample& sample, ContactEstimate* out) {
 void Estimator::Reset() { impl_->Reset(); }
 const EstimatorConfig& Estimator::config() const { return impl_->config; }
 const SampleLimits& Estimator::sample_limits() const { return impl_->sample_limits; }
+AdaptationState Estimator::adaptation_state() const {
+  AdaptationState st;
+  if (!impl_->adapt) return st;
+  st.encoder_sigma_rad = impl_->noise_est.sigma_rad();
+  st.noise_scale = impl_->noise_s;
+  st.payload_kg = impl_->payload_est.delta_mass_kg();
+  st.payload_raw_kg = impl_->payload_est.raw_delta_mass_kg();
+  return st;
+}
 
 }  // namespace legwheel

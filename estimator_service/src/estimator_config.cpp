@@ -128,6 +128,29 @@ void VisitEstimatorConfig(ConfigVisitor& v, EstimatorConfig& c) {
       m.max_abs_accel_mps2, 1e-3, 1e5);
   v.Number({"limits.max_stamp_gap_s", "s", "a larger jump of stamp_s resets the observer"},
            m.max_stamp_gap_s, 1e-4, 10.0);
+  AdaptationConfig& a = c.adaptation;
+  v.Bool({"adaptation.enabled", "", "online noise and payload estimates (final detector only)"},
+         a.enabled);
+  v.Number({"adaptation.noise_time_constant_s", "s", "averaging of the encoder noise variance"},
+           a.noise_time_constant_s, 0.01, 100.0);
+  v.Number({"adaptation.noise_dead_band", "",
+            "noise scale s = max(1, k / band), k = estimated / nominal encoder noise"},
+           a.noise_dead_band, 1.0, 3.0);
+  v.Number({"adaptation.noise_max_scale", "", "s is clamped to [1, this]"}, a.noise_max_scale, 1.0,
+           10.0);
+  v.Number({"adaptation.threshold_exponent", "", "final detector thresholds times s^this"},
+           a.threshold_exponent, 0.0, 2.0);
+  v.Bool({"adaptation.schedule_velocity_filter", "",
+          "velocity filter gains for sigma_z = s x velocity.encoder_noise_rad"},
+         a.schedule_velocity_filter);
+  v.Number({"adaptation.mass_time_constant_s", "s", "averaging of the payload estimate"},
+           a.mass_time_constant_s, 0.01, 100.0);
+  v.Number({"adaptation.mass_min_time_s", "s", "stance time before the payload estimate is used"},
+           a.mass_min_time_s, 0.0, 100.0);
+  v.Number({"adaptation.mass_dead_band_kg", "kg",
+            "|payload| below this is zero (and this much is taken off above it)"},
+           a.mass_dead_band_kg, 0.0, 100.0);
+  v.Number({"adaptation.mass_max_kg", "kg", "|payload| clamp"}, a.mass_max_kg, 0.0, 100.0);
 }
 
 namespace {

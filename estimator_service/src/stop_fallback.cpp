@@ -6,7 +6,6 @@
 #include <cmath>
 
 namespace legwheel {
-namespace {
 
 TyrePoint LowestTyrePoint(const LinkageGeometry& linkage, const Eigen::Vector3d& p_BoH_B,
                           double theta, double beta, double r, double p) {
@@ -27,8 +26,6 @@ TyrePoint LowestTyrePoint(const LinkageGeometry& linkage, const Eigen::Vector3d&
   tp.z_W = -sp * cx + cp * (sr * cy + cr * cz);
   return tp;
 }
-
-}  // namespace
 
 void FindStopLegs(const LinkageGeometry& linkage, const DynamicsModel& model, const VecQ& q,
                   double stop_tol_rad, StopLegs* stop) {

@@ -25,6 +25,11 @@ struct TyrePoint {
   double z_W = 0.0;  ///< its height relative to the body COM, world-aligned, m
 };
 
+/// The lowest tyre point of the leg with hip p_BoH_B ({B}, m) at (theta, beta) and attitude
+/// (roll r, pitch p), rad. No allocation.
+TyrePoint LowestTyrePoint(const LinkageGeometry& linkage, const Eigen::Vector3d& p_BoH_B,
+                          double theta, double beta, double r, double p);
+
 /// Which legs sit at the theta0 stop, and (only when any does) every leg's lowest tyre point.
 struct StopLegs {
   std::array<bool, kNumLegs> at_stop{};

@@ -86,6 +86,25 @@ void VisitNoise(ConfigVisitor& v, NoiseConfig& n) {
   v.Number({"sensors.attitude_sigma", "rad", "attitude noise std"}, n.attitude_sigma, 0.0, 0.5);
   v.Number({"sensors.encoder_sigma", "rad", "encoder noise std"}, n.encoder_sigma, 0.0, 0.5);
   v.Number({"sensors.torque_sigma", "N m", "motor torque noise std"}, n.torque_sigma, 0.0, 10.0);
+  // Sensor conditions (robustness tests); the defaults are the ideal sensors above.
+  v.Number({"sensors.noise_scale.encoder", "", "encoder_sigma times this"}, n.encoder_scale, 0.0,
+           20.0);
+  v.Number({"sensors.noise_scale.torque", "", "torque_sigma times this"}, n.torque_scale, 0.0,
+           20.0);
+  v.Number({"sensors.noise_scale.gyro", "", "gyro_sigma times this"}, n.gyro_scale, 0.0, 20.0);
+  v.Number({"sensors.noise_scale.accel", "", "accel_sigma times this"}, n.accel_scale, 0.0, 20.0);
+  v.Number({"sensors.noise_scale.attitude", "", "attitude_sigma times this"}, n.attitude_scale, 0.0,
+           20.0);
+  v.Number({"sensors.gyro_bias_radps", "rad/s", "constant bias on every gyro axis"},
+           n.gyro_bias_radps, -1.0, 1.0);
+  v.Number({"sensors.accel_bias_mps2", "m/s^2", "constant bias on every accelerometer axis"},
+           n.accel_bias_mps2, -5.0, 5.0);
+  v.Numbers({"sensors.torque_offset_nm", "N m",
+             "torque feedback offset per motor (order of the motor angles)"},
+            n.torque_offset_nm.data(), kNumMotors, -5.0, 5.0);
+  v.Numbers(
+      {"sensors.torque_constant_error", "", "torque feedback = (1 + this) x applied, per motor"},
+      n.torque_constant_error.data(), kNumMotors, -0.5, 0.5);
 }
 
 void VisitTerrain(ConfigVisitor& v, TerrainConfig& t) {

@@ -128,6 +128,14 @@ if(HAVE_DDS AND TARGET sim_server AND TARGET estimator_service AND TARGET estima
     LABELS "dds;integration;netns" SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
 
+# The robustness matrix command (scripts/robustness) on its tiny matrix: a table entry for
+# every cell, --resume, and 3 shards merged equal to the unsharded run.
+if(TARGET sim_server AND TARGET estimator_replay)
+  add_test(NAME robustness_tiny_matrix
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness_tiny.py ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(robustness_tiny_matrix PROPERTIES LABELS integration TIMEOUT 300)
+endif()
+
 # Robotics viewers (web/): real clients written by others, run by node (web/tests, packages
 # pinned by web/package-lock.json). The .msg files against the IDL; then a 20 s lockstep trot is
 # recorded once (fixture) for the MCAP read-back (@mcap/core + @foxglove/rosmsg2-serialization)

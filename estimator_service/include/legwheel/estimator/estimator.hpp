@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "legwheel/estimator/adaptation.hpp"
 #include "legwheel/estimator/estimator_config.hpp"
 #include "legwheel/robot_description.hpp"
 #include "legwheel/sample_validation.hpp"
@@ -47,6 +48,10 @@ class Estimator {
   /// range (joint limits widened by 5 deg). Give the same to the transport so that both
   /// reject the same samples.
   const SampleLimits& sample_limits() const;
+
+  /// Current noise and payload estimates (all neutral when adaptation is off or the detector
+  /// mode is paper).
+  AdaptationState adaptation_state() const;
 
  private:
   struct Impl;

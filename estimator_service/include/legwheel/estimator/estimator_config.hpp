@@ -8,6 +8,7 @@
 #include <string>
 
 #include "legwheel/config_schema.hpp"
+#include "legwheel/estimator/adaptation.hpp"
 #include "legwheel/sample_validation.hpp"
 #include "legwheel/units.hpp"
 
@@ -56,16 +57,16 @@ struct DetectorConfig {
   double min_drm_dtheta_m = 0.02;  ///< |dR_m/dtheta| below this: F_Rm undefined, the theta row
                                    ///< is scaled with this value instead, m/rad
   // Final detector (HMM on the score s = max(|tau_beta|/eps_tau, |F_Rm|/eps_F)).
-  double score_slope = 5.5;   ///< log-likelihood ratio = slope * (s - s_ref)
-  double exit_score = 1.4;    ///< s_ref while in stance (1 while in swing), in (0, 3]
-  double p_touchdown = 0.05;  ///< P(swing -> stance) per sample
-  double p_liftoff = 0.05;    ///< P(stance -> swing) per sample
-  double p_enter = 0.9;       ///< enter stance when P(stance) > p_enter
-  double p_exit = 0.3;        ///< leave stance when P(stance) < p_exit
-  double min_stance_s = 0.0;  ///< minimum dwell in stance before lift-off, s
-  double min_swing_s = 0.0;   ///< minimum dwell in swing before touchdown, s
+  double score_slope = 3.6;    ///< log-likelihood ratio = slope * (s - s_ref)
+  double exit_score = 1.39;    ///< s_ref while in stance (1 while in swing), in (0, 3]
+  double p_touchdown = 0.038;  ///< P(swing -> stance) per sample
+  double p_liftoff = 0.05;     ///< P(stance -> swing) per sample
+  double p_enter = 0.9;        ///< enter stance when P(stance) > p_enter
+  double p_exit = 0.3;         ///< leave stance when P(stance) < p_exit
+  double min_stance_s = 0.0;   ///< minimum dwell in stance before lift-off, s
+  double min_swing_s = 0.0;    ///< minimum dwell in swing before touchdown, s
   /// Final detector's own thresholds (score normalisation); 0 = eps_tau_beta_nm / eps_force_n.
-  double final_eps_tau_beta_nm = 2.1;
+  double final_eps_tau_beta_nm = 2.12;
   double final_eps_force_n = 10.0;
   /// Final detector: lag compensation w + lead_gain / lambda_det dw/dt of the detector
   /// channel's wrench (1 = inverts the observer's first-order low-pass), 0 = off.
@@ -137,6 +138,7 @@ struct EstimatorConfig {
   DetectorConfig detector;
   LocalisationConfig localisation;
   InputLimits limits;
+  AdaptationConfig adaptation;  ///< online noise and payload estimates (adaptation.hpp)
 };
 
 /// Loads and range-checks an estimator config (YAML, see config/estimator.yaml). Throws
