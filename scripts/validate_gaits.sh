@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Closed-loop validation of the gaits in the simulator (issue 4). Runs every gait with
+# Closed-loop validation of the gaits in the simulator. Runs every gait with
 # sim_server, reads summary.json and truth.csv, and exits non-zero on any miss:
 #   - walk, hybrid, trot, wheel: 20 s without falling, mean forward speed within 15 % of the
 #     commanded speed;

@@ -64,7 +64,7 @@ class SimServerDdsTest : public ::testing::Test {
   uint32_t domain_ = 0;
 };
 
-// The check: trot 5 s in lockstep; every sample answered; the estimates received over
+// End to end: trot 5 s in lockstep; every sample answered; the estimates received over
 // DDS (estimates.csv written by sim_server) equal the offline replay of sensors.csv to 1e-9.
 TEST_F(SimServerDdsTest, LockstepTrotAnswersEverySampleAndEqualsOfflineReplay) {
   auto service = Service("");
