@@ -31,13 +31,11 @@ SensorSample LastSample(const SimConfig& cfg) {
   return s;
 }
 
-TEST(SimSensorConditions, KeysLoadScalarOrPerMotorAndRejectOutOfRange) {
+TEST(SimSensorConditions, KeysLoadPerMotorAndRejectOutOfRange) {
   const SimConfig c = LoadSimConfigFromString(
       "sensors:\n  noise_scale:\n    encoder: 2.0\n  gyro_bias_radps: 0.02\n"
-      "  torque_offset_nm: [0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2]
-      torque_constant_error
-      : [ 0.1, -0.1, 0, 0, 0, 0, 0, 0.05 ]\n
-      ",
+      "  torque_offset_nm: [0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2]\n"
+      "  torque_constant_error: [0.1, -0.1, 0, 0, 0, 0, 0, 0.05]\n",
       "inline");
   EXPECT_EQ(c.noise.encoder_scale, 2.0);
   EXPECT_EQ(c.noise.gyro_bias_radps, 0.02);
