@@ -393,13 +393,16 @@ struct Estimator::Impl {
                                            q[BetaIndex(leg)], r, pt);
       leg_fz_W[leg] = VerticalGroundForceW(tp.rp.J_eta, le.f_theta_nm, le.tau_beta_nm, r, pt);
     }
+    // A leg at the theta0 stop (wheel mode) carries its ground force through the stop, not
+    // through its motor torques: the balance cannot be made then, and the estimate is held.
     double sum = 0.0;
-    bool any = false;
+    bool any = false, any_at_stop = false;
     for (int k = 0; k < kNumLegs; ++k) {
       sum += leg_fz_W[k];
       any = any || out->legs[k].state == ContactState::kStance;
+      any_at_stop = any_at_stop || stop.at_stop[k];
     }
-    payload_est.Update(sum, fz_W, any);
+    payload_est.Update(sum, fz_W, any && !any_at_stop);
   }
 
   // Set up once.
