@@ -98,6 +98,16 @@ if(HAVE_DDS AND TARGET sim_server AND TARGET estimator_service AND TARGET estima
   set_tests_properties(evaluate_short_trot PROPERTIES LABELS "dds;integration" TIMEOUT 600)
 endif()
 
+# Wheel mode offline: every rolling leg on the theta0 stop is seen in stance by the final
+# detector of the shipped config.
+if(TARGET sim_server AND TARGET estimator_replay)
+  add_test(NAME wheel_replay_final_detector_sees_stance_at_the_stop
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wheel_replay_stance.sh $<TARGET_FILE:sim_server>
+            $<TARGET_FILE:estimator_replay>)
+  set_tests_properties(wheel_replay_final_detector_sees_stance_at_the_stop PROPERTIES
+    LABELS integration TIMEOUT 120)
+endif()
+
 # `cmake --install` into a temporary prefix: the installed executables run and read the
 # installed config and gait files.
 if(TARGET sim_server AND TARGET estimator_replay)
