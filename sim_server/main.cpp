@@ -235,6 +235,7 @@ int main(int argc, char** argv) {
         commands_csv->Flush();
       }
       if (estimates_csv) estimates_csv->Flush();
+      if (legs_csv) legs_csv->Flush();
     };
     auto last_flush = run_start;
     std::signal(SIGINT, OnStopSignal);

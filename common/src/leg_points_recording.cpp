@@ -18,7 +18,8 @@ std::FILE* OpenOrThrow(const std::string& path) {
 
 }  // namespace
 
-LegPointsCsvWriter::LegPointsCsvWriter(const std::string& path) : file_(OpenOrThrow(path)) {
+LegPointsCsvWriter::LegPointsCsvWriter(const std::string& path)
+    : file_(OpenOrThrow(path)), path_(path) {
   std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
   std::fputs("seq,stamp_s", file_);
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -34,6 +35,13 @@ LegPointsCsvWriter::LegPointsCsvWriter(const std::string& path) : file_(OpenOrTh
 }
 
 LegPointsCsvWriter::~LegPointsCsvWriter() { std::fclose(file_); }
+
+void LegPointsCsvWriter::Flush() {
+  if (std::fflush(file_) != 0 || std::ferror(file_)) {
+    const int err = errno;
+    throw RecordingError(path_ + ": write failed: " + (err ? std::strerror(err) : "I/O error"));
+  }
+}
 
 void LegPointsCsvWriter::Write(const LegPointsSample& row) {
   std::fprintf(file_, "%llu,%.17g", static_cast<unsigned long long>(row.seq), row.stamp_s);

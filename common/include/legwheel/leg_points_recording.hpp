@@ -40,9 +40,13 @@ class LegPointsCsvWriter {
   LegPointsCsvWriter(const LegPointsCsvWriter&) = delete;
   LegPointsCsvWriter& operator=(const LegPointsCsvWriter&) = delete;
   void Write(const LegPointsSample& row);
+  /// Writes the buffered rows to the file. Does not allocate. Throws RecordingError naming the
+  /// file when a write failed (now or since the last Flush).
+  void Flush();
 
  private:
   std::FILE* file_ = nullptr;
+  std::string path_;
 };
 
 /// The simulated terrain: flat ground at z = 0, or `count` steps rising in +x.
