@@ -27,8 +27,22 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
 # Sanitizer builds (scripts/test_sanitizers.sh, each in its own build folder):
 #   address: ASan + UBSan, any undefined behaviour stops the program;
 #   thread:  TSan (listener threads, the estimate queue).
+# libFuzzer targets in fuzz/ (LEGWHEEL_FUZZ, clang only): the address build plus coverage
+# (-fsanitize=fuzzer-no-link), so one build folder serves the sanitizer tests and the fuzzers.
+# Sanitizer builds leave out what no sanitizer job runs (foxglove_bridge; benchmarks: OFF).
 set(LEGWHEEL_SANITIZE "" CACHE STRING "Sanitizer build: address (ASan+UBSan), thread (TSan) or empty")
 set_property(CACHE LEGWHEEL_SANITIZE PROPERTY STRINGS "" address thread)
+option(LEGWHEEL_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies LEGWHEEL_SANITIZE=address)" OFF)
+if(LEGWHEEL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LEGWHEEL_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  if(LEGWHEEL_SANITIZE STREQUAL "")
+    set(LEGWHEEL_SANITIZE address)
+  elseif(NOT LEGWHEEL_SANITIZE STREQUAL "address")
+    message(FATAL_ERROR "LEGWHEEL_FUZZ=ON goes with LEGWHEEL_SANITIZE=address (or empty), not ${LEGWHEEL_SANITIZE}")
+  endif()
+endif()
 if(LEGWHEEL_SANITIZE STREQUAL "address")
   set(LEGWHEEL_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined)
 elseif(LEGWHEEL_SANITIZE STREQUAL "thread")
@@ -40,17 +54,8 @@ if(LEGWHEEL_SANITIZE_FLAGS)
   add_compile_options(${LEGWHEEL_SANITIZE_FLAGS} -fno-omit-frame-pointer)
   add_link_options(${LEGWHEEL_SANITIZE_FLAGS})
 endif()
-
-# libFuzzer targets in fuzz/ (clang only: -DCMAKE_CXX_COMPILER=clang++ -DLEGWHEEL_FUZZ=ON, in
-# its own build folder; scripts/fuzz.sh). Everything is built with ASan + UBSan and coverage.
-option(LEGWHEEL_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 if(LEGWHEEL_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "LEGWHEEL_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
-  endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -79,7 +84,7 @@ list(APPEND LEGWHEEL_DIRS estimator_service evaluation gaits)
 if(LEGWHEEL_WITH_SIM)
   list(APPEND LEGWHEEL_DIRS sim_server)
 endif()
-if(LEGWHEEL_WITH_DDS)
+if(LEGWHEEL_WITH_DDS AND NOT LEGWHEEL_SANITIZE)
   list(APPEND LEGWHEEL_DIRS foxglove_bridge)  # the live Foxglove WebSocket bridge
 endif()
 foreach(dir ${LEGWHEEL_DIRS})

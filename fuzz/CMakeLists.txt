@@ -1,5 +1,5 @@
 # Fuzz targets (targets/*.cpp, one function per input path) built two ways:
-# - always, with the tests: fuzz_regression_tests runs every target over its seed corpus
+# - with the tests (also in the fuzz build): fuzz_regression_tests runs every target over its seed corpus
 #   (corpus/<target>/) and its saved crash inputs (regressions/<target>/);
 # - LEGWHEEL_FUZZ=ON (clang): one libFuzzer executable per target, fuzz_<target>
 #   (scripts/fuzz.sh builds and runs them).
@@ -19,7 +19,7 @@ if(TARGET legwheel_transport)
   list(APPEND FUZZ_TARGETS dds_sample:FuzzDdsSample)
 endif()
 
-if(LEGWHEEL_BUILD_TESTS AND NOT LEGWHEEL_FUZZ)
+if(LEGWHEEL_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(fuzz_regression_tests regression_test.cpp)

@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (fuzz/, Debian's clang: -fsanitize=fuzzer,address,undefined) in
-# build-fuzz and runs each for a bounded time, seeded from fuzz/corpus/<target>/ (never written;
-# new inputs go to build-fuzz/corpus/<target>/). Prints each target's run count; a crash stops
-# with the input saved under build-fuzz/artifacts/ (file it in fuzz/regressions/<target>/).
+# build-san (cmake/sanitize_address_fuzz.cmake: the folder of the ASan + UBSan tests, so after
+# scripts/test_sanitizers.sh address nothing is left to build) and runs each for a bounded
+# time, seeded from fuzz/corpus/<target>/ (never written; new inputs go to
+# build-san/corpus/<target>/). Prints each target's run count; a crash stops with the input
+# saved under build-san/artifacts/ (file it in fuzz/regressions/<target>/).
 # Usage: scripts/fuzz.sh [--time S] [TARGET...]
 #   --time S   seconds per target (default 30; scripts/test.sh uses the default)
 #   TARGET     robot_config sim_config estimator_config gait_config recording dds_sample
 #              (default: all)
 # A longer run, e.g. 10 minutes each:  scripts/fuzz.sh --time 600
 set -euo pipefail
+SELF=$(readlink -f "$0")
 cd "$(dirname "$0")/.."
 ROOT=$PWD
 TIME=30
@@ -16,7 +19,7 @@ TARGETS=()
 while (($#)); do
   case $1 in
     --time) TIME=$2; shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,13p' "$SELF"; exit 0 ;;
     *) TARGETS+=("$1"); shift ;;
   esac
 done
@@ -28,19 +31,11 @@ for t in "${TARGETS[@]}"; do
   [[ " ${ALL[*]} " == *" $t "* ]] || { echo "fuzz: unknown target '$t' (${ALL[*]})" >&2; exit 2; }
 done
 
-if ! command -v clang++ >/dev/null; then
-  SUDO=""
-  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-  $SUDO apt-get install -y -q --no-install-recommends clang
-fi
-
-DIR=${FUZZ_BUILD_DIR:-build-fuzz}
+DIR=${FUZZ_BUILD_DIR:-build-san}
 t0=$(date +%s)
-mkdir -p "$DIR"
-cmake -S . -B "$DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
-  -DCMAKE_CXX_COMPILER=clang++ -DLEGWHEEL_FUZZ=ON -DLEGWHEEL_BUILD_TESTS=OFF \
-  -DLEGWHEEL_BUILD_BENCH=OFF -DLEGWHEEL_WITH_SIM=OFF >"$DIR/configure.log" 2>&1 || {
-  cat "$DIR/configure.log"; exit 1; }
+# shellcheck source=sanitizer_build.sh
+. scripts/sanitizer_build.sh
+sanitizer_configure "$DIR" cmake/sanitize_address_fuzz.cmake
 cmake --build "$DIR" -j"$(nproc)" --target "${TARGETS[@]/#/fuzz_}"
 echo "fuzz: build $(($(date +%s) - t0)) s"
 

@@ -1,25 +1,49 @@
 #!/usr/bin/env bash
-# The README's test command: installs what is missing, builds, checks the formatting, runs every
-# test under ctest. LEGWHEEL_HARDENING=1 adds the ASan + UBSan job (scripts/test_sanitizers.sh
-# address) and a short run of every fuzz target (scripts/fuzz.sh, LEGWHEEL_FUZZ_TIME s each,
-# default 30); LEGWHEEL_TSAN=1 with it adds the TSan job. The hardening jobs are not in the
-# default run yet: they have not been measured green within CI's time on this machine.
+# The README's test command (CI's .ci/run): installs what is missing, builds, checks the
+# formatting, runs every test under ctest, then the hardening jobs:
+#   1. scripts/test_sanitizers.sh address: clang ASan + UBSan build (build-san), the unit, DDS
+#      integration and process tests under it;
+#   2. scripts/fuzz.sh: every libFuzzer target (same build-san folder) for LEGWHEEL_FUZZ_TIME
+#      seconds each (default 30), its run count in the log;
+#   3. scripts/test_sanitizers.sh thread: TSan build (build-tsan) of the transport and service
+#      tests (LEGWHEEL_TSAN=0 leaves it out).
+# LEGWHEEL_HARDENING=0 stops after the normal tests (a quick local run; CI runs everything).
+# Prints the time of each stage and a summary line at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 t0=$(date +%s)
+stages=()
+stage_done() {  # name, start time
+  stages+=("$1 $(($(date +%s) - $2)) s")
+  echo "test: $1 $(($(date +%s) - $2)) s"
+}
+summary() {
+  local s
+  s=$(printf '%s, ' "${stages[@]}")
+  echo "test: total $(($(date +%s) - t0)) s (${s%, })"
+}
+
+t=$(date +%s)
 scripts/setup.sh
 scripts/check_format.sh
+stage_done "normal build" "$t"
+t=$(date +%s)
 BUILD_DIR=${BUILD_DIR:-build}
 ctest --test-dir "$BUILD_DIR" --output-on-failure --timeout 600 -j2
-echo "test: normal build and tests $(($(date +%s) - t0)) s"
-if [ "${LEGWHEEL_HARDENING:-0}" != 1 ]; then exit 0; fi
-t1=$(date +%s)
-if [ "${LEGWHEEL_TSAN:-0}" = 1 ]; then
-  scripts/test_sanitizers.sh address thread
-else
-  scripts/test_sanitizers.sh address
+stage_done "normal tests" "$t"
+if [ "${LEGWHEEL_HARDENING:-1}" = 0 ]; then
+  summary
+  exit 0
 fi
-echo "test: sanitizers $(($(date +%s) - t1)) s"
-t2=$(date +%s)
+t=$(date +%s)
+scripts/test_sanitizers.sh address
+stage_done "ASan+UBSan build and tests" "$t"
+t=$(date +%s)
 scripts/fuzz.sh --time "${LEGWHEEL_FUZZ_TIME:-30}"
-echo "test: fuzz $(($(date +%s) - t2)) s; total $(($(date +%s) - t0)) s"
+stage_done "fuzz" "$t"
+if [ "${LEGWHEEL_TSAN:-1}" != 0 ]; then
+  t=$(date +%s)
+  scripts/test_sanitizers.sh thread
+  stage_done "TSan build and tests" "$t"
+fi
+summary

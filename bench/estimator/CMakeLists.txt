@@ -12,3 +12,17 @@ if(TARGET legwheel_evaluation)
   add_executable(detector_tune detector_tune.cpp)
   target_link_libraries(detector_tune PRIVATE legwheel_estimator legwheel_evaluation)
 endif()
+
+# Its command line is range-checked like every other program's (one test per refused value).
+if(TARGET detector_tune AND LEGWHEEL_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(detector_tune_cli_test detector_tune_cli_test.cpp)
+  target_link_libraries(detector_tune_cli_test PRIVATE GTest::gtest_main)
+  target_include_directories(detector_tune_cli_test PRIVATE
+    ${CMAKE_SOURCE_DIR}/tests/integration)
+  target_compile_definitions(detector_tune_cli_test PRIVATE
+    DETECTOR_TUNE_PATH="$<TARGET_FILE:detector_tune>" LEGWHEEL_FUZZ_DIR="${CMAKE_SOURCE_DIR}/fuzz")
+  add_dependencies(detector_tune_cli_test detector_tune)
+  gtest_discover_tests(detector_tune_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
+endif()

@@ -12,14 +12,15 @@
 //     local steps from --start (default config/estimator.yaml), objective: the worst margin
 //     of the final overall accuracy over Table II plus a tenth of the mean margin, and prints
 //     what it chose as estimator.yaml lines.
+#include <CLI/CLI.hpp>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "legwheel/cli_checks.hpp"
 #include "legwheel/estimator/estimator.hpp"
 #include "legwheel/evaluation/metrics.hpp"
 #include "legwheel/recording.hpp"
@@ -53,7 +54,7 @@ Rec LoadRec(const std::string& arg) {
   Rec r;
   const auto c = arg.rfind(':');
   r.dir = arg.substr(0, c);
-  r.period = c == std::string::npos ? 0.0 : std::stod(arg.substr(c + 1));
+  r.period = c == std::string::npos ? 0.0 : std::stod(arg.substr(c + 1));  // checked: RecordingArg
   r.gait = GaitOf(r.dir);
   const struct {
     const char* gait;
@@ -183,30 +184,30 @@ int Search(const legwheel::RobotDescription& robot, const std::vector<Rec>& recs
   return 0;
 }
 
-}  // namespace
+// The largest --search: about a day of steps on the tuning set.
+constexpr int kMaxSearchSteps = 1000000;
 
-int main(int argc, char** argv) {
-  std::string robot_path = legwheel::DefaultConfigPath("robot.yaml");
-  std::string start = legwheel::DefaultConfigPath("estimator.yaml");
-  int search_steps = 0;
-  unsigned seed = 1;
-  std::vector<Rec> recs;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--robot" && i + 1 < argc) {
-      robot_path = argv[++i];
-    } else if (a == "--search" && i + 1 < argc) {
-      search_steps = std::atoi(argv[++i]);
-    } else if (a == "--start" && i + 1 < argc) {
-      start = argv[++i];
-    } else if (a == "--seed" && i + 1 < argc) {
-      seed = static_cast<unsigned>(std::atoi(argv[++i]));
-    } else {
-      recs.push_back(LoadRec(a));
-    }
-  }
-  const legwheel::RobotDescription robot = legwheel::LoadRobotDescription(robot_path);
-  if (search_steps > 0) return Search(robot, recs, search_steps, start, seed);
+// A recording argument: DIR or DIR:PERIOD, PERIOD a finite number of seconds in [0, 1e6] (the
+// range of estimator_replay --period), DIR an existing folder.
+CLI::Validator RecordingArg() {
+  return CLI::Validator(
+      [](std::string& in) -> std::string {
+        const auto c = in.rfind(':');
+        const std::string dir = in.substr(0, c);
+        if (c != std::string::npos) {
+          std::string period = in.substr(c + 1);
+          const std::string err = legwheel::cli::FiniteRange(0.0, 1e6)(period);
+          if (!err.empty()) return "'" + in + "': period " + err;
+        }
+        if (!CLI::ExistingDirectory(dir).empty()) return "'" + in + "': no folder " + dir;
+        return std::string();
+      },
+      "DIR[:PERIOD]");
+}
+
+// Evaluates every estimator config named on stdin (one path per line) over `recs`: both
+// detectors per recording, the worst margin of the final one over Table II.
+void EvaluateStdinConfigs(const legwheel::RobotDescription& robot, const std::vector<Rec>& recs) {
   std::string line;
   while (std::getline(std::cin, line)) {
     if (line.empty()) continue;
@@ -237,6 +238,39 @@ int main(int argc, char** argv) {
     std::printf("%s | worst margin over Table II %+.2f | sum overall %.2f |%s\n", line.c_str(),
                 100 * worst, 100 * sum, out.c_str());
     std::fflush(stdout);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Offline tuning of the contact-state detectors over recordings"};
+  std::string robot_path = legwheel::DefaultConfigPath("robot.yaml");
+  std::string start = legwheel::DefaultConfigPath("estimator.yaml");
+  int search_steps = 0;
+  long seed = 1;
+  std::vector<std::string> rec_args;
+  app.add_option("--robot", robot_path, "robot description")->check(CLI::ExistingFile);
+  app.add_option("--search", search_steps, "search steps (0: evaluate the configs on stdin)")
+      ->check(CLI::Range(0, kMaxSearchSteps));
+  app.add_option("--start", start, "estimator config the search starts from")
+      ->check(CLI::ExistingFile);
+  app.add_option("--seed", seed, "random seed of the search")->check(CLI::Range(0L, 2147483647L));
+  app.add_option("recordings", rec_args, "recording folders, DIR or DIR:PERIOD (period in s)")
+      ->required()
+      ->check(RecordingArg());
+  CLI11_PARSE(app, argc, argv);
+  try {
+    std::vector<Rec> recs;
+    for (const std::string& a : rec_args) recs.push_back(LoadRec(a));
+    const legwheel::RobotDescription robot = legwheel::LoadRobotDescription(robot_path);
+    if (search_steps > 0) {
+      return Search(robot, recs, search_steps, start, static_cast<unsigned>(seed));
+    }
+    EvaluateStdinConfigs(robot, recs);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "detector_tune: %s\n", e.what());
+    return 1;
   }
   return 0;
 }
