@@ -8,14 +8,20 @@
 #   3. scripts/test_sanitizers.sh thread: TSan build (build-tsan) of the transport and service
 #      tests (LEGWHEEL_TSAN=0 leaves it out).
 # LEGWHEEL_HARDENING=0 stops after the normal tests (a quick local run; CI runs everything).
-# Prints the time of each stage and a summary line at the end.
+# Prints each stage's wall time, its CPU time (user + system of every process it ran: on a
+# machine shared with other work the wall time grows, the CPU time does not) and the machine's
+# load, and a summary line at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 t0=$(date +%s)
 stages=()
+cpu_s() { awk '{ print int(($16 + $17) / 100) }' "/proc/$$/stat"; }  # finished children, s
+c=$(cpu_s)
 stage_done() {  # name, start time
-  stages+=("$1 $(($(date +%s) - $2)) s")
-  echo "test: $1 $(($(date +%s) - $2)) s"
+  local wall=$(($(date +%s) - $2)) cpu=$(($(cpu_s) - c))
+  stages+=("$1 $wall s")
+  echo "test: $1 $wall s wall, $cpu s CPU (load $(cut -d' ' -f1-3 /proc/loadavg))"
+  c=$(cpu_s)
 }
 summary() {
   local s
