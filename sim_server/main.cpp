@@ -80,10 +80,11 @@ int main(int argc, char** argv) {
                              "wheel_obstacles", "transform"}));
   app.add_option("--duration", duration_s, "sim seconds to run")
       ->check(cli::FiniteRange(0.001, 1e6));
-  // The range of sim.yaml's sensors.seed (sim_server/src/sim_config.cpp).
+  const std::vector<ConfigFieldInfo> sim_fields =
+      DescribeFields(sim::SimConfig{}, sim::VisitSimConfig);
   CLI::Option* seed_option =
       app.add_option("--seed", seed, "sensor noise seed (default: sim.yaml sensors.seed)")
-          ->check(CLI::Range(0L, 2147483647L));
+          ->check(gaits::KeyRangeCheck(sim_fields, "sensors.seed"));
   app.add_option(
       "--record", record_dir,
       "folder for sensors.csv, truth.csv, commands.csv, legs.csv, scene.json, summary.json");
@@ -93,7 +94,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"flat", "stairs", "obstacles"}));
   app.add_option("--log-level", log_level, "trace..off");
   gaits::GaitOptions gait_options;  // --speed, --stand-height, ... (NaN: the gait file's value)
-  gaits::AddGaitOptions(app, &gait_options);
+  gaits::AddGaitOptions(app, &gait_options, sim_fields);
   double progress_s = 0.0;
   app.add_option("--progress", progress_s,
                  "log progress every this many simulated seconds (0: off)")

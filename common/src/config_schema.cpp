@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "legwheel/units.hpp"
 
@@ -152,6 +153,8 @@ void DescribeVisitor::Number(const ConfigKey& key, double& value, double min, do
   f.numbers = {value};
   f.value_text = Num(value);
   f.range_text = RangeText(min, max);
+  f.min = min;
+  f.max = max;
 }
 
 void DescribeVisitor::Angle(const ConfigKey& key, double& value_rad, double min_deg,
@@ -160,6 +163,8 @@ void DescribeVisitor::Angle(const ConfigKey& key, double& value_rad, double min_
   f.numbers = {value_rad};
   f.value_text = Num(RadToDeg(value_rad));
   f.range_text = RangeText(min_deg, max_deg);
+  f.min = min_deg;
+  f.max = max_deg;
 }
 
 void DescribeVisitor::Integer(const ConfigKey& key, long& value, long min, long max) {
@@ -167,6 +172,8 @@ void DescribeVisitor::Integer(const ConfigKey& key, long& value, long min, long 
   f.numbers = {static_cast<double>(value)};
   f.value_text = std::to_string(value);
   f.range_text = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  f.min = static_cast<double>(min);
+  f.max = static_cast<double>(max);
 }
 
 void DescribeVisitor::Bool(const ConfigKey& key, bool& value) {
@@ -198,6 +205,16 @@ void DescribeVisitor::Numbers(const ConfigKey& key, double* values, std::size_t 
   for (std::size_t i = 0; i < size; ++i) f.value_text += (i ? ", " : "[") + Num(values[i]);
   f.value_text += "]";
   f.range_text = std::to_string(size) + " x " + RangeText(min, max);
+  f.min = min;
+  f.max = max;
+}
+
+const ConfigFieldInfo& FindField(const std::vector<ConfigFieldInfo>& fields,
+                                 const std::string& path) {
+  for (const ConfigFieldInfo& f : fields) {
+    if (f.path == path) return f;
+  }
+  throw std::logic_error("no config key '" + path + "' among the visited fields");
 }
 
 std::vector<std::string> ConfigFieldDifferences(const std::vector<ConfigFieldInfo>& a,

@@ -73,10 +73,6 @@ void ValidateGait(const Gait& g) {
     Bad(g, "start.stop_time_s", "must be 0 (never) or after start.delay_s + start.ramp_s");
   }
   if (g.kind == GaitKind::kTransform) {
-    // Speeds are the options' (--speed), so the range is stated for the option too.
-    if (g.speed_mps < 0.15 || g.speed_mps > 0.6) {
-      Bad(g, "speed_mps (--speed)", "must be in [0.15, 0.6] m/s for the transform");
-    }
     if (g.transform.speed_mps > g.speed_mps) {
       Bad(g, "transform.speed_mps", "must not exceed the wheel speed (motion.speed_mps / --speed)");
     }

@@ -44,9 +44,10 @@ void VisitToeSwing(ConfigVisitor& v, Gait& g) {
 void VisitClimb(ConfigVisitor& v, Gait& g) {
   StairGeometry& s = g.stairs;
   v.Int({"stairs.num_steps", "", "number of steps", kRequired}, s.num_steps, 1, 10);
-  v.Number({"stairs.rise_m", "m", "height of every step", kRequired}, s.rise_m, 0.02, 0.2);
+  v.Number({"stairs.rise_m", "m", "height of every step", kRequired}, s.rise_m, kStairRiseRangeM[0],
+           kStairRiseRangeM[1]);
   v.Number({"stairs.depth_m", "m", "tread depth of every step but the top one", kRequired},
-           s.depth_m, 0.2, 1.0);
+           s.depth_m, kStairRunRangeM[0], kStairRunRangeM[1]);
   v.Number({"stairs.start_x_m", "m", "x of the first riser in {W}", kRequired}, s.start_x_m, 0.4,
            5.0);
   v.Number({"stairs.top_depth_m", "m", "tread depth of the top step"}, s.top_depth_m, 0.6, 10.0);
@@ -100,14 +101,14 @@ void VisitTransform(ConfigVisitor& v, Gait& g) {
 void VisitLimits(ConfigVisitor& v, Gait& g) {
   GaitLimits& l = g.limits;
   v.Numbers({"limits.stand_height_m", "m", "[lo, hi] --stand-height measured to work"},
-            l.stand_height_m.data(), 2, 0.1, 0.36);
+            l.stand_height_m.data(), 2, kStandHeightRangeM[0], kStandHeightRangeM[1]);
   v.Numbers({"limits.swing_height_m", "m", "[lo, hi] --swing-height measured to work"},
-            l.swing_height_m.data(), 2, 0.005, 0.25);
+            l.swing_height_m.data(), 2, kSwingHeightRangeM[0], kSwingHeightRangeM[1]);
   if (g.kind != GaitKind::kClimb) return;
   v.Numbers({"limits.stair_rise_m", "m", "[lo, hi] --stair-height the climb plans"},
-            l.stair_rise_m.data(), 2, 0.02, 0.2);
+            l.stair_rise_m.data(), 2, kStairRiseRangeM[0], kStairRiseRangeM[1]);
   v.Numbers({"limits.stair_run_m", "m", "[lo, hi] --stair-depth the climb plans"},
-            l.stair_run_m.data(), 2, 0.2, 1.0);
+            l.stair_run_m.data(), 2, kStairRunRangeM[0], kStairRunRangeM[1]);
 }
 
 [[noreturn]] void Bad(const Gait& g, const std::string& field, const std::string& what) {
@@ -151,6 +152,19 @@ void CheckWithin(const Gait& g, double option, const std::array<double, 2>& rang
   throw ConfigError(g.source + ": gait '" + g.name + "': " + os.str());
 }
 
+// Refuses an option outside the range of the gait key it overrides (the key's range as
+// VisitGait states it for this gait), naming the option; keys this gait lacks are not checked.
+void CheckOptionInKeyRange(const Gait& g, double option, const char* key, const char* flag) {
+  if (std::isnan(option)) return;
+  for (const ConfigFieldInfo& f : DescribeFields(g, VisitGait)) {
+    if (f.path != key || (option >= f.min && option <= f.max)) continue;
+    std::ostringstream os;
+    os << flag << " " << option << ": outside the range [" << f.min << ", " << f.max << "] "
+       << f.unit << " of " << key << " for this gait";
+    throw ConfigError(g.source + ": gait '" + g.name + "': " + os.str());
+  }
+}
+
 Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
                     const GaitOptions& options) {
   Gait g;
@@ -181,6 +195,7 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
   apply(options.stair_height_m, &g.stairs.rise_m);
   apply(options.stair_depth_m, &g.stairs.depth_m);
   apply(options.stair_start_x_m, &g.stairs.start_x_m);
+  CheckOptionInKeyRange(g, options.speed_mps, "motion.speed_mps", "--speed");
   CheckWithin(g, options.stand_height_m, g.limits.stand_height_m, "--stand-height", "this gait");
   CheckWithin(g, options.swing_height_m, g.limits.swing_height_m, "--swing-height", "this gait");
   CheckWithin(g, options.stair_height_m, g.limits.stair_rise_m, "--stair-height", "the climb");
@@ -200,8 +215,11 @@ void VisitGait(ConfigVisitor& v, Gait& g) {
           {"wheel", GaitKind::kWheel},
           {"climb", GaitKind::kClimb},
           {"transform", GaitKind::kTransform}});
-  v.Number({"motion.speed_mps", "m/s", "commanded forward body speed", kRequired}, g.speed_mps, 0.0,
-           1.5);
+  // The transformation is planned for wheel speeds of 0.15-0.6 m/s (--speed included).
+  const bool transform = g.kind == GaitKind::kTransform;
+  v.Number(
+      {"motion.speed_mps", "m/s", "commanded forward body speed (transform: 0.15-0.6)", kRequired},
+      g.speed_mps, transform ? 0.15 : 0.0, transform ? 0.6 : 1.5);
   v.Number({"start.delay_s", "s", "stand still this long first"}, g.start_delay_s, 0.0, 5.0);
   v.Number({"start.ramp_s", "s", "blend from standing into the gait over this time"}, g.ramp_s, 0.1,
            5.0);
@@ -220,9 +238,9 @@ void VisitGait(ConfigVisitor& v, Gait& g) {
       {"timing.phase_offset", "", "phase of each leg at t = 0, order LF, RF, RH, LH", kRequired},
       g.phase_offset.data(), kNumLegs, 0.0, 0.999999);
   v.Number({"motion.stand_height_m", "m", "hip height above the ground in stance", kRequired},
-           g.stand_height_m, 0.1, 0.36);
+           g.stand_height_m, kStandHeightRangeM[0], kStandHeightRangeM[1]);
   v.Number({"motion.swing_height_m", "m", "clearance of the stance point in swing", kRequired},
-           g.swing_height_m, 0.005, 0.25);
+           g.swing_height_m, kSwingHeightRangeM[0], kSwingHeightRangeM[1]);
   v.Number({"motion.body_sway_m", "m", "four-beat walks: fore-aft body sway amplitude"},
            g.body_sway_m, 0.0, 0.1);
   v.Enum({"stance.segment", "", "front legs stand on: toe, lower_L or lower_R", kRequired},

@@ -14,6 +14,7 @@ namespace legwheel::cli {
 /// names the value and the allowed range (CLI11 prefixes the flag's name).
 inline CLI::Validator FiniteRange(double lo, double hi, bool lo_open = false) {
   std::ostringstream range;
+  range.precision(15);
   range << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
   const std::string text = range.str();
   return CLI::Validator(

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <initializer_list>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -126,7 +127,15 @@ struct ConfigFieldInfo {
   std::string text;             ///< choice value
   std::string value_text;       ///< the value as it would be written in the file
   std::string range_text;       ///< "[min, max]", "true / false" or "a, b, c"
+  /// Numeric range as the file writes it (angles in degrees); NaN for text, choice and bool.
+  double min = std::numeric_limits<double>::quiet_NaN();
+  double max = std::numeric_limits<double>::quiet_NaN();
 };
+
+/// The field whose path is `path` among `fields`; throws std::logic_error when there is none
+/// (a program asking for a key its own visit function does not have).
+const ConfigFieldInfo& FindField(const std::vector<ConfigFieldInfo>& fields,
+                                 const std::string& path);
 
 /// Records every visited field (Describe(), docs/config.md, the shipped-file tests).
 class DescribeVisitor final : public ConfigVisitor {

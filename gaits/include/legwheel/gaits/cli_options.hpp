@@ -1,67 +1,53 @@
 // Command-line flags for GaitOptions (header-only, CLI11), so every tool that runs a gait
 // offers the same overrides: --speed, --stand-height, --swing-height, --stair-height,
 // --stair-depth, --stair-start-x (SI units) and --gait-dir (folder of gait files).
-// Every value is range-checked at parse time (NaN and inf refused), and
+// Every value is range-checked at parse time against its config key's range (NaN and inf
+// refused), and
 // CheckGaitOptionsApply() refuses a flag the scenario does not use.
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <array>
 #include <cmath>
-#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "legwheel/cli_checks.hpp"
+#include "legwheel/config_schema.hpp"
 #include "legwheel/gaits/command_source.hpp"
+#include "legwheel/gaits/gait.hpp"
 
 namespace legwheel::gaits {
 
-/// Allowed range of one numeric gait flag.
-struct GaitFlagRange {
-  const char* flag;  ///< e.g. "--speed"
-  const char* key;   ///< the file key whose range it takes
-  double lo, hi;
-};
-
-/// The ranges of the gait flags, defined once. Speed and heights: the gait files' ranges
-/// (gaits/src/gait.cpp, ValidateGait). Stair flags change the simulated stair as well, so they
-/// take sim.yaml's terrain.stairs ranges (sim_server/src/sim_config.cpp); the climb gait then
-/// applies its own, narrower ones (stair_height_m 0.02-0.2, stair_depth_m 0.2-1.0,
-/// stair_start_x_m 0.4-5.0) when it plans on that stair.
-inline constexpr std::array<GaitFlagRange, 6> kGaitFlagRanges = {{
-    {"--speed", "motion.speed_mps", 0.0, 1.5},
-    {"--stand-height", "motion.stand_height_m", 0.1, 0.36},
-    {"--swing-height", "motion.swing_height_m", 0.005, 0.25},
-    {"--stair-height", "terrain.stairs.height", 0.01, 0.5},
-    {"--stair-depth", "terrain.stairs.depth", 0.05, 5.0},
-    {"--stair-start-x", "terrain.stairs.start_x", -10.0, 10.0},
-}};
-
-/// The range of `flag` from kGaitFlagRanges.
-inline CLI::Validator GaitFlagCheck(const char* flag) {
-  for (const GaitFlagRange& r : kGaitFlagRanges) {
-    if (std::string(r.flag) == flag) return cli::FiniteRange(r.lo, r.hi);
-  }
-  throw std::logic_error(std::string("no range for gait flag ") + flag);
+/// A CLI check of a flag that overrides config key `key`: finite and within the key's range
+/// among `fields` (the key's visit function, see config_schema.hpp), so the range is stated once.
+inline CLI::Validator KeyRangeCheck(const std::vector<ConfigFieldInfo>& fields, const char* key) {
+  const ConfigFieldInfo& f = FindField(fields, key);
+  return cli::FiniteRange(f.min, f.max);
 }
 
 /// Adds the gait override flags to `app`; parsed values land in *options (unset flags keep NaN,
-/// i.e. the gait file's value). `options` must outlive the parse.
-inline void AddGaitOptions(CLI::App& app, GaitOptions* options) {
+/// i.e. the gait file's value). Speed and heights take the ranges of the gait file keys
+/// (VisitGait); the stair flags change the simulated stair as well, so they take the ranges of
+/// the terrain.stairs.* keys among `sim_fields` (the simulator's config fields). A gait then
+/// applies its own, narrower ranges when it loads (transform speed, the climb's stair).
+/// `options` must outlive the parse.
+inline void AddGaitOptions(CLI::App& app, GaitOptions* options,
+                           const std::vector<ConfigFieldInfo>& sim_fields) {
+  const std::vector<ConfigFieldInfo> gait_fields = DescribeFields(Gait{}, VisitGait);
   app.add_option("--speed", options->speed_mps, "gait forward speed, m/s (default: gait file)")
-      ->check(GaitFlagCheck("--speed"));
+      ->check(KeyRangeCheck(gait_fields, "motion.speed_mps"));
   app.add_option("--stand-height", options->stand_height_m,
                  "hip height above the ground in stance, m")
-      ->check(GaitFlagCheck("--stand-height"));
+      ->check(KeyRangeCheck(gait_fields, "motion.stand_height_m"));
   app.add_option("--swing-height", options->swing_height_m, "toe / rim clearance in swing, m")
-      ->check(GaitFlagCheck("--swing-height"));
+      ->check(KeyRangeCheck(gait_fields, "motion.swing_height_m"));
   app.add_option("--stair-height", options->stair_height_m, "stairs: step rise, m")
-      ->check(GaitFlagCheck("--stair-height"));
+      ->check(KeyRangeCheck(sim_fields, "terrain.stairs.height"));
   app.add_option("--stair-depth", options->stair_depth_m, "stairs: step run, m")
-      ->check(GaitFlagCheck("--stair-depth"));
+      ->check(KeyRangeCheck(sim_fields, "terrain.stairs.depth"));
   app.add_option("--stair-start-x", options->stair_start_x_m,
                  "stairs: x of the first riser in the world, m")
-      ->check(GaitFlagCheck("--stair-start-x"));
+      ->check(KeyRangeCheck(sim_fields, "terrain.stairs.start_x"));
   app.add_option("--gait-dir", options->gait_dir,
                  "folder of gait files (default: $LEGWHEEL_GAIT_DIR or gaits/data)");
 }

@@ -104,14 +104,22 @@ struct ToeSwingProfile {
 /// loading of ToeSwingProfile; 0 when the leg's touch-down height is 0).
 double StanceLoadOffset(const ToeSwingProfile& swing, int leg, double u);
 
+/// The [min, max] ranges of the gait keys that have a `limits:` entry (motion.stand_height_m,
+/// motion.swing_height_m, stairs.rise_m, stairs.depth_m), m: VisitGait states these keys with
+/// them, and an unstated limit is the whole range of its key.
+inline constexpr std::array<double, 2> kStandHeightRangeM{0.1, 0.36};
+inline constexpr std::array<double, 2> kSwingHeightRangeM{0.005, 0.25};
+inline constexpr std::array<double, 2> kStairRiseRangeM{0.02, 0.2};
+inline constexpr std::array<double, 2> kStairRunRangeM{0.2, 1.0};
+
 /// Ranges a gait was measured to work in (gait file section `limits:`, each [lo, hi]; a range
 /// not stated is the whole range of its key). A user option outside them is refused at load,
 /// naming the option and the range.
 struct GaitLimits {
-  std::array<double, 2> stand_height_m{0.1, 0.36};    ///< --stand-height
-  std::array<double, 2> swing_height_m{0.005, 0.25};  ///< --swing-height
-  std::array<double, 2> stair_rise_m{0.02, 0.2};      ///< --stair-height (climb)
-  std::array<double, 2> stair_run_m{0.2, 1.0};        ///< --stair-depth (climb)
+  std::array<double, 2> stand_height_m = kStandHeightRangeM;  ///< --stand-height
+  std::array<double, 2> swing_height_m = kSwingHeightRangeM;  ///< --swing-height
+  std::array<double, 2> stair_rise_m = kStairRiseRangeM;      ///< --stair-height (climb)
+  std::array<double, 2> stair_run_m = kStairRunRangeM;        ///< --stair-depth (climb)
 };
 
 /// One gait, as read from a gait file (plus options). All lengths m, angles rad, times s.
