@@ -4,7 +4,7 @@
 //   node web/src/export_mcap.mjs DIR [--out FILE] [--namespace NS] [--scene-rate HZ]
 //
 // Channels: /clock, /<ns>/imu, /<ns>/joint_states, /<ns>/sensor_sample, /<ns>/ground_truth,
-// /<ns>/contact_estimate (when estimates.csv is there), /tf (world -> base_link, true pose) and
+// /<ns>/contact_estimate (when estimates.csv is there), /tf (world -> <ns>/base_link, true pose) and
 // /<ns>/scene (foxglove_msgs/msg/SceneUpdate in CDR: the legs, contacts, forces and terrain).
 import fs from "node:fs";
 import path from "node:path";
@@ -78,6 +78,8 @@ export async function exportMcap({ dir, out, ns = "corgi", sceneRateHz = 100 }) 
   const rec = loadRecording(dir, { legsEvery: Math.max(1, Math.round(1000 / sceneRateHz)) });
   const { sensors, truth, estimates, legs } = rec;
   const topic = (leaf) => (ns ? `/${ns}/${leaf}` : `/${leaf}`);
+  // The body frame as live DDS names it (sim_server's IMU header): <ns>/base_link.
+  const baseFrame = ns ? `${ns}/base_link` : "base_link";
   const writable = new FileWritable(out);
   const writer = new McapWriter({ writable, useStatistics: true, useSummaryOffsets: true, chunkSize: 4 << 20 });
   await writer.start({ profile: "ros2", library: "legwheel export_mcap" });
@@ -138,13 +140,13 @@ export async function exportMcap({ dir, out, ns = "corgi", sceneRateHz = 100 }) 
     const stamp = rosTime(sensors.col.stamp_s[i]);
     const t = timeNs(stamp);
     await put("clock", t, { clock: stamp });
-    await put("imu", t, imuMessage(sensors, i, "base_link"));
+    await put("imu", t, imuMessage(sensors, i, baseFrame));
     await put("joints", t, jointStateMessage(sensors, i));
     await put("sample", t, sampleMsg(i));
     const it = truthRow.get(seq);
     if (it !== undefined) {
       await put("truth", t, truthMsg(it));
-      await put("tf", t, tfMessage(truth, it, "world", "base_link"));
+      await put("tf", t, tfMessage(truth, it, "world", baseFrame));
     }
     const ie = estRow.get(seq);
     if (ie !== undefined) await put("estimate", t, estMsg(ie));

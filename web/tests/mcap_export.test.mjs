@@ -154,7 +154,7 @@ for (let i = 0; i < truth.rows; i++) {
   });
   const tf = got["/tf"][i].msg.transforms[0];
   eq(tf.header.frame_id, "world", `tf ${i} parent`);
-  eq(tf.child_frame_id, "base_link", `tf ${i} child`);
+  eq(tf.child_frame_id, "corgi/base_link", `tf ${i} child`);
   eq(tf.transform.translation.x, c.p_WB_x[i], `tf ${i} translation x`);
   eq(tf.transform.rotation.w, c.q_WB_w[i], `tf ${i} rotation w`);
 }
