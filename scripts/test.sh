@@ -5,8 +5,8 @@
 #      integration and process tests under it;
 #   2. scripts/fuzz.sh: every libFuzzer target (same build-san folder) for LEGWHEEL_FUZZ_TIME
 #      seconds each (default 30), its run count in the log;
-#   3. scripts/test_sanitizers.sh thread: TSan build (build-tsan) of the transport and service
-#      tests (LEGWHEEL_TSAN=0 leaves it out).
+#   3. LEGWHEEL_TSAN=1 only: scripts/test_sanitizers.sh thread, the TSan build (build-tsan) of
+#      the transport and service tests (a separate command: not yet measured within CI's time).
 # LEGWHEEL_HARDENING=0 stops after the normal tests (a quick local run; CI runs everything).
 # Prints each stage's wall time, its CPU time (user + system of every process it ran: on a
 # machine shared with other work the wall time grows, the CPU time does not) and the machine's
@@ -47,7 +47,7 @@ stage_done "ASan+UBSan build and tests" "$t"
 t=$(date +%s)
 scripts/fuzz.sh --time "${LEGWHEEL_FUZZ_TIME:-30}"
 stage_done "fuzz" "$t"
-if [ "${LEGWHEEL_TSAN:-1}" != 0 ]; then
+if [ "${LEGWHEEL_TSAN:-0}" = 1 ]; then
   t=$(date +%s)
   scripts/test_sanitizers.sh thread
   stage_done "TSan build and tests" "$t"

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The sanitizer jobs (scripts/test.sh runs both after the normal tests), each in its own folder:
+# The sanitizer jobs, each in its own folder (scripts/test.sh runs address after the normal
+# tests; thread with LEGWHEEL_TSAN=1):
 #   address: ASan + UBSan (-fsanitize=address,undefined -fno-sanitize-recover=undefined), clang
 #            -O1, build-san (cmake/sanitize_address_fuzz.cmake; the same folder holds the
 #            libFuzzer targets of scripts/fuzz.sh). Runs every unit test, the DDS integration
