@@ -33,11 +33,18 @@ detector:
   lead_gain: 0.0               # lag compensation in stance (measured: no gain, off)
   lead_gain_swing: 0.0         # lag compensation in swing (measured: more false touchdowns)
   # Final detector only: wheel-mode fallback for legs at the theta0 stop (their motor torques
-  # carry almost no load). Stance when w_body F_z > fraction * m g, theta <= theta0 + tol and
-  # the leg's lowest tyre point is within the band of the lowest of all legs. 0 = off.
+  # carry almost no load). Stance when w_body F_z > fraction * m g, theta <= theta0 + tol, the
+  # leg's share of the body wrench exceeds stop_min_force_n and its lowest tyre point is within
+  # the band of the lowest of all legs. 0 = off. A leg above theta0 + stop_on_tol_deg is held
+  # off the stop by its motors: where its lowest tyre point's |dz/dtheta| >= stop_theta_row_min_m
+  # the theta row sees the load and the torque detector decides alone. Tuned on the
+  # wheel_obstacles recording of seed 11 (estimator_service/README.md).
   stop_weight_fraction: 0.5
   stop_theta_tol_deg: 1.0
-  stop_height_band_m: 0.025
+  stop_height_band_m: 0.05
+  stop_min_force_n: 15.0
+  stop_on_tol_deg: 0.15
+  stop_theta_row_min_m: 0.03
 adaptation:                    # online noise and payload estimates (final detector only;
                                # estimator_service/README.md)
   enabled: true

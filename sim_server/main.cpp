@@ -75,9 +75,10 @@ int main(int argc, char** argv) {
   double duration_s = 5.0;
   long seed = 0;
   app.add_option("--scenario", scenario,
-                 "stand, walk, hybrid, trot, climb, climb_rim, wheel, wheel_obstacles, transform")
+                 "stand, walk, hybrid, trot, climb, climb_rim, wheel, wheel_obstacles, transform, "
+                 "wheel_lift")
       ->check(CLI::IsMember({"stand", "walk", "hybrid", "trot", "climb", "climb_rim", "wheel",
-                             "wheel_obstacles", "transform"}));
+                             "wheel_obstacles", "transform", "wheel_lift"}));
   app.add_option("--duration", duration_s, "sim seconds to run")
       ->check(cli::FiniteRange(0.001, 1e6));
   // The range of sim.yaml's sensors.seed (sim_server/src/sim_config.cpp).

@@ -244,11 +244,11 @@ struct Estimator::Impl {
   void DetectContacts(ContactEstimate* out) {
     const VecQ& tau_hat = observer.tau_hat();
     const VecQ& tau_det = det_observer.tau_hat();
-    FindStopLegs(robot.linkage, model, q, stop_tol_rad, &stop);
+    FindStopLegs(robot.linkage, model, q, stop_tol_rad, config.detector.stop_on_tol_rad, &stop);
     const double thr_scale =
         noise_s > 1.0 ? std::pow(noise_s, config.adaptation.threshold_exponent) : 1.0;
     const std::array<bool, kNumLegs> stop_stance =
-        StopStance(config.detector, model, stop, tau_hat[kIdxZ]);
+        StopStance(config.detector, model, stop, tau_det, q[kIdxRoll], q[kIdxPitch]);
     for (int leg = 0; leg < kNumLegs; ++leg) {
       LegEstimate& le = out->legs[leg];
       le.tau_beta_nm = tau_hat[BetaIndex(leg)];

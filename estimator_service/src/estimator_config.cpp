@@ -80,6 +80,17 @@ void VisitEstimatorConfig(ConfigVisitor& v, EstimatorConfig& c) {
   v.Number({"detector.stop_height_band_m", "m",
             "wheel-mode fallback: lowest tyre point within this of the lowest of all legs"},
            d.stop_height_band_m, 0.0, 0.2);
+  v.Number({"detector.stop_min_force_n", "N",
+            "wheel-mode fallback: the leg's share of the body wrench exceeds this vertical force"},
+           d.stop_min_force_n, -1000.0, 1000.0);
+  v.Angle({"detector.stop_on_tol_deg", "deg",
+           "wheel-mode fallback: theta above theta0 + this is held off the stop by the motors "
+           "(<= stop_theta_tol_deg)"},
+          d.stop_on_tol_rad, 0.0, 10.0);
+  v.Number({"detector.stop_theta_row_min_m", "m/rad",
+            "wheel-mode fallback: off the stop, the torque detector decides where the lowest "
+            "tyre point's |dz/dtheta| is at least this"},
+           d.stop_theta_row_min_m, 0.0, 1.0);
   LocalisationConfig& l = c.localisation;
   v.Bool({"localisation.enabled", "", "contact point localisation (eqs. 13-18) on or off"},
          l.enabled);

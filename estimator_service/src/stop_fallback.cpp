@@ -2,6 +2,7 @@
 #include "stop_fallback.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 
@@ -28,10 +29,11 @@ TyrePoint LowestTyrePoint(const LinkageGeometry& linkage, const Eigen::Vector3d&
 }
 
 void FindStopLegs(const LinkageGeometry& linkage, const DynamicsModel& model, const VecQ& q,
-                  double stop_tol_rad, StopLegs* stop) {
+                  double stop_tol_rad, double on_stop_tol_rad, StopLegs* stop) {
   stop->any = false;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     stop->at_stop[leg] = q[ThetaIndex(leg)] <= model.theta0 + stop_tol_rad;
+    stop->on_stop[leg] = q[ThetaIndex(leg)] <= model.theta0 + on_stop_tol_rad;
     stop->any = stop->any || stop->at_stop[leg];
   }
   if (!stop->any) return;
@@ -40,15 +42,88 @@ void FindStopLegs(const LinkageGeometry& linkage, const DynamicsModel& model, co
                                         q[BetaIndex(leg)], q[kIdxRoll], q[kIdxPitch]);
 }
 
+namespace {
+
+// Body rows [F_x, F_z (world-aligned), roll, pitch] of a unit force along hip-frame x (col 0)
+// and z (col 1) at p_H of `leg`, attitude sines and cosines.
+Eigen::Matrix<double, 4, 2> BodyRowsOfLegForce(const DynamicsModel& model, int leg, const Vec2& p_H,
+                                               double sr, double cr, double sp, double cp) {
+  const Eigen::Vector3d& h = model.p_BoH_B[leg];
+  const double x = h.x() + p_H.x(), y = h.y(), z = h.z() + p_H.y();
+  Eigen::Matrix<double, 4, 2> A;
+  A << cp, sp * cr, -sp, cp * cr, 0.0, y, cr * z + sr * y, -cr * x;
+  return A;
+}
+
+}  // namespace
+
+std::array<double, kNumLegs> StopLegVerticalForces(const DynamicsModel& model, const StopLegs& stop,
+                                                   const VecQ& tau_hat, double roll_rad,
+                                                   double pitch_rad) {
+  std::array<double, kNumLegs> fz{};
+  if (!stop.any) return fz;
+  const double sr = std::sin(roll_rad), cr = std::cos(roll_rad), sp = std::sin(pitch_rad),
+               cp = std::cos(pitch_rad);
+  Vec4 target(tau_hat[kIdxX], tau_hat[kIdxZ], tau_hat[kIdxRoll], tau_hat[kIdxPitch]);
+  std::array<int, kNumLegs> legs{};
+  int m = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const RimPoint& rp = stop.lowest[leg].rp;
+    if (stop.at_stop[leg]) {
+      legs[m++] = leg;
+    } else if (std::abs(rp.J_eta.determinant()) > 1e-6) {
+      const Vec2 f_H =
+          rp.J_eta.transpose().inverse() * Vec2(tau_hat[ThetaIndex(leg)], tau_hat[BetaIndex(leg)]);
+      target -= BodyRowsOfLegForce(model, leg, rp.p_H, sr, cr, sp, cp) * f_H;
+    }
+  }
+  const double hx = std::max(0.05, std::abs(model.p_BoH_B[0].x()));
+  const double hy = std::max(0.05, std::abs(model.p_BoH_B[0].y()));
+  const Vec4 row_scale(1.0, 1.0, 1.0 / hy, 1.0 / hx);
+  // A relative ridge: the beta rows see a tyre point's vertical force only through its small
+  // fore-aft offset, which would let the noise of those rows drive the diagonal (twist) mode.
+  constexpr double kRidge = 1e-3;
+  Eigen::Matrix<double, 4 + kNumLegs, 2 * kNumLegs> A =
+      Eigen::Matrix<double, 4 + kNumLegs, 2 * kNumLegs>::Zero();
+  Eigen::Matrix<double, 4 + kNumLegs, 1> b = Eigen::Matrix<double, 4 + kNumLegs, 1>::Zero();
+  b.head<4>() = row_scale.cwiseProduct(target);
+  for (int k = 0; k < m; ++k) {
+    const Vec2& p = stop.lowest[legs[k]].rp.p_H;
+    const double sb = 1.0 / std::max(0.05, p.norm());
+    A.block<4, 2>(0, 2 * k) =
+        row_scale.asDiagonal() * BodyRowsOfLegForce(model, legs[k], p, sr, cr, sp, cp);
+    A(4 + k, 2 * k) = -sb * p.y();
+    A(4 + k, 2 * k + 1) = sb * p.x();
+    b[4 + k] = sb * tau_hat[BetaIndex(legs[k])];
+  }
+  Eigen::Matrix<double, 2 * kNumLegs, 2 * kNumLegs> N = A.transpose() * A;
+  for (int i = 0; i < 2 * kNumLegs; ++i) N(i, i) += i < 2 * m ? kRidge * (1.0 + N(i, i)) : 1.0;
+  const Eigen::Matrix<double, 2 * kNumLegs, 1> f = N.ldlt().solve(A.transpose() * b);
+  for (int k = 0; k < m; ++k) fz[legs[k]] = -sp * f[2 * k] + cp * cr * f[2 * k + 1];
+  return fz;
+}
+
 std::array<bool, kNumLegs> StopStance(const DetectorConfig& config, const DynamicsModel& model,
-                                      const StopLegs& stop, double f_z_body_n) {
+                                      const StopLegs& stop, const VecQ& tau_hat, double roll_rad,
+                                      double pitch_rad) {
   std::array<bool, kNumLegs> stance{};
   if (stop.any && config.mode == DetectorMode::kFinal && config.stop_weight_fraction > 0.0 &&
-      f_z_body_n > config.stop_weight_fraction * model.m_total * model.gravity) {
+      tau_hat[kIdxZ] > config.stop_weight_fraction * model.m_total * model.gravity) {
+    const std::array<double, kNumLegs> fz =
+        StopLegVerticalForces(model, stop, tau_hat, roll_rad, pitch_rad);
     double z_min = 1e300;
     for (int leg = 0; leg < kNumLegs; ++leg) z_min = std::min(z_min, stop.lowest[leg].z_W);
-    for (int leg = 0; leg < kNumLegs; ++leg)
-      stance[leg] = stop.at_stop[leg] && stop.lowest[leg].z_W - z_min <= config.stop_height_band_m;
+    const double cr = std::cos(roll_rad), sp = std::sin(pitch_rad), cp = std::cos(pitch_rad);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      // Held by the motors just off the stop, with the theta row seeing the vertical force at
+      // the lowest tyre point: the torque detector decides alone.
+      const Vec2 dp_dtheta_H = stop.lowest[leg].rp.J_eta.col(0);
+      const double dz_dtheta_W = -sp * dp_dtheta_H.x() + cp * cr * dp_dtheta_H.y();
+      const bool torque_sees =
+          !stop.on_stop[leg] && std::abs(dz_dtheta_W) >= config.stop_theta_row_min_m;
+      stance[leg] = stop.at_stop[leg] && !torque_sees && fz[leg] > config.stop_min_force_n &&
+                    stop.lowest[leg].z_W - z_min <= config.stop_height_band_m;
+    }
   }
   return stance;
 }
@@ -58,13 +133,8 @@ bool AssignStopContacts(const DynamicsModel& model, const LocalisationConfig& co
                         ContactEstimate* out) {
   const double sr = std::sin(roll_rad), cr = std::cos(roll_rad), sp = std::sin(pitch_rad),
                cp = std::cos(pitch_rad);
-  // Unscaled base rows of a unit force along hip-frame x (col 0) and z (col 1) at p_H.
   auto wrench_map = [&](int leg, const Vec2& p_H) {
-    const Eigen::Vector3d& h = model.p_BoH_B[leg];
-    const double x = h.x() + p_H.x(), y = h.y(), z = h.z() + p_H.y();
-    Eigen::Matrix<double, 4, 2> A;
-    A << cp, sp * cr, -sp, cp * cr, 0.0, y, cr * z + sr * y, -cr * x;
-    return A;
+    return BodyRowsOfLegForce(model, leg, p_H, sr, cr, sp, cp);
   };
   std::array<int, kNumLegs> legs{};
   int m = 0;

@@ -2,8 +2,9 @@
 // the theta row of the ground force and the rim's normal force passes through the hip, so the
 // motor torques say little about the contact there. Two fallbacks use the leg geometry
 // instead (DetectorConfig::stop_weight_fraction, LocalisationConfig::stop_point_from_geometry):
-//  - detection: a leg at the stop is held in stance when the body carries the weight and its
-//    lowest tyre point is on the common ground plane (StopStance);
+//  - detection: a leg at the stop is held in stance when the body carries the weight, its
+//    share of the body wrench (StopLegVerticalForces) is a load and its lowest tyre point is
+//    near the plane of the others (StopStance);
 //  - localisation: its contact point is that lowest tyre point and the forces of all such
 //    legs a least-squares split of the body wrench (AssignStopContacts).
 #pragma once
@@ -33,21 +34,41 @@ TyrePoint LowestTyrePoint(const LinkageGeometry& linkage, const Eigen::Vector3d&
 /// Which legs sit at the theta0 stop, and (only when any does) every leg's lowest tyre point.
 struct StopLegs {
   std::array<bool, kNumLegs> at_stop{};
+  std::array<bool, kNumLegs> on_stop{};  ///< resting on it, not held just off it by the motors
   bool any = false;
   std::array<TyrePoint, kNumLegs> lowest;  ///< by leg; valid only when `any`
 };
 
 /// Reads q (theta, beta of every leg; roll, pitch), rad; stop_tol_rad: a leg with theta <=
-/// theta0 + stop_tol_rad is at the stop. Writes *stop. No allocation.
+/// theta0 + stop_tol_rad is at the stop; on_stop_tol_rad (<= stop_tol_rad): rests on it.
+/// Writes *stop. No allocation.
 void FindStopLegs(const LinkageGeometry& linkage, const DynamicsModel& model, const VecQ& q,
-                  double stop_tol_rad, StopLegs* stop);
+                  double stop_tol_rad, double on_stop_tol_rad, StopLegs* stop);
 
-/// Wheel-mode fallback of the final detector: per leg, true when the leg is at the stop, the
-/// body rows' vertical force f_z_body_n (N) exceeds stop_weight_fraction * m_total g and its
-/// lowest tyre point is within stop_height_band_m of the lowest of all legs. All false when
-/// the fallback is off (paper detector, stop_weight_fraction = 0) or no leg is at the stop.
+/// Vertical ground force (world-aligned, N) of every leg at the stop, from the body rows of
+/// tau_hat (F_x, F_z N, roll, pitch N m) less the ground forces of the legs off the stop (each
+/// from its own theta and beta rows at its lowest tyre point, F_H = J_eta^-T tau), split over
+/// the stop legs by least squares together with their beta rows (the stop does not act on
+/// beta). Rows in N: torques divided by the hips' half spread (roll: |y|, pitch: |x|), beta
+/// rows by the tyre point's distance from the hip. Min-norm where the split is statically
+/// indeterminate: four legs carrying the robot on one diagonal look like four equal loads,
+/// while a pair of legs off the ground (front, hind, one side) is seen. 0 for legs off the
+/// stop and when no leg is at the stop. Attitude roll_rad, pitch_rad. No allocation.
+std::array<double, kNumLegs> StopLegVerticalForces(const DynamicsModel& model, const StopLegs& stop,
+                                                   const VecQ& tau_hat, double roll_rad,
+                                                   double pitch_rad);
+
+/// Wheel-mode fallback of the final detector: per leg, true when the leg is at the stop (but
+/// not held just off it by its motors, above stop_on_tol_rad, where the theta row sees the
+/// vertical force at the lowest tyre point, |dz_W/dtheta| >= stop_theta_row_min_m: there the
+/// torque detector decides alone), the
+/// body rows' vertical force tau_hat[kIdxZ] (N) exceeds stop_weight_fraction * m_total g, its
+/// share of the body wrench (StopLegVerticalForces) exceeds stop_min_force_n and its lowest
+/// tyre point is within stop_height_band_m of the lowest of all legs. All false when the
+/// fallback is off (paper detector, stop_weight_fraction = 0) or no leg is at the stop.
 std::array<bool, kNumLegs> StopStance(const DetectorConfig& config, const DynamicsModel& model,
-                                      const StopLegs& stop, double f_z_body_n);
+                                      const StopLegs& stop, const VecQ& tau_hat, double roll_rad,
+                                      double pitch_rad);
 
 /// Contacts of the stance legs at the stop (stop_point_from_geometry): point = the lowest
 /// tyre point; forces = least squares of the body rows w_body (4: F_x, F_z N, roll, pitch N m)

@@ -7,7 +7,9 @@ kind: wheel
 motion:
   speed_mps: 0.3
 wheel:
-  theta_deg: 17.0           # on the mechanical stop
+  theta_deg: 17.3           # held 0.3 deg off the mechanical stop by the motors: the theta
+                            # motors then carry the rim's normal load (a torque signature)
+                            # and the robot rests less on one diagonal (measured, seed 11)
 start:
   delay_s: 0.2
   ramp_s: 1.0

@@ -5,6 +5,7 @@
 #include "legwheel/config_reader.hpp"
 #include "legwheel/gaits/gait_plan.hpp"
 #include "legwheel/gaits/transform_plan.hpp"
+#include "legwheel/gaits/wheel_lift_plan.hpp"
 
 namespace legwheel::gaits {
 namespace {
@@ -88,11 +89,39 @@ class TransformSource final : public CommandSource {
   InitialPose pose_;
 };
 
+/// The wheel-lift scenario: closed-form profiles of its plan at every tick (no allocation).
+class WheelLiftSource final : public CommandSource {
+ public:
+  explicit WheelLiftSource(WheelLiftPlan plan) : plan_(std::move(plan)) {
+    for (int i = 0; i < kNumLegs; ++i) pose_.legs[i] = WheelLiftLegAngles(plan_, i, 0.0);
+    pose_.body_height_m = plan_.body_height_m;
+  }
+  const std::string& Name() const override { return plan_.gait.name; }
+  InitialPose Initial() const override { return pose_; }
+  void Command(double t_s, const SensorSample&, MotorCommand* out) override {
+    for (int i = 0; i < kNumLegs; ++i) {
+      const MotorAngles m = ToMotorAngles(WheelLiftLegAngles(plan_, i, t_s), plan_.theta0_rad);
+      out->motor_angle_rad[2 * i] = m.phi_R_rad;
+      out->motor_angle_rad[2 * i + 1] = m.phi_L_rad;
+    }
+  }
+  bool Done(double t_s) const override { return t_s >= plan_.end_time_s; }
+  double CommandedSpeed() const override { return 0.0; }  // stops on purpose: no speed check
+  bool PlannedStance(int leg, double t_s) const override {
+    return WheelLiftPlannedStance(plan_, leg, t_s);
+  }
+  std::vector<PhaseWindow> Windows() const override { return plan_.windows; }
+
+ private:
+  WheelLiftPlan plan_;
+  InitialPose pose_;
+};
+
 }  // namespace
 
 std::vector<const char*> ScenarioNames() {
-  return {"stand",     "walk",  "hybrid",          "trot",     "climb",
-          "climb_rim", "wheel", "wheel_obstacles", "transform"};
+  return {"stand",     "walk",  "hybrid",          "trot",      "climb",
+          "climb_rim", "wheel", "wheel_obstacles", "transform", "wheel_lift"};
 }
 
 std::unique_ptr<CommandSource> CreateCommandSource(const std::string& scenario,
@@ -118,6 +147,8 @@ std::unique_ptr<CommandSource> CreateCommandSource(const std::string& scenario,
           LoadGait(GaitFilePath(gait.transform.legged_gait, options.gait_dir), legged_options);
       return std::make_unique<TransformSource>(MakeTransformPlan(robot, gait, legged));
     }
+    if (gait.kind == GaitKind::kWheelLift)
+      return std::make_unique<WheelLiftSource>(MakeWheelLiftPlan(robot, gait));
     return std::make_unique<GaitSource>(MakeGaitPlan(robot, gait));
   }
   std::string names;

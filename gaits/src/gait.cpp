@@ -49,6 +49,8 @@ const char* ToString(GaitKind kind) {
       return "climb";
     case GaitKind::kTransform:
       return "transform";
+    case GaitKind::kWheelLift:
+      return "wheel_lift";
   }
   return "unknown";
 }
@@ -82,7 +84,7 @@ void ValidateGait(const Gait& g) {
     }
     return;
   }
-  if (g.kind == GaitKind::kWheel) return;
+  if (g.kind == GaitKind::kWheel || g.kind == GaitKind::kWheelLift) return;
   auto half_apart = [](double a, double b) { return std::abs(std::abs(a - b) - 0.5) < 1e-9; };
   if (g.body_sway_m > 0.0 && !(half_apart(g.phase_offset[kLF], g.phase_offset[kRF]) &&
                                half_apart(g.phase_offset[kRH], g.phase_offset[kLH]))) {

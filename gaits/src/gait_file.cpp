@@ -96,6 +96,26 @@ void VisitTransform(ConfigVisitor& v, Gait& g) {
            0.05, 2.0);
 }
 
+void VisitLift(ConfigVisitor& v, Gait& g) {
+  LiftParams& l = g.lift;
+  std::string leg = kLegNames[l.leg];
+  v.Choice({"lift.leg", "", "the leg lifted", kRequired}, leg, {"LF", "RF", "RH", "LH"});
+  for (int i = 0; i < kNumLegs; ++i)
+    if (leg == kLegNames[i]) l.leg = i;
+  v.Number({"lift.height_m", "m", "body rise = clearance of the lifted wheel", kRequired},
+           l.height_m, 0.01, 0.06);
+  v.Number({"lift.shift_m", "m", "contact shift of the two legs beside the lifted one"}, l.shift_m,
+           0.0, 0.08);
+  v.Number({"lift.roll_time_s", "s", "rolling at full speed before the stop (at least)"},
+           l.roll_time_s, 0.0, 60.0);
+  v.Number({"lift.open_s", "s", "opening (and closing) of the other legs"}, l.open_s, 0.5, 5.0);
+  v.Number({"lift.hold_s", "s", "time held lifted"}, l.hold_s, 0.2, 30.0);
+  v.Number({"lift.roll_after_s", "s", "rolling at full speed after putting it down"},
+           l.roll_after_s, 0.0, 60.0);
+  v.Number({"lift.accel_mps2", "m/s^2", "wheel speed changes at this rate"}, l.accel_mps2, 0.05,
+           2.0);
+}
+
 // Ranges a gait was measured to work in; not stated = the whole range of the key.
 void VisitLimits(ConfigVisitor& v, Gait& g) {
   GaitLimits& l = g.limits;
@@ -116,7 +136,7 @@ void VisitLimits(ConfigVisitor& v, Gait& g) {
 
 // The rules between fields of a gait file (single-field ranges are in VisitGait).
 void CheckGaitFileRules(const Gait& g) {
-  if (g.kind == GaitKind::kWheel) return;
+  if (g.kind == GaitKind::kWheel || g.kind == GaitKind::kWheelLift) return;
   if ((g.stance_segment == RimSegment::kToe) != (g.stance_segment_hind == RimSegment::kToe)) {
     Bad(g, "stance.segment_hind",
         "front and hind legs must both stand on the toe or both on a lower rim");
@@ -199,7 +219,8 @@ void VisitGait(ConfigVisitor& v, Gait& g) {
          {{"legged", GaitKind::kLegged},
           {"wheel", GaitKind::kWheel},
           {"climb", GaitKind::kClimb},
-          {"transform", GaitKind::kTransform}});
+          {"transform", GaitKind::kTransform},
+          {"wheel_lift", GaitKind::kWheelLift}});
   v.Number({"motion.speed_mps", "m/s", "commanded forward body speed", kRequired}, g.speed_mps, 0.0,
            1.5);
   v.Number({"start.delay_s", "s", "stand still this long first"}, g.start_delay_s, 0.0, 5.0);
@@ -207,10 +228,12 @@ void VisitGait(ConfigVisitor& v, Gait& g) {
            5.0);
   v.Number({"start.stop_time_s", "s", "> 0: blend back to standing from this time; 0 = never"},
            g.stop_time_s, 0.0, 1.0e5);
-  if (g.kind == GaitKind::kWheel || g.kind == GaitKind::kTransform) {
+  if (g.kind == GaitKind::kWheel || g.kind == GaitKind::kTransform ||
+      g.kind == GaitKind::kWheelLift) {
     v.Angle({"wheel.theta_deg", "deg", "wheel mode: theta held (just above theta0)", kRequired},
             g.wheel_theta_rad, 17.0, 25.0);
     if (g.kind == GaitKind::kTransform) VisitTransform(v, g);
+    if (g.kind == GaitKind::kWheelLift) VisitLift(v, g);
     return;
   }
   v.Number({"timing.period_s", "s", "cycle duration", kRequired}, g.period_s, 0.2, 10.0);

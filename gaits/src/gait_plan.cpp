@@ -325,20 +325,23 @@ SegmentPose ComputeSegmentPose(const RobotDescription& robot, RimSegment segment
 }
 
 double LowestLegPointZ(const RobotDescription& robot, const LegAngles& angles) {
+  return LowestLegPoint(robot, angles).y();
+}
+
+Vec2 LowestLegPoint(const RobotDescription& robot, const LegAngles& angles) {
   const RimGeometry geom = ComputeRimGeometry(robot.linkage, angles.theta_rad);
-  double z_min = std::numeric_limits<double>::infinity();
+  Vec2 lowest(0.0, std::numeric_limits<double>::infinity());
   constexpr double kStep = 1.0 * M_PI / 180.0;
   for (int s = 0; s < kNumSegments; ++s) {
     const SegmentFrame& f = geom.seg[s];
     const int steps = std::max(1, static_cast<int>(std::ceil((f.alpha_max - f.alpha_min) / kStep)));
     for (int k = 0; k <= steps; ++k) {
       const double alpha = f.alpha_min + (f.alpha_max - f.alpha_min) * k / steps;
-      z_min = std::min(
-          z_min,
-          EvaluateRimPoint(geom, static_cast<RimSegment>(s), alpha, angles.beta_rad).p_H.y());
+      const Vec2 p = EvaluateRimPoint(geom, static_cast<RimSegment>(s), alpha, angles.beta_rad).p_H;
+      if (p.y() < lowest.y()) lowest = p;
     }
   }
-  return z_min;
+  return lowest;
 }
 
 GaitPlan MakeGaitPlan(const RobotDescription& robot, const Gait& gait) {
@@ -360,6 +363,8 @@ GaitPlan MakeGaitPlan(const RobotDescription& robot, const Gait& gait) {
       break;
     case GaitKind::kTransform:
       PlanFail(gait, "kind", "a transform gait is planned by MakeTransformPlan");
+    case GaitKind::kWheelLift:
+      PlanFail(gait, "kind", "a wheel-lift gait is planned by MakeWheelLiftPlan");
   }
   return plan;
 }
@@ -390,6 +395,7 @@ LegAngles PlannedLegAngles(const GaitPlan& plan, int leg, double t_s) {
     }
     case GaitKind::kLegged:
     case GaitKind::kTransform:
+    case GaitKind::kWheelLift:
       break;
   }
   const double w = GaitWeight(g, t_s);
@@ -415,6 +421,7 @@ bool PlannedStance(const GaitPlan& plan, int leg, double t_s) {
     }
     case GaitKind::kLegged:
     case GaitKind::kTransform:
+    case GaitKind::kWheelLift:
       break;
   }
   if (GaitWeight(g, t_s) <= 0.0) return true;  // standing

@@ -370,7 +370,9 @@ def _moves_section(L, rows, missed):
         if lo is None:
             continue
         mean = "n/a" if lo["mean_delay_ms"] is None else f"{lo['mean_delay_ms']:.1f} ms"
-        L.append(f"- {name}: {lo['true_liftoffs']} true lift-offs after {SETTLE_S:g} s, "
+        L.append(f"- {name}: {lo['true_liftoffs']} true lift-offs after {SETTLE_S:g} s "
+                 f"(airborne >= {1000 * lo['min_airborne_s']:.0f} ms; "
+                 f"{lo['shorter_liftoffs']} shorter ones not counted), "
                  f"{lo['detected']} detected within {1000 * lo['detected_within_s']:.0f} ms "
                  f"(mean delay {mean}).")
         if name == "wheel_obstacles" and (lo["true_liftoffs"] < MIN_LIFTOFFS or

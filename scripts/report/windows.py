@@ -54,23 +54,34 @@ def window_figures(truth, est, windows, settle_s):
     return out
 
 
-def liftoff_delays(truth, est, settle_s, max_delay_s=0.03):
-    """Every true lift-off after settle_s (stance -> swing) and the delay until the estimate of
-    that leg is swing (0 when it already was); detected when within max_delay_s."""
+def liftoff_delays(truth, est, settle_s, max_delay_s=0.03, min_airborne_s=0.03):
+    """Every true lift-off after settle_s (stance -> swing) after which the leg stays off the
+    ground for at least min_airborne_s, and the delay until the estimate of that leg is swing
+    (0 when it already was); detected when within max_delay_s. Shorter flights (contact
+    chatter at edges, a few ms) are counted apart: a detection within max_delay_s of one would
+    often come after its touchdown, and they cost accuracy in the sample figures anyway."""
     truth, est = _aligned(truth, est)
     t = truth["stamp_s"]
-    delays = []
+    delays, short = [], 0
     for leg in LEGS:
         c = truth[f"{leg}_contact"] > 0.5
         e = est[f"{leg}_state"] == 1
+        downs = np.where(~c[:-1] & c[1:])[0] + 1
         for i in np.where(c[:-1] & ~c[1:])[0] + 1:
             if t[i] < settle_s:
+                continue
+            later = downs[downs > i]
+            t_down = t[later[0]] if later.size else t[-1]
+            if t_down - t[i] < min_airborne_s - 1e-9:
+                short += 1
                 continue
             j = i
             while j < len(t) and e[j] and t[j] - t[i] <= max_delay_s + 1e-9:
                 j += 1
             delays.append(float(t[j] - t[i]) if j < len(t) and not e[j] else None)
     det = [d for d in delays if d is not None and d <= max_delay_s + 1e-9]
-    return {"true_liftoffs": len(delays), "detected_within_s": max_delay_s,
+    return {"true_liftoffs": len(delays), "min_airborne_s": min_airborne_s,
+            "shorter_liftoffs": short, "detected_within_s": max_delay_s,
             "detected": len(det),
-            "mean_delay_ms": 1000.0 * float(np.mean(det)) if det else None}
+            "mean_delay_ms": 1000.0 * float(np.mean(det)) if det else None,
+            "max_delay_ms": 1000.0 * float(np.max(det)) if det else None}

@@ -106,6 +106,12 @@ if(TARGET sim_server AND TARGET estimator_replay)
             $<TARGET_FILE:estimator_replay>)
   set_tests_properties(wheel_replay_final_detector_sees_stance_at_the_stop PROPERTIES
     LABELS integration TIMEOUT 120)
+  # Wheel mode, one leg lifted on purpose: the truth shows the lift, the final detector sees it.
+  add_test(NAME wheel_lift_replay_final_detector_sees_the_lifted_wheel
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wheel_lift_replay.sh $<TARGET_FILE:sim_server>
+            $<TARGET_FILE:estimator_replay>)
+  set_tests_properties(wheel_lift_replay_final_detector_sees_the_lifted_wheel PROPERTIES
+    LABELS integration TIMEOUT 120)
 endif()
 
 # `cmake --install` into a temporary prefix: the installed executables run and read the

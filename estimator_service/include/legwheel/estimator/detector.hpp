@@ -30,7 +30,9 @@
 //    stance (probability 1) when the body rows' vertical force w_body F_z (30 Hz channel)
 //    exceeds stop_weight_fraction * m_total g and its lowest tyre point (ProjectOntoRim of a
 //    far point straight below the hip, world-aligned frame from the estimated roll/pitch) is
-//    within stop_height_band_m of the lowest tyre point of all legs. The HMM keeps running
+//    within stop_height_band_m of the lowest tyre point of all legs, and its share of the body
+//    wrench exceeds stop_min_force_n (stop_fallback.hpp; a leg held just off the stop by its
+//    motors is left to the HMM where its theta row sees the load). The HMM keeps running
 //    underneath; the paper detector is never changed. No leg near the stop: no effect.
 // No ground truth and no gait timing is used; one config for every gait.
 #pragma once

@@ -83,7 +83,15 @@ struct DetectorConfig {
   /// all legs. stop_weight_fraction = 0 turns the fallback off.
   double stop_weight_fraction = 0.5;
   double stop_theta_tol_rad = DegToRad(1.0);
-  double stop_height_band_m = 0.025;
+  double stop_height_band_m = 0.05;
+  /// Wheel-mode fallback: a leg at the stop is in stance only while its share of the body
+  /// wrench (least-squares split over the legs at the stop) exceeds this vertical force, N.
+  double stop_min_force_n = 15.0;
+  /// Wheel-mode fallback: a leg with theta above theta0 + this is held off the stop by its
+  /// motors (not resting on it); there, where |dz_W/dtheta| of its lowest tyre point >=
+  /// stop_theta_row_min_m (m/rad), the theta row sees the load and the torque detector decides.
+  double stop_on_tol_rad = DegToRad(0.15);
+  double stop_theta_row_min_m = 0.03;
 };
 
 /// Contact point localisation (paper eqs. 13-18).

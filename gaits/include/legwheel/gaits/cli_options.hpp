@@ -83,7 +83,7 @@ inline std::string CheckGaitOptionsApply(const std::string& scenario, const Gait
     if (given(o.swing_height_m)) return refuse("--swing-height", why);
     if (!o.gait_dir.empty()) return refuse("--gait-dir", why);
   }
-  if (scenario == "wheel" || scenario == "wheel_obstacles") {
+  if (scenario == "wheel" || scenario == "wheel_obstacles" || scenario == "wheel_lift") {
     const char* why = "wheel mode rolls on the rims (no stance or swing height)";
     if (given(o.stand_height_m)) return refuse("--stand-height", why);
     if (given(o.swing_height_m)) return refuse("--swing-height", why);

@@ -20,6 +20,7 @@ enum class GaitKind : int {
   kWheel,       ///< wheel mode: theta held at ~theta0, every leg rotates beta continuously
   kClimb,       ///< stair climb: a static walk whose footholds are planned on the step tops
   kTransform,   ///< wheel mode, transformation to a legged gait and back, wheel mode again
+  kWheelLift,   ///< wheel mode, stop, one leg lifted off the ground and put down, roll on
 };
 /// Name of a gait kind as written in gait files ("legged", "wheel", "climb", "transform").
 const char* ToString(GaitKind kind);
@@ -69,6 +70,22 @@ struct TransformParams {
   double wheel_after_s = 4.0;        ///< rolling after the second transformation
   double contact_deg = 70.0;         ///< wheel contact |alpha| where opening starts / closing ends
   double accel_mps2 = 0.3;           ///< wheel speed changes at this rate
+};
+
+/// The wheel-lift scenario (file section `lift:`): roll in wheel mode, stop after whole wheel
+/// turns, then the three other legs open and tilt so the body rises by height_m and the
+/// support triangle contains the COM (the two legs beside the lifted one move their contacts
+/// shift_m towards its end of the body), the lifted leg's wheel comes off the ground, is held,
+/// put down again, and the robot rolls on.
+struct LiftParams {
+  int leg = 0;                ///< lifted leg (LF, RF, RH, LH = 0..3)
+  double height_m = 0.03;     ///< body rise = wheel clearance of the lifted leg, m
+  double shift_m = 0.05;      ///< contact shift of the two legs beside it, m
+  double roll_time_s = 2.0;   ///< rolling at full speed before the stop (at least)
+  double open_s = 1.5;        ///< opening (and closing) duration
+  double hold_s = 2.0;        ///< held lifted
+  double roll_after_s = 2.0;  ///< rolling at full speed after putting it down
+  double accel_mps2 = 0.3;    ///< wheel speed changes at this rate
 };
 
 /// Shape of a toe swing (legged gaits with toe stance; file section `swing:`), as fractions of
@@ -147,6 +164,7 @@ struct Gait {
   ClimbParams climb;
   // Transform.
   TransformParams transform;
+  LiftParams lift;
   GaitLimits limits;
 };
 

@@ -75,6 +75,8 @@ double PlannedDistance(const GaitPlan& plan, double t_s);
 /// Lowest point of the whole leg (all five segments) in the hip frame at (theta, beta), for
 /// clearance checks: returns its z, m.
 double LowestLegPointZ(const RobotDescription& robot, const LegAngles& angles);
+/// The same lowest point (x, z) in the hip frame, m.
+Vec2 LowestLegPoint(const RobotDescription& robot, const LegAngles& angles);
 
 /// Stance-segment frame helper: centre C in the hip frame and orientation phi = beta + ref.
 struct SegmentPose {
