@@ -57,6 +57,8 @@ LegAngles SolveSupportPose(const RobotDescription& robot, const Gait& g, double 
 WheelLiftPlan MakeWheelLiftPlan(const RobotDescription& robot, const Gait& gait) {
   if (gait.kind != GaitKind::kWheelLift) PlanFail(gait, "kind", "must be wheel_lift");
   const LiftParams& l = gait.lift;
+  if (gait.speed_mps < 0.05)
+    PlanFail(gait, "motion.speed_mps", "wheel_lift rolls: at least 0.05 m/s");
   WheelLiftPlan p;
   p.gait = gait;
   p.theta0_rad = robot.linkage.theta0;
