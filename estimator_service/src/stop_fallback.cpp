@@ -55,6 +55,32 @@ Eigen::Matrix<double, 4, 2> BodyRowsOfLegForce(const DynamicsModel& model, int l
   return A;
 }
 
+// Least squares for (F_x, F_z) (hip frame, N) of the legs legs[0..m): rows = the body rows
+// `target` times row_scale, and each leg's beta row (tau_beta = -z F_x + x F_z at its lowest
+// tyre point, the stop does not act on beta) tau_beta[k] times beta_scale[k]; a ridge of
+// `ridge` times (1 + the diagonal) (min-norm where the legs are statically indeterminate).
+Eigen::Matrix<double, 2 * kNumLegs, 1> SplitOverStopLegs(
+    const DynamicsModel& model, const StopLegs& stop, const std::array<int, kNumLegs>& legs, int m,
+    const Vec4& target, const Vec4& row_scale, const std::array<double, kNumLegs>& beta_scale,
+    const std::array<double, kNumLegs>& tau_beta, double ridge, double sr, double cr, double sp,
+    double cp) {
+  Eigen::Matrix<double, 4 + kNumLegs, 2 * kNumLegs> A =
+      Eigen::Matrix<double, 4 + kNumLegs, 2 * kNumLegs>::Zero();
+  Eigen::Matrix<double, 4 + kNumLegs, 1> b = Eigen::Matrix<double, 4 + kNumLegs, 1>::Zero();
+  b.head<4>() = row_scale.cwiseProduct(target);
+  for (int k = 0; k < m; ++k) {
+    const Vec2& p = stop.lowest[legs[k]].rp.p_H;
+    A.block<4, 2>(0, 2 * k) =
+        row_scale.asDiagonal() * BodyRowsOfLegForce(model, legs[k], p, sr, cr, sp, cp);
+    A(4 + k, 2 * k) = -beta_scale[k] * p.y();
+    A(4 + k, 2 * k + 1) = beta_scale[k] * p.x();
+    b[4 + k] = beta_scale[k] * tau_beta[k];
+  }
+  Eigen::Matrix<double, 2 * kNumLegs, 2 * kNumLegs> N = A.transpose() * A;
+  for (int i = 0; i < 2 * kNumLegs; ++i) N(i, i) += i < 2 * m ? ridge * (1.0 + N(i, i)) : 1.0;
+  return N.ldlt().solve(A.transpose() * b);
+}
+
 }  // namespace
 
 std::array<double, kNumLegs> StopLegVerticalForces(const DynamicsModel& model, const StopLegs& stop,
@@ -83,22 +109,13 @@ std::array<double, kNumLegs> StopLegVerticalForces(const DynamicsModel& model, c
   // A relative ridge: the beta rows see a tyre point's vertical force only through its small
   // fore-aft offset, which would let the noise of those rows drive the diagonal (twist) mode.
   constexpr double kRidge = 1e-3;
-  Eigen::Matrix<double, 4 + kNumLegs, 2 * kNumLegs> A =
-      Eigen::Matrix<double, 4 + kNumLegs, 2 * kNumLegs>::Zero();
-  Eigen::Matrix<double, 4 + kNumLegs, 1> b = Eigen::Matrix<double, 4 + kNumLegs, 1>::Zero();
-  b.head<4>() = row_scale.cwiseProduct(target);
+  std::array<double, kNumLegs> beta_scale{}, tau_beta{};
   for (int k = 0; k < m; ++k) {
-    const Vec2& p = stop.lowest[legs[k]].rp.p_H;
-    const double sb = 1.0 / std::max(0.05, p.norm());
-    A.block<4, 2>(0, 2 * k) =
-        row_scale.asDiagonal() * BodyRowsOfLegForce(model, legs[k], p, sr, cr, sp, cp);
-    A(4 + k, 2 * k) = -sb * p.y();
-    A(4 + k, 2 * k + 1) = sb * p.x();
-    b[4 + k] = sb * tau_hat[BetaIndex(legs[k])];
+    beta_scale[k] = 1.0 / std::max(0.05, stop.lowest[legs[k]].rp.p_H.norm());
+    tau_beta[k] = tau_hat[BetaIndex(legs[k])];
   }
-  Eigen::Matrix<double, 2 * kNumLegs, 2 * kNumLegs> N = A.transpose() * A;
-  for (int i = 0; i < 2 * kNumLegs; ++i) N(i, i) += i < 2 * m ? kRidge * (1.0 + N(i, i)) : 1.0;
-  const Eigen::Matrix<double, 2 * kNumLegs, 1> f = N.ldlt().solve(A.transpose() * b);
+  const Eigen::Matrix<double, 2 * kNumLegs, 1> f = SplitOverStopLegs(
+      model, stop, legs, m, target, row_scale, beta_scale, tau_beta, kRidge, sr, cr, sp, cp);
   for (int k = 0; k < m; ++k) fz[legs[k]] = -sp * f[2 * k] + cp * cr * f[2 * k + 1];
   return fz;
 }
@@ -133,9 +150,6 @@ bool AssignStopContacts(const DynamicsModel& model, const LocalisationConfig& co
                         ContactEstimate* out) {
   const double sr = std::sin(roll_rad), cr = std::cos(roll_rad), sp = std::sin(pitch_rad),
                cp = std::cos(pitch_rad);
-  auto wrench_map = [&](int leg, const Vec2& p_H) {
-    return BodyRowsOfLegForce(model, leg, p_H, sr, cr, sp, cp);
-  };
   std::array<int, kNumLegs> legs{};
   int m = 0;
   Vec4 target = w_body;
@@ -145,7 +159,8 @@ bool AssignStopContacts(const DynamicsModel& model, const LocalisationConfig& co
     if (stop.at_stop[leg]) {
       legs[m++] = leg;
     } else if (le.segment != RimSegment::kNone) {
-      target -= wrench_map(leg, Vec2(le.p_contact_H[0], le.p_contact_H[1])) *
+      target -= BodyRowsOfLegForce(model, leg, Vec2(le.p_contact_H[0], le.p_contact_H[1]), sr, cr,
+                                   sp, cp) *
                 Vec2(le.f_contact_H[0], le.f_contact_H[1]);
     }
   }
@@ -153,21 +168,13 @@ bool AssignStopContacts(const DynamicsModel& model, const LocalisationConfig& co
   const double s_roll = std::sqrt(config.roll_torque_weight);
   const double sw = std::sqrt(config.pitch_torque_weight);  // beta: about y too
   const Vec4 row_scale(1.0, 1.0, s_roll, sw);
-  // Rows: 4 base rows, then one beta row per stop leg; unknowns (F_x, F_z) per stop leg.
-  Eigen::Matrix<double, 4 + kNumLegs, 2 * kNumLegs> A =
-      Eigen::Matrix<double, 4 + kNumLegs, 2 * kNumLegs>::Zero();
-  Eigen::Matrix<double, 4 + kNumLegs, 1> b = Eigen::Matrix<double, 4 + kNumLegs, 1>::Zero();
-  b.head<4>() = row_scale.cwiseProduct(target);
+  std::array<double, kNumLegs> beta_scale{}, tau_beta{};
   for (int k = 0; k < m; ++k) {
-    const Vec2& p = stop.lowest[legs[k]].rp.p_H;
-    A.block<4, 2>(0, 2 * k) = row_scale.asDiagonal() * wrench_map(legs[k], p);
-    A(4 + k, 2 * k) = -sw * p.y();
-    A(4 + k, 2 * k + 1) = sw * p.x();
-    b[4 + k] = sw * out->legs[legs[k]].tau_beta_nm;
+    beta_scale[k] = sw;
+    tau_beta[k] = out->legs[legs[k]].tau_beta_nm;
   }
-  Eigen::Matrix<double, 2 * kNumLegs, 2 * kNumLegs> N = A.transpose() * A;
-  for (int i = 0; i < 2 * kNumLegs; ++i) N(i, i) += i < 2 * m ? 1e-9 * (1.0 + N(i, i)) : 1.0;
-  const Eigen::Matrix<double, 2 * kNumLegs, 1> f = N.ldlt().solve(A.transpose() * b);
+  const Eigen::Matrix<double, 2 * kNumLegs, 1> f = SplitOverStopLegs(
+      model, stop, legs, m, target, row_scale, beta_scale, tau_beta, 1e-9, sr, cr, sp, cp);
   for (int k = 0; k < m; ++k) {
     const int leg = legs[k];
     const TyrePoint& tp = stop.lowest[leg];

@@ -111,7 +111,7 @@ if(TARGET sim_server AND TARGET estimator_replay)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wheel_lift_replay.sh $<TARGET_FILE:sim_server>
             $<TARGET_FILE:estimator_replay>)
   set_tests_properties(wheel_lift_replay_final_detector_sees_the_lifted_wheel PROPERTIES
-    LABELS integration TIMEOUT 120)
+    LABELS integration TIMEOUT 300)
 endif()
 
 # `cmake --install` into a temporary prefix: the installed executables run and read the

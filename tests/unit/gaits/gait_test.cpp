@@ -146,7 +146,7 @@ TEST(GaitFile, FactoryKnowsEveryScenarioAndRejectsOthers) {
 // limits, and starting exactly at the initial pose.
 TEST(GaitCommands, ContinuousAndWithinLimits) {
   const RobotDescription& robot = Robot();
-  for (const char* name : {"walk", "trot", "hybrid", "wheel", "climb"}) {
+  for (const char* name : {"walk", "trot", "hybrid", "wheel", "climb", "wheel_lift"}) {
     SCOPED_TRACE(name);
     auto src = CreateCommandSource(name, robot);
     const InitialPose pose = src->Initial();
@@ -171,7 +171,7 @@ TEST(GaitCommands, ContinuousAndWithinLimits) {
             {cur.motor_angle_rad[2 * i], cur.motor_angle_rad[2 * i + 1]}, robot.linkage.theta0);
         ASSERT_GE(a.theta_rad, robot.theta_min) << "t " << t;
         ASSERT_LE(a.theta_rad, robot.theta_max) << "t " << t;
-        if (std::string(name) != "wheel") {
+        if (std::string(name) != "wheel" && std::string(name) != "wheel_lift") {  // rolling
           ASSERT_GE(a.beta_rad, robot.beta_min);
           ASSERT_LE(a.beta_rad, robot.beta_max);
         }
