@@ -35,5 +35,7 @@ climb:
 start:
   delay_s: 0.2
   ramp_s: 1.0
-limits:                     # measured working range; --stair-height outside it is refused
-  stair_rise_m: [0.10, 0.12]
+limits:                     # measured working range; --stair-height / --stair-depth outside it
+  stair_rise_m: [0.10, 0.12]  #   is refused
+  stair_run_m: [0.30, 0.30]   # 0.28 plans but pitches the body over 30 deg (a fall) at 0.10 and
+                              #   0.12; 0.26 and 0.32 are out of the leg's reach at 0.12

@@ -3,7 +3,16 @@
 # front upper rim on the nosing for one stance and pivots over it (climb.rim_on_edge); the other
 # footholds are toes on the treads. Planned on the default 3 x 0.12 m stair (all twelve rim
 # stances, 19 % of the planned stance samples on an upper rim); in the simulator it does NOT
-# yet climb: the body falls behind the open-loop plan at the first riser and tips over.
+# yet climb (seed 1: falls at the second riser, steps_climbed 1, 16 % upper-rim stance). Measured
+# in truth.csv: the body lags the plan already on the flat (2.6 cm after 5 s: legs planned in
+# stance touch down up to 0.3 s late and the body rocks on a diagonal pair); the front rims then
+# meet the nosing further forward on the rim than planned, the edge force turns backward (e.g.
+# RF at the first nosing (-36, 22) N in x, z), the body stalls (vx ~ 0 for 1.3 s) while the hind
+# toes keep pushing and slip (RH 3 cm under (93, 145) N), the lag grows to 8 cm by the second
+# riser, a toe meant for the tread behind a nosing lands on the nosing, and the body slides back
+# on two legs. Slower (0.04 m/s, period 3 s; 0.03 m/s, period 4 s, duty 0.9) tracks the first
+# riser within 2 cm but fails the same way at the second: an open-loop plan cannot absorb the
+# lag; the legs would need the footholds re-anchored where they really landed (leg odometry).
 # The stair must match the simulator's (config/sim.yaml terrain.stairs); the body COM
 # starts at x = 0.
 name: climb_rim
@@ -41,3 +50,6 @@ climb:
 start:
   delay_s: 0.2
   ramp_s: 1.0
+limits:                     # the stairs it plans on (it climbs none yet); others are refused
+  stair_rise_m: [0.12, 0.16]  # below 0.12 no upper rim rests on a nosing or the toes go out
+  stair_run_m: [0.30, 0.30]   #   of reach; 0.28 and 0.32 fail at some rise in that range

@@ -15,11 +15,11 @@ namespace {
 
 using test::Robot;
 
-GaitPlan ClimbPlan(double rise, double run) {
+GaitPlan ClimbPlan(double rise, double run, const char* gait = "climb") {
   GaitOptions opt;
   opt.stair_height_m = rise;
   opt.stair_depth_m = run;
-  return MakeGaitPlan(Robot(), LoadGait(GaitFilePath("climb"), opt));
+  return MakeGaitPlan(Robot(), LoadGait(GaitFilePath(gait), opt));
 }
 
 // Every leg lays an upper rim on every nosing once, at the nosing, on the default stair.
@@ -57,9 +57,9 @@ TEST(ClimbRim, EveryLegRestsAnUpperRimOnEveryNosing) {
   EXPECT_GT(share, 0.1);
 }
 
-std::string ErrorOf(double rise, double run) {
+std::string ErrorOf(double rise, double run, const char* gait = "climb") {
   try {
-    ClimbPlan(rise, run);
+    ClimbPlan(rise, run, gait);
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -73,6 +73,27 @@ TEST(ClimbRim, StairOutsideMeasuredRangeNamesOptionAndRange) {
   EXPECT_NE(high.find("--stair-height 0.14"), std::string::npos) << high;
   EXPECT_NE(high.find("[0.1, 0.12]"), std::string::npos) << high;
   EXPECT_EQ(ErrorOf(0.10, 0.30), "");
+}
+
+// A run the toe climb was not measured on (0.28 pitches it over, 0.40 is out of reach) is
+// refused at start-up, naming --stair-depth and the run that works.
+TEST(ClimbRim, StairRunOutsideMeasuredRangeNamesOptionAndRange) {
+  const std::string deep = ErrorOf(0.12, 0.40);
+  EXPECT_NE(deep.find("--stair-depth 0.4"), std::string::npos) << deep;
+  EXPECT_NE(deep.find("[0.3, 0.3]"), std::string::npos) << deep;
+  const std::string shallow = ErrorOf(0.12, 0.28);
+  EXPECT_NE(shallow.find("--stair-depth 0.28"), std::string::npos) << shallow;
+}
+
+// The rim-on-edge climb plans every rise of its stated range (up to 0.16 m) and refuses a lower
+// one, where no upper rim rests on a nosing, naming the option and the range.
+TEST(ClimbRim, RimClimbPlansRisesUpTo16cmAndRefusesLowerOnes) {
+  for (double rise : {0.14, 0.16}) {
+    EXPECT_EQ(ErrorOf(rise, 0.30, "climb_rim"), "") << rise;
+  }
+  const std::string low = ErrorOf(0.10, 0.30, "climb_rim");
+  EXPECT_NE(low.find("--stair-height 0.1"), std::string::npos) << low;
+  EXPECT_NE(low.find("[0.12, 0.16]"), std::string::npos) << low;
 }
 
 }  // namespace
