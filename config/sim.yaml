@@ -37,6 +37,13 @@ motor:
                              # (preloads of 0.5-2 deg measured: rolling ripple 12 -> 14 %)
   theta_stop_margin_deg: 0.0 # commands are clamped to theta >= theta_min + margin (wheel
                              # mode is held by the PID); a hard stop at theta_max is simulated
+  # Friction in every motor joint, against the crank velocity phidot (robustness tests; the
+  # torque sensors read the motor torque before it): coulomb tanh(phidot / smoothing) +
+  # viscous phidot. 0: none.
+  joint_friction:
+    coulomb_nm: 0.0          # N m, [0, 2]
+    viscous_nms: 0.0         # N m s/rad, [0, 1]
+    coulomb_smoothing_radps: 0.2  # rad/s
 sensors:
   seed: 1
   gyro_sigma: 0.01           # rad/s (paper Table III)
@@ -54,15 +61,32 @@ sensors:
   torque_offset_nm: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
   torque_constant_error: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
 terrain:
-  type: flat                 # flat | stairs
-  friction: 0.8
+  type: flat                 # flat | stairs | obstacles
+  friction: 0.8              # ground friction coefficient, [0.05, 3]
   restitution: 0.0
+  slope_deg: 0.0             # flat type: ground z = tan(slope) x, > 0 uphill along +x, [-20, 20]
+  rough:                     # flat type: seeded heightfield (heights from the run's seed)
+    rms_m: 0.0               # RMS height, m, [0, 0.05]; 0: smooth ground
+    correlation_m: 0.2       # heights' correlation falls to 1/e over this distance, m
+    grid_m: 0.02             # grid spacing, m (<= correlation / 2)
+    x_min_m: -3.0            # extent of the grid in {W}, m
+    x_max_m: 12.0
+    half_width_m: 1.5
+    flat_until_x_m: 0.4      # flat before this x (the spawn), rough from x + blend on
+    blend_m: 0.6
   stairs:
     count: 3
     height: 0.12
     depth: 0.30
     start_x: 0.6             # x of the first riser in {W}
     edge_radius: 0.01        # box collision margin (rounded edges)
+payload:                     # fixed to the body, simulator only (the estimator is never told)
+  mass_kg: 0.0               # kg, [0, the robot's mass]; 0: none
+  com_offset_m: [0.0, 0.0, 0.0]  # its centre of mass in {B}, m
+  size_m: [0.1, 0.1, 0.1]    # its inertia: a solid box of this size in {B}, m (concentrated)
+motion_variation:            # seeded speed profile / gait timing jitter (from the run's seed)
+  rate_amplitude: 0.0        # the command clock's rate stays within 1 +- this, [0, 0.2]; 0: off
+  period_s: 4.0              # mean period of the variation, s
 truth:
   contact_threshold_n: 1.0
   fall_tilt_deg: 30

@@ -11,6 +11,7 @@ add_library(legwheel_sim
   src/theta_stop_constraint.cpp
   src/bullet_world.cpp
   src/solver_schedule.cpp
+  src/ground_height.cpp
   src/terrain.cpp
   src/robot_builder.cpp
   src/leg_builder.cpp
@@ -20,7 +21,8 @@ add_library(legwheel_sim
   src/ground_truth.cpp
   src/simulation.cpp
   src/sim_runner.cpp
-  src/run_summary.cpp)
+  src/run_summary.cpp
+  src/command_variation.cpp)
 target_include_directories(legwheel_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(legwheel_sim PUBLIC legwheel_model legwheel_gaits PRIVATE PkgConfig::BULLET64)

@@ -10,8 +10,10 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "legwheel/cli_checks.hpp"
 #include "legwheel/config_reader.hpp"
@@ -19,6 +21,7 @@
 #include "legwheel/leg_points_recording.hpp"
 #include "legwheel/logging.hpp"
 #include "legwheel/recording.hpp"
+#include "legwheel/sim/command_variation.hpp"
 #include "legwheel/sim/run_summary.hpp"
 #include "legwheel/sim/simulation.hpp"
 #ifdef LEGWHEEL_WITH_DDS
@@ -65,6 +68,42 @@ void RecordLegPoints(const legwheel::sim::Simulation& sim, const legwheel::Groun
   }
 }
 
+// The simulator's condition flags: each sets one sim.yaml key; the key's range (its visit
+// function) is checked after all are applied, and an error names the flag beside the key.
+struct ConditionFlag {
+  const char* flag;
+  const char* key;
+  double value = std::numeric_limits<double>::quiet_NaN();  // NaN: not given
+};
+
+std::array<ConditionFlag, 8> ConditionFlags() {
+  return {{{"--friction", "terrain.friction"},
+           {"--slope", "terrain.slope_deg"},
+           {"--rough-rms", "terrain.rough.rms_m"},
+           {"--rough-correlation", "terrain.rough.correlation_m"},
+           {"--payload-mass", "payload.mass_kg"},
+           {"--joint-coulomb", "motor.joint_friction.coulomb_nm"},
+           {"--joint-viscous", "motor.joint_friction.viscous_nms"},
+           {"--rate-variation", "motion_variation.rate_amplitude"}}};
+}
+
+// Writes the given flags into `c` (the slope in degrees, as in the file).
+void ApplyConditionFlags(const std::array<ConditionFlag, 8>& flags,
+                         const std::vector<double>& payload_com_m, legwheel::sim::SimConfig* c) {
+  double* fields[] = {&c->terrain.friction,        &c->terrain.slope_rad,
+                      &c->terrain.rough.rms_m,     &c->terrain.rough.correlation_m,
+                      &c->payload.mass_kg,         &c->motor.joint_coulomb_nm,
+                      &c->motor.joint_viscous_nms, &c->motion_variation.rate_amplitude};
+  for (size_t i = 0; i < flags.size(); ++i) {
+    if (std::isnan(flags[i].value)) continue;
+    *fields[i] =
+        fields[i] == &c->terrain.slope_rad ? legwheel::DegToRad(flags[i].value) : flags[i].value;
+  }
+  for (size_t i = 0; i < payload_com_m.size() && i < 3; ++i) {
+    c->payload.com_offset_m[i] = payload_com_m[i];
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -94,6 +133,17 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", log_level, "trace..off");
   gaits::GaitOptions gait_options;  // --speed, --stand-height, ... (NaN: the gait file's value)
   gaits::AddGaitOptions(app, &gait_options);
+  // Conditions (robustness tests): finite here, their ranges are the sim.yaml keys' ones.
+  std::array<ConditionFlag, 8> condition_flags = ConditionFlags();
+  for (ConditionFlag& f : condition_flags) {
+    app.add_option(f.flag, f.value,
+                   std::string("override ") + f.key + " (its range: docs/config.md)")
+        ->check(cli::FiniteRange(-1e6, 1e6));
+  }
+  std::vector<double> payload_com_m;
+  app.add_option("--payload-com", payload_com_m, "override payload.com_offset_m: X Y Z in {B}, m")
+      ->expected(3)
+      ->check(cli::FiniteRange(-1e6, 1e6));
   double progress_s = 0.0;
   app.add_option("--progress", progress_s,
                  "log progress every this many simulated seconds (0: off)")
@@ -153,6 +203,7 @@ int main(int argc, char** argv) {
     const RobotDescription robot = LoadRobotDescription(robot_path);
     sim::SimConfig config = sim::LoadSimConfig(sim_path);
     if (seed_option->count() > 0) config.noise.seed = static_cast<uint64_t>(seed);
+    ApplyConditionFlags(condition_flags, payload_com_m, &config);
     if (!terrain.empty()) {
       config.terrain.type = terrain == "stairs"      ? sim::TerrainType::kStairs
                             : terrain == "obstacles" ? sim::TerrainType::kObstacles
@@ -172,7 +223,25 @@ int main(int argc, char** argv) {
       gait_options.stair_depth_m = stairs.depth_m;
       gait_options.stair_start_x_m = stairs.start_x_m;
     }
-    auto source = gaits::CreateCommandSource(scenario, robot, gait_options);
+    try {
+      sim::ValidateSimConfig(config);
+      sim::CheckPayloadAgainstRobot(config.payload, robot.TotalMass());
+    } catch (const ConfigError& e) {
+      std::string msg = e.what();
+      for (const ConditionFlag& f : condition_flags) {
+        if (!std::isnan(f.value) && msg.find(f.key) != std::string::npos) {
+          msg += std::string(" (set by ") + f.flag + ")";
+        }
+      }
+      if (!payload_com_m.empty() && msg.find("payload.com_offset_m") != std::string::npos) {
+        msg += " (set by --payload-com)";
+      }
+      throw ConfigError(msg);
+    }
+    // The motion varies with the seed when motion_variation.rate_amplitude > 0.
+    auto source =
+        sim::WithMotionVariation(gaits::CreateCommandSource(scenario, robot, gait_options),
+                                 config.motion_variation, config.noise.seed);
     const double commanded_speed = source->CommandedSpeed();
     sim::SimRunner runner(robot, config, std::move(source));
     sim::RunSummary summary(config, runner.simulation().TotalWeightN(), commanded_speed);

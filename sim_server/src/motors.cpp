@@ -3,6 +3,7 @@
 #include "motors.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace legwheel::sim {
 
@@ -31,13 +32,18 @@ void ApplyMotorTorques(const RobotDescription& robot, const MotorConfig& config,
                        const RobotParts& parts, MotorState* motors) {
   const MotorConfig& mc = config;
   const double limit = robot.motor.torque_limit_nm;
+  const bool has_friction = mc.joint_coulomb_nm > 0.0 || mc.joint_viscous_nms > 0.0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     for (int k = 0; k < 2; ++k) {
       const int m = 2 * leg + k;
-      double tau = 0.0;
+      double tau = 0.0, friction = 0.0;
+      double phi, phidot;
+      ReadMotor(parts.legs[leg], k, &phi, &phidot);
+      if (has_friction) {
+        friction = mc.joint_coulomb_nm * std::tanh(phidot / mc.joint_coulomb_smoothing_radps) +
+                   mc.joint_viscous_nms * phidot;
+      }
       if (motors->enabled) {
-        double phi, phidot;
-        ReadMotor(parts.legs[leg], k, &phi, &phidot);
         const double e = motors->target_rad[m] - phi;
         if (mc.ki > 0.0) {
           motors->integral[m] += e * dt;
@@ -46,8 +52,8 @@ void ApplyMotorTorques(const RobotDescription& robot, const MotorConfig& config,
         }
         tau = std::clamp(mc.kp * e + mc.ki * motors->integral[m] - mc.kd * phidot, -limit, limit);
       }
-      motors->applied_nm[m] = tau;
-      parts.legs[leg].mb->addJointTorque(k == 0 ? kCrankR : kCrankL, tau);
+      motors->applied_nm[m] = tau;  // what the torque sensor reads (the motor's torque)
+      parts.legs[leg].mb->addJointTorque(k == 0 ? kCrankR : kCrankL, tau - friction);
     }
   }
 }

@@ -24,7 +24,8 @@ struct MotorState {
 void SetMotorTargets(const RobotDescription& robot, const MotorConfig& config,
                      const MotorCommand& command, MotorState* motors);
 /// One PID update of every motor (dt: physics step, s) and its torque applied to the crank
-/// joint. No allocation.
+/// joint, less the joint friction of config (motors->applied_nm keeps the motor's torque, the
+/// torque sensors' reading). No allocation.
 void ApplyMotorTorques(const RobotDescription& robot, const MotorConfig& config, double dt,
                        const RobotParts& parts, MotorState* motors);
 

@@ -1,10 +1,14 @@
-// Builds the robot's body in the Bullet world (BuildBody of robot_builder.hpp); the legs:
-// leg_builder.cpp.
+// Builds the robot's body and its payload in the Bullet world (BuildBody, BuildPayload of
+// robot_builder.hpp); the legs: leg_builder.cpp.
 #include "robot_builder.hpp"
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
 
+#include <cmath>
 #include <stdexcept>
+
+#include "weld_constraint.hpp"
 
 namespace legwheel::sim {
 namespace {
@@ -18,7 +22,7 @@ struct BodyInertia {
 
 // The description's body box minus the four hip mounts (each leg's base carries
 // physics.hip_mount_mass_kg at its hip), x 1e6 when physics.fixed_body holds it in space. A
-// payload fixed to the body adds its mass and inertia here (and to RobotParts::total_mass_kg).
+// payload is its own base welded to the body (BuildPayload).
 BodyInertia BodyMassProperties(const RobotDescription& robot, const PhysicsConfig& physics) {
   const BodyModel& b = robot.body;
   const double m_mount = physics.hip_mount_mass_kg;
@@ -46,7 +50,8 @@ BodyInertia BodyMassProperties(const RobotDescription& robot, const PhysicsConfi
 }  // namespace
 
 void BuildBody(const RobotDescription& robot, const PhysicsConfig& physics,
-               const gaits::InitialPose& pose, BulletWorld* world, RobotParts* parts) {
+               const gaits::InitialPose& pose, double slope_rad, BulletWorld* world,
+               RobotParts* parts) {
   const BodyModel& b = robot.body;
   const BodyInertia m = BodyMassProperties(robot, physics);
   auto shape = std::make_unique<btBoxShape>(
@@ -54,6 +59,11 @@ void BuildBody(const RobotDescription& robot, const PhysicsConfig& physics,
   btTransform X;
   X.setIdentity();
   X.setOrigin(btVector3(0, 0, pose.body_height_m));
+  if (slope_rad != 0.0) {
+    // X_WS: the slope's frame (x up the slope), turned about y; the body stands in it.
+    const btTransform X_WS(btQuaternion(btVector3(0, 1, 0), -slope_rad), btVector3(0, 0, 0));
+    X = X_WS * X;
+  }
   auto mb = std::make_unique<btMultiBody>(0, m.mass_kg, m.inertia, false, false);
   mb->finalizeMultiDof();
   mb->setBaseWorldTransform(X);
@@ -77,6 +87,46 @@ void BuildBody(const RobotDescription& robot, const PhysicsConfig& physics,
   world->multibodies.push_back(std::move(mb));
   world->shapes.push_back(std::move(shape));
   parts->total_mass_kg = b.mass_kg + kNumLegs * robot.LegMass();
+}
+
+void BuildPayload(const PhysicsConfig& physics, const PayloadConfig& payload, BulletWorld* world,
+                  RobotParts* parts) {
+  if (payload.mass_kg <= 0.0) return;
+  CheckPayloadAgainstRobot(payload, parts->total_mass_kg);
+  if (physics.fixed_body) throw std::invalid_argument("a payload needs a free body");
+  const auto& a = payload.size_m;  // a solid box's inertia
+  const double k = payload.mass_kg / 12.0;
+  const btVector3 inertia(k * (a[1] * a[1] + a[2] * a[2]), k * (a[0] * a[0] + a[2] * a[2]),
+                          k * (a[0] * a[0] + a[1] * a[1]));
+  auto mb = std::make_unique<btMultiBody>(0, payload.mass_kg, inertia, false, false);
+  mb->finalizeMultiDof();
+  const btVector3 p_BoP_B(payload.com_offset_m[0], payload.com_offset_m[1],
+                          payload.com_offset_m[2]);
+  const btTransform X_WB = parts->body->getBaseWorldTransform();
+  const btTransform X_WP = X_WB * btTransform(btQuaternion::getIdentity(), p_BoP_B);
+  mb->setBaseWorldTransform(X_WP);
+  mb->setLinearDamping(0.0);
+  mb->setAngularDamping(0.0);
+  mb->setCanSleep(false);
+  mb->setUseGyroTerm(true);
+  world->world->addMultiBody(mb.get());
+  // A base without a collider has its constraints skipped: a tiny one colliding with nothing.
+  auto tiny = std::make_unique<btSphereShape>(0.001);
+  auto col = std::make_unique<btMultiBodyLinkCollider>(mb.get(), -1);
+  col->setCollisionShape(tiny.get());
+  col->setWorldTransform(X_WP);
+  col->setActivationState(DISABLE_DEACTIVATION);
+  col->setUserIndex(-1);
+  world->world->addCollisionObject(col.get(), kGroupInert, 0);
+  mb->setBaseCollider(col.get());
+  auto weld =
+      std::make_unique<WeldConstraint>(parts->body, mb.get(), p_BoP_B, btVector3(0, 0, 0), 1e3);
+  world->world->addMultiBodyConstraint(weld.get());
+  world->constraints.push_back(std::move(weld));
+  world->colliders.push_back(std::move(col));
+  world->shapes.push_back(std::move(tiny));
+  world->multibodies.push_back(std::move(mb));
+  parts->total_mass_kg += payload.mass_kg;
 }
 
 }  // namespace legwheel::sim

@@ -17,10 +17,19 @@
 
 namespace legwheel::sim {
 
-/// The body at pose.body_height_m, level. Throws std::invalid_argument when the hip mounts
+/// The body at pose.body_height_m above the ground at the origin, level with the ground: on a
+/// slope of slope_rad (about {W}'s y axis) the body is pitched with it and its height is
+/// measured along the slope's normal. Throws std::invalid_argument when the hip mounts
 /// (physics.hip_mount_mass_kg) leave no positive mass or inertia for the body.
 void BuildBody(const RobotDescription& robot, const PhysicsConfig& physics,
-               const gaits::InitialPose& pose, BulletWorld* world, RobotParts* parts);
+               const gaits::InitialPose& pose, double slope_rad, BulletWorld* world,
+               RobotParts* parts);
+/// A payload of payload.mass_kg (> 0; nothing is built at 0) welded to the body at
+/// payload.com_offset_m in {B} (BuildBody first): its own rigid base, a payload.size_m box's
+/// inertia, colliding with nothing. Adds its mass to parts->total_mass_kg. Throws ConfigError when
+/// it is heavier than the robot, std::invalid_argument with a fixed body.
+void BuildPayload(const PhysicsConfig& physics, const PayloadConfig& payload, BulletWorld* world,
+                  RobotParts* parts);
 /// Leg `leg` at `angles`, hip at the body's hip point (BuildBody first). Throws
 /// std::invalid_argument on a theta outside [theta_min, theta_max].
 void BuildLeg(const RobotDescription& robot, const SimConfig& config, int leg,

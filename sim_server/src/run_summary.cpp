@@ -17,7 +17,10 @@ void RollPitch(const std::array<double, 4>& q, double* roll, double* pitch) {
 }
 
 RunSummary::RunSummary(const SimConfig& config, double total_weight_n, double commanded_speed_mps)
-    : config_(config), weight_n_(total_weight_n), commanded_speed_(commanded_speed_mps) {
+    : config_(config),
+      ground_(config.terrain, config.noise.seed),
+      weight_n_(total_weight_n),
+      commanded_speed_(commanded_speed_mps) {
   planned_stance_.fill(std::numeric_limits<double>::quiet_NaN());
 }
 
@@ -54,10 +57,12 @@ void RunSummary::Add(const TickOutput& tick, double closure_error_m) {
   const GroundTruth& t = tick.truth;
   if (n_ == 0) {
     x0_ = t.p_WB[0];
+    z0_ = t.p_WB[2];
     t_first_ = t.stamp_s;
     t0_ = t.stamp_s - config_.physics.ControlDt();
   }
   x_last_ = t.p_WB[0];
+  z_last_ = t.p_WB[2];
   t_last_ = t.stamp_s;
   duration_s_ = t_last_ - t0_;
   ++n_;
@@ -80,14 +85,15 @@ void RunSummary::Add(const TickOutput& tick, double closure_error_m) {
   max_roll_ = std::max(max_roll_, std::abs(roll));
   max_pitch_ = std::max(max_pitch_, std::abs(pitch));
   // Height of the terrain under the body COM.
-  double ground_z = 0.0;
+  double ground_z = ground_.At(t.p_WB[0], t.p_WB[1]);
   if (config_.terrain.type == TerrainType::kStairs) {
     const StairsConfig& s = config_.terrain.stairs;
     const double k = std::floor((t.p_WB[0] - s.start_x_m) / s.depth_m) + 1.0;
     ground_z = std::clamp(k, 0.0, double(s.count)) * s.height_m;
   }
+  // The body stands pitched by -slope on a slope (about y, nose up when uphill).
   if (std::abs(roll) > config_.truth.fall_tilt_rad ||
-      std::abs(pitch) > config_.truth.fall_tilt_rad ||
+      std::abs(pitch + config_.terrain.slope_rad) > config_.truth.fall_tilt_rad ||
       t.p_WB[2] - ground_z < config_.truth.fall_height_m) {
     fell_ = true;
   }
@@ -95,7 +101,8 @@ void RunSummary::Add(const TickOutput& tick, double closure_error_m) {
 
 double RunSummary::MeanForwardSpeedMps() const {
   const double dt = t_last_ - t_first_;
-  return dt > 0.0 ? (x_last_ - x0_) / dt : 0.0;
+  const double a = config_.terrain.slope_rad;
+  return dt > 0.0 ? ((x_last_ - x0_) * std::cos(a) + (z_last_ - z0_) * std::sin(a)) / dt : 0.0;
 }
 
 int RunSummary::StepsClimbed() const {
@@ -183,7 +190,22 @@ void RunSummary::WriteJson(const std::string& path, const std::string& scenario,
   list(n.torque_offset_nm);
   f << ", \"torque_constant_error\": ";
   list(n.torque_constant_error);
-  f << "}";
+  f << "},\n";
+  // The other conditions of this run, as the simulator applied them.
+  const TerrainConfig& t = config_.terrain;
+  const MotorConfig& mc = config_.motor;
+  const PayloadConfig& p = config_.payload;
+  f << "  \"conditions\": {\"friction\": " << t.friction
+    << ", \"slope_deg\": " << RadToDeg(t.slope_rad) << ", \"rough\": {\"rms_m\": " << t.rough.rms_m
+    << ", \"correlation_m\": " << t.rough.correlation_m << ", \"grid_m\": " << t.rough.grid_m
+    << "}, \"payload\": {\"mass_kg\": " << p.mass_kg << ", \"com_offset_m\": [" << p.com_offset_m[0]
+    << ", " << p.com_offset_m[1] << ", " << p.com_offset_m[2] << "], \"size_m\": [" << p.size_m[0]
+    << ", " << p.size_m[1] << ", " << p.size_m[2]
+    << "]}, \"joint_friction\": {\"coulomb_nm\": " << mc.joint_coulomb_nm
+    << ", \"viscous_nms\": " << mc.joint_viscous_nms
+    << ", \"coulomb_smoothing_radps\": " << mc.joint_coulomb_smoothing_radps
+    << "}, \"motion_variation\": {\"rate_amplitude\": " << config_.motion_variation.rate_amplitude
+    << ", \"period_s\": " << config_.motion_variation.period_s << "}}";
   if (!extra_members.empty()) f << ",\n  " << extra_members;
   f << "\n}\n";
 }

@@ -2,6 +2,8 @@
 // the rules between fields in CheckCrossFieldRules.
 #include "legwheel/sim/sim_config.hpp"
 
+#include <sstream>
+
 #include "legwheel/config_reader.hpp"
 
 namespace legwheel::sim {
@@ -75,6 +77,15 @@ void VisitMotor(ConfigVisitor& v, MotorConfig& m) {
   v.Angle(
       {"motor.theta_stop_margin_deg", "deg", "commands are clamped to theta >= theta_min + margin"},
       m.theta_stop_margin_rad, 0.0, 10.0);
+  v.Number({"motor.joint_friction.coulomb_nm", "N m",
+            "Coulomb friction in every motor joint (not in the torque reading); 0 = none"},
+           m.joint_coulomb_nm, 0.0, 2.0);
+  v.Number({"motor.joint_friction.viscous_nms", "N m s/rad",
+            "viscous friction in every motor joint (not in the torque reading); 0 = none"},
+           m.joint_viscous_nms, 0.0, 1.0);
+  v.Number({"motor.joint_friction.coulomb_smoothing_radps", "rad/s",
+            "the Coulomb term is coulomb_nm tanh(phidot / this)"},
+           m.joint_coulomb_smoothing_radps, 0.01, 10.0);
 }
 
 void VisitNoise(ConfigVisitor& v, NoiseConfig& n) {
@@ -113,8 +124,29 @@ void VisitTerrain(ConfigVisitor& v, TerrainConfig& t) {
          {{"flat", TerrainType::kFlat},
           {"stairs", TerrainType::kStairs},
           {"obstacles", TerrainType::kObstacles}});
-  v.Number({"terrain.friction", "", "friction coefficient of the ground"}, t.friction, 0.0, 5.0);
+  v.Number({"terrain.friction", "", "friction coefficient of the ground"}, t.friction, 0.05, 3.0);
   v.Number({"terrain.restitution", "", "restitution of the ground"}, t.restitution, 0.0, 1.0);
+  v.Angle({"terrain.slope_deg", "deg",
+           "flat type only: ground z = tan(slope) x (> 0 uphill along +x); 0 = level"},
+          t.slope_rad, -20.0, 20.0);
+  RoughConfig& r = t.rough;
+  v.Number({"terrain.rough.rms_m", "m",
+            "flat type only: RMS height of the seeded heightfield; 0 = smooth ground"},
+           r.rms_m, 0.0, 0.05);
+  v.Number(
+      {"terrain.rough.correlation_m", "m", "distance at which the heights' correlation is 1/e"},
+      r.correlation_m, 0.05, 2.0);
+  v.Number({"terrain.rough.grid_m", "m", "heightfield grid spacing, <= correlation_m / 2"},
+           r.grid_m, 0.005, 0.1);
+  v.Number({"terrain.rough.x_min_m", "m", "heightfield start along x in {W}"}, r.x_min_m, -50.0,
+           0.0);
+  v.Number({"terrain.rough.x_max_m", "m", "heightfield end along x in {W}"}, r.x_max_m, 1.0, 50.0);
+  v.Number({"terrain.rough.half_width_m", "m", "heightfield half width along y"}, r.half_width_m,
+           0.5, 10.0);
+  v.Number({"terrain.rough.flat_until_x_m", "m", "the ground is flat before this x (the spawn)"},
+           r.flat_until_x_m, -10.0, 10.0);
+  v.Number({"terrain.rough.blend_m", "m", "distance over which the roughness fades in"}, r.blend_m,
+           0.0, 5.0);
   StairsConfig& s = t.stairs;
   v.Int({"terrain.stairs.count", "", "number of steps"}, s.count, 1, 50);
   v.Number({"terrain.stairs.height", "m", "rise of every step"}, s.height_m, 0.01, 0.5);
@@ -123,6 +155,25 @@ void VisitTerrain(ConfigVisitor& v, TerrainConfig& t) {
            10.0);
   v.Number({"terrain.stairs.edge_radius", "m", "box collision margin (rounded edges), < height/2"},
            s.edge_radius_m, 0.0, 0.05);
+}
+
+void VisitPayload(ConfigVisitor& v, PayloadConfig& p) {
+  v.Number({"payload.mass_kg", "kg",
+            "payload fixed to the body, simulator only (<= the robot's mass); 0 = none"},
+           p.mass_kg, 0.0, 100.0);
+  v.Numbers({"payload.com_offset_m", "m", "the payload's centre of mass in {B} (x, y, z)"},
+            p.com_offset_m.data(), 3, -0.5, 0.5);
+  v.Numbers({"payload.size_m", "m",
+             "the payload's inertia is a solid box's of this size in {B} (x, y, z)"},
+            p.size_m.data(), 3, 0.01, 1.0);
+}
+
+void VisitMotionVariation(ConfigVisitor& v, MotionVariationConfig& m) {
+  v.Number({"motion_variation.rate_amplitude", "",
+            "seeded speed profile: the command clock's rate stays within 1 +- this; 0 = nominal"},
+           m.rate_amplitude, 0.0, 0.2);
+  v.Number({"motion_variation.period_s", "s", "mean period of the rate variation"}, m.period_s, 1.0,
+           60.0);
 }
 
 void VisitTruth(ConfigVisitor& v, TruthConfig& t) {
@@ -144,6 +195,16 @@ void CheckCrossFieldRules(const SimConfig& s, const std::string& source) {
           "key 'physics.min_solver_iterations' must be <= physics.solver_iterations");
   Require(s.terrain.stairs.edge_radius_m * 2.0 < s.terrain.stairs.height_m, source,
           "terrain.stairs.edge_radius must be < height / 2");
+  const TerrainConfig& t = s.terrain;
+  const bool shaped = t.slope_rad != 0.0 || t.rough.rms_m > 0.0;
+  Require(!shaped || t.type == TerrainType::kFlat, source,
+          "keys 'terrain.slope_deg' and 'terrain.rough.rms_m' apply to terrain.type flat only");
+  Require(t.slope_rad == 0.0 || t.rough.rms_m == 0.0, source,
+          "keys 'terrain.slope_deg' and 'terrain.rough.rms_m' cannot both be set");
+  Require(t.rough.grid_m <= 0.5 * t.rough.correlation_m, source,
+          "key 'terrain.rough.grid_m' must be <= terrain.rough.correlation_m / 2");
+  Require(t.rough.x_min_m < t.rough.flat_until_x_m && t.rough.flat_until_x_m < t.rough.x_max_m,
+          source, "key 'terrain.rough.flat_until_x_m' must lie inside [x_min_m, x_max_m]");
 }
 
 SimConfig Load(const ConfigReader& c) {
@@ -159,12 +220,22 @@ void VisitSimConfig(ConfigVisitor& v, SimConfig& c) {
   VisitMotor(v, c.motor);
   VisitNoise(v, c.noise);
   VisitTerrain(v, c.terrain);
+  VisitPayload(v, c.payload);
+  VisitMotionVariation(v, c.motion_variation);
   VisitTruth(v, c.truth);
 }
 
 void ValidateSimConfig(const SimConfig& config) {
   CheckRanges(config, VisitSimConfig, "sim config");
   CheckCrossFieldRules(config, "sim config");
+}
+
+void CheckPayloadAgainstRobot(const PayloadConfig& payload, double robot_mass_kg) {
+  if (payload.mass_kg <= robot_mass_kg) return;
+  std::ostringstream os;
+  os << "key 'payload.mass_kg': value " << payload.mass_kg
+     << " is heavier than the robot; allowed range [0, " << robot_mass_kg << "] kg";
+  throw ConfigError(os.str());
 }
 
 SimConfig LoadSimConfig(const std::string& path) { return Load(ConfigReader::FromFile(path)); }

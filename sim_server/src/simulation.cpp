@@ -45,11 +45,12 @@ Simulation::Simulation(const RobotDescription& robot, const SimConfig& config,
                        const gaits::InitialPose& pose)
     : impl_(std::make_unique<Impl>(robot, config)) {
   Impl& s = *impl_;
-  BuildTerrain(s.config.terrain, &s.world);
-  BuildBody(s.robot, s.config.physics, pose, &s.world, &s.parts);
+  BuildTerrain(s.config.terrain, GroundHeight(s.config.terrain, s.config.noise.seed), &s.world);
+  BuildBody(s.robot, s.config.physics, pose, s.config.terrain.slope_rad, &s.world, &s.parts);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     BuildLeg(s.robot, s.config, leg, pose.legs[leg], &s.world, &s.parts);
   }
+  BuildPayload(s.config.physics, s.config.payload, &s.world, &s.parts);
   for (auto& mb : s.world.multibodies) {
     btAlignedObjectArray<btQuaternion> q;
     btAlignedObjectArray<btVector3> v;

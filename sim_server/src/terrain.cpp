@@ -1,15 +1,34 @@
 // The terrain as static collision objects: the ground plane and the pieces of each terrain
-// type (see terrain.hpp): stairs, the wheel-mode obstacle course.
+// type (see terrain.hpp): the level, sloped or rough ground, stairs, the wheel-mode obstacle
+// course.
 #include "terrain.hpp"
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace legwheel::sim {
 namespace {
+
+// The heights a heightfield shape reads live as long as the shape (Bullet keeps a pointer).
+struct HeightData {
+  std::vector<double> heights;
+};
+
+// Bullet's heightfield (z up, double heights) owning its grid.
+class RoughGroundShape final : private HeightData, public btHeightfieldTerrainShape {
+ public:
+  RoughGroundShape(const GroundHeight& g, double min_h, double max_h)
+      : HeightData{g.heights()},
+        btHeightfieldTerrainShape(g.nx(), g.ny(), heights.data(), min_h, max_h, 2, false) {
+    setLocalScaling(btVector3(g.grid(), g.grid(), 1.0));
+  }
+};
 
 // One static piece of terrain at X_W (its shape's frame in the world).
 void AddTerrainPiece(const TerrainConfig& t, std::unique_ptr<btCollisionShape> shape,
@@ -26,11 +45,29 @@ void AddTerrainPiece(const TerrainConfig& t, std::unique_ptr<btCollisionShape> s
   w->objects.push_back(std::move(obj));
 }
 
-// The ground plane z = 0.
+// The ground plane through the origin, z = tan(slope) x (level at slope 0).
 void AddGroundPlane(const TerrainConfig& t, BulletWorld* w) {
   btTransform X;
   X.setIdentity();
-  AddTerrainPiece(t, std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0), X, w);
+  const btVector3 n_W = t.slope_rad == 0.0
+                            ? btVector3(0, 0, 1)
+                            : btVector3(-std::sin(t.slope_rad), 0.0, std::cos(t.slope_rad));
+  AddTerrainPiece(t, std::make_unique<btStaticPlaneShape>(n_W, 0.0), X, w);
+}
+
+// The rough ground: the heightfield of `g`, and a level backstop plane 5 cm below its lowest
+// point (beyond the grid's edges).
+void AddRoughGround(const TerrainConfig& t, const GroundHeight& g, BulletWorld* w) {
+  const auto [lo, hi] = std::minmax_element(g.heights().begin(), g.heights().end());
+  const double min_h = *lo, max_h = *hi;
+  // Bullet centres the grid on its bounding box: the shape's origin is at the box's centre.
+  btTransform X;
+  X.setIdentity();
+  X.setOrigin(btVector3(g.x0() + 0.5 * (g.nx() - 1) * g.grid(),
+                        g.y0() + 0.5 * (g.ny() - 1) * g.grid(), 0.5 * (min_h + max_h)));
+  AddTerrainPiece(t, std::make_unique<RoughGroundShape>(g, min_h, max_h), X, w);
+  X.setIdentity();
+  AddTerrainPiece(t, std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), min_h - 0.05), X, w);
 }
 
 // s.count steps up along +x from s.start_x_m, each a box from its front edge to the end of the
@@ -98,8 +135,12 @@ void AddObstacles(const TerrainConfig& t, BulletWorld* w) {
 
 }  // namespace
 
-void BuildTerrain(const TerrainConfig& config, BulletWorld* world) {
-  AddGroundPlane(config, world);
+void BuildTerrain(const TerrainConfig& config, const GroundHeight& ground, BulletWorld* world) {
+  if (ground.rough()) {
+    AddRoughGround(config, ground, world);
+  } else {
+    AddGroundPlane(config, world);
+  }
   switch (config.type) {
     case TerrainType::kFlat:
       break;

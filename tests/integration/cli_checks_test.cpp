@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -111,6 +113,60 @@ TEST(SimServerCli, SeedZeroIsUsedNotTheDefault) {
   const Result r = Sim({"--scenario", "stand", "--duration", "0.01", "--seed", "0"});
   EXPECT_EQ(r.status, 0) << r.log;
   EXPECT_NE(r.log.find("seed 0"), std::string::npos) << r.log;
+}
+
+// Condition flags: each sets a sim.yaml key; the key's range applies and the error names both.
+TEST(SimServerCli, FrictionZeroRefused) {
+  ExpectRefused(Sim({"--friction", "0"}), "--friction", "terrain.friction");
+}
+TEST(SimServerCli, SlopeSixtyDegreesRefused) {
+  ExpectRefused(Sim({"--slope", "60"}), "--slope", "[-20, 20]");
+}
+TEST(SimServerCli, PayloadHeavierThanTheRobotRefused) {
+  ExpectRefused(Sim({"--payload-mass", "40"}), "--payload-mass", "heavier than the robot");
+}
+TEST(SimServerCli, PayloadComOutsideRangeRefused) {
+  ExpectRefused(Sim({"--payload-com", "0", "0", "3"}), "--payload-com", "payload.com_offset_m");
+}
+TEST(SimServerCli, NegativeJointFrictionRefused) {
+  ExpectRefused(Sim({"--joint-coulomb", "-1"}), "--joint-coulomb");
+}
+TEST(SimServerCli, RoughRmsNanRefused) {
+  ExpectRefused(Sim({"--rough-rms", "nan"}), "--rough-rms");
+}
+TEST(SimServerCli, SlopeWithClimbRefused) {
+  ExpectRefused(Sim({"--scenario", "climb", "--slope", "5"}), "--slope", "flat");
+}
+TEST(SimServerCli, ConditionFlagsReachSummaryJson) {
+  const std::string dir = ::testing::TempDir() + "cli_conditions_" + std::to_string(getpid());
+  const Result r = Sim({"--scenario",
+                        "stand",
+                        "--duration",
+                        "0.05",
+                        "--slope",
+                        "5",
+                        "--payload-mass",
+                        "2",
+                        "--payload-com",
+                        "0.1",
+                        "0",
+                        "0",
+                        "--friction",
+                        "1.1",
+                        "--joint-viscous",
+                        "0.02",
+                        "--rate-variation",
+                        "0.05",
+                        "--record",
+                        dir});
+  ASSERT_EQ(r.status, 0) << r.log;
+  std::ifstream f(dir + "/summary.json");
+  const std::string json((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  for (const char* member :
+       {"\"slope_deg\": 5", "\"mass_kg\": 2", "\"com_offset_m\": [0.1, 0, 0]", "\"friction\": 1.1",
+        "\"viscous_nms\": 0.02", "\"rate_amplitude\": 0.05"}) {
+    EXPECT_NE(json.find(member), std::string::npos) << member << " not in\n" << json;
+  }
 }
 
 // --- estimator_service ---------------------------------------------------------------------

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "../alloc_counter.hpp"
+#include "legwheel/sim/command_variation.hpp"
 #include "legwheel/sim/simulation.hpp"
 #include "sim_test_util.hpp"
 
@@ -33,6 +34,24 @@ TEST(SimAllocation, TickAllocatesNothingAfterWarmUp) {
     EXPECT_EQ(counting.Stop(), 0) << scenario << ", counted by "
                                   << legwheel::test::AllocCounterMethod();
   }
+}
+
+TEST(SimAllocation, TickWithEveryConditionAllocatesNothingAfterWarmUp) {
+  // Rough ground, a payload, joint friction and the motion variation on the trot.
+  const RobotDescription& robot = test::Robot();
+  SimConfig cfg = test::Config();
+  cfg.terrain.rough.rms_m = 0.02;
+  cfg.payload.mass_kg = 4.0;
+  cfg.motor.joint_coulomb_nm = 0.2;
+  cfg.motor.joint_viscous_nms = 0.02;
+  cfg.motion_variation.rate_amplitude = 0.1;
+  SimRunner runner(robot, cfg,
+                   WithMotionVariation(gaits::CreateCommandSource("trot", robot),
+                                       cfg.motion_variation, cfg.noise.seed));
+  for (int k = 0; k < 3000; ++k) runner.Tick();  // onto the rough ground
+  legwheel::test::AllocCount counting;
+  for (int k = 0; k < 2000; ++k) runner.Tick();
+  EXPECT_EQ(counting.Stop(), 0) << "counted by " << legwheel::test::AllocCounterMethod();
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "legwheel/gaits/command_source.hpp"
+#include "legwheel/sim/ground_height.hpp"
 #include "legwheel/sim/sim_config.hpp"
 #include "legwheel/sim/simulation.hpp"
 
@@ -16,9 +17,10 @@ namespace legwheel::sim {
 ///
 /// steps_climbed (stairs terrain only; 0 on flat ground): the number of step tops k (1..count)
 /// such that every one of the four legs has been in contact at a height of at least
-/// k * step_height - 2 cm at some time during the run. "fell": roll or pitch beyond
-/// truth.fall_tilt (30 deg) or the body COM lower than truth.fall_height (0.08 m) above the
-/// terrain under it at any tick. "warnings" (Warnings()) and "windows" (SetPlan) are listed too.
+/// k * step_height - 2 cm at some time during the run. "fell": roll or pitch (against the
+/// slope's, on a slope) beyond truth.fall_tilt (30 deg) or the body COM lower than
+/// truth.fall_height (0.08 m) above the terrain under it (GroundHeight; stairs) at any tick.
+/// "warnings" (Warnings()) and "windows" (SetPlan) are listed too.
 class RunSummary {
  public:
   RunSummary(const SimConfig& config, double total_weight_n, double commanded_speed_mps);
@@ -35,7 +37,8 @@ class RunSummary {
   double MaxClosureErrorM() const { return max_closure_m_; }
   /// Mean over ticks of the sum of the four legs' truth normal forces, N.
   double MeanTotalNormalForceN() const { return n_ ? sum_fn_ / n_ : 0.0; }
-  /// Body COM x displacement between the first and last tick over their time difference, m/s.
+  /// Body COM displacement along the ground's forward direction (x, turned up the slope on a
+  /// slope) between the first and last tick over their time difference, m/s.
   double MeanForwardSpeedMps() const;
   /// True once any tick met the fall condition (see the class comment).
   bool Fell() const { return fell_; }
@@ -67,11 +70,13 @@ class RunSummary {
 
  private:
   SimConfig config_;
+  GroundHeight ground_;
   double weight_n_ = 0.0, commanded_speed_ = 0.0;
   long n_ = 0;
   double duration_s_ = 0.0, wall_s_ = 0.0;
   double sum_fn_ = 0.0, max_closure_m_ = 0.0, sum_closure_m_ = 0.0;
-  double x0_ = 0.0, x_last_ = 0.0, t0_ = 0.0, t_first_ = 0.0, t_last_ = 0.0;
+  double x0_ = 0.0, x_last_ = 0.0, z0_ = 0.0, z_last_ = 0.0, t0_ = 0.0, t_first_ = 0.0,
+         t_last_ = 0.0;
   bool fell_ = false;
   double max_roll_ = 0.0, max_pitch_ = 0.0;
   std::array<long, kNumLegs> stance_{};

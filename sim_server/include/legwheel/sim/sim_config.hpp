@@ -83,6 +83,14 @@ struct MotorConfig {
   /// With the stop simulated, a command at theta_min holds the cranks against the stop with
   /// the PID target this far below it (preload torque ~ 2 kp x preload on theta).
   double theta_stop_preload_rad = 0.0;
+  /// Friction in every motor's joint (gearbox, bearings), opposing the crank's velocity phidot:
+  /// coulomb_nm tanh(phidot / coulomb_smoothing_radps) + viscous_nms phidot, N m. The torque
+  /// sensors report the motor torque (before the friction). 0: none (the shipped default).
+  double joint_coulomb_nm = 0.0;
+  double joint_viscous_nms = 0.0;
+  /// Velocity over which the Coulomb term goes from 0 to its full value, rad/s (regularised:
+  /// an explicit sign(phidot) chatters at the 1 kHz step).
+  double joint_coulomb_smoothing_radps = 0.2;
 };
 
 struct NoiseConfig {
@@ -130,12 +138,51 @@ struct ObstaclesConfig {
   double PlatformX() const { return BumpX(static_cast<int>(bump_heights_m.size())); }
 };
 
+/// Rough ground (terrain.rough): a seeded Gaussian heightfield of RMS height rms_m (0: off)
+/// whose autocorrelation falls to 1/e at correlation_m, on a grid_m grid over x in
+/// [x_min_m, x_max_m], |y| <= half_width_m. The ground is flat (z = 0) for x < flat_until_x_m
+/// (where the robot is spawned) and reaches its full roughness at x = flat_until_x_m +
+/// blend_m. The heights come from the run's seed (sensors.seed, sim_server --seed).
+struct RoughConfig {
+  double rms_m = 0.0;
+  double correlation_m = 0.2;
+  double grid_m = 0.02;
+  double x_min_m = -3.0;
+  double x_max_m = 12.0;
+  double half_width_m = 1.5;
+  double flat_until_x_m = 0.4;
+  double blend_m = 0.6;
+};
+
 struct TerrainConfig {
   TerrainType type = TerrainType::kFlat;
   double friction = 0.8;
   double restitution = 0.0;
+  /// Ground tilted about {W}'s y axis through the origin: z = tan(slope) x (> 0: uphill along
+  /// +x, < 0: downhill). The robot is spawned standing on it (body pitched with the ground).
+  double slope_rad = 0.0;
+  RoughConfig rough;
   StairsConfig stairs;
   ObstaclesConfig obstacles;
+};
+
+/// A payload fixed to the body (payload.*): its mass, kg (0: none), at com_offset_m from the
+/// body frame's origin in {B}, m, with the inertia of a solid box of size_m (x, y, z in {B}).
+/// Only the simulator knows it (never the estimator).
+struct PayloadConfig {
+  double mass_kg = 0.0;
+  std::array<double, 3> com_offset_m{};
+  std::array<double, 3> size_m{0.1, 0.1, 0.1};
+};
+
+/// A seeded variation of the commanded motion (motion_variation.*): the command source runs on
+/// a warped clock whose rate is 1 + a sum of three sines with random periods around period_s and
+/// random phases, at most rate_amplitude away from 1 (a speed profile with gait timing jitter:
+/// events move by up to ~rate_amplitude period_s / 2 pi). The draws come from the run's seed.
+/// 0: the nominal command (the shipped default).
+struct MotionVariationConfig {
+  double rate_amplitude = 0.0;
+  double period_s = 4.0;
 };
 
 struct TruthConfig {
@@ -149,6 +196,8 @@ struct SimConfig {
   MotorConfig motor;
   NoiseConfig noise;
   TerrainConfig terrain;
+  PayloadConfig payload;
+  MotionVariationConfig motion_variation;
   TruthConfig truth;
 };
 
@@ -159,6 +208,10 @@ void VisitSimConfig(ConfigVisitor& v, SimConfig& c);
 /// Throws ConfigError naming the key if a programmatically built config is out of range or
 /// inconsistent (the checks LoadSimConfig runs).
 void ValidateSimConfig(const SimConfig& config);
+
+/// Throws ConfigError naming payload.mass_kg when the payload is heavier than the robot
+/// (robot_mass_kg: body and legs of the description).
+void CheckPayloadAgainstRobot(const PayloadConfig& payload, double robot_mass_kg);
 
 /// Loads config/sim.yaml-style YAML. Throws ConfigError naming key, value and range.
 SimConfig LoadSimConfig(const std::string& path);
