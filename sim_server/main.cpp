@@ -68,8 +68,9 @@ void RecordLegPoints(const legwheel::sim::Simulation& sim, const legwheel::Groun
   }
 }
 
-// The simulator's condition flags: each sets one sim.yaml key; the key's range (its visit
-// function) is checked after all are applied, and an error names the flag beside the key.
+// The simulator's condition flags: each sets one sim.yaml key and takes its range; the rules
+// between keys (and the payload against the robot) are checked after all are applied, an error
+// naming the flag beside the key.
 struct ConditionFlag {
   const char* flag;
   const char* key;
@@ -119,10 +120,11 @@ int main(int argc, char** argv) {
                              "wheel_obstacles", "transform"}));
   app.add_option("--duration", duration_s, "sim seconds to run")
       ->check(cli::FiniteRange(0.001, 1e6));
-  // The range of sim.yaml's sensors.seed (sim_server/src/sim_config.cpp).
+  const std::vector<ConfigFieldInfo> sim_fields =
+      DescribeFields(sim::SimConfig{}, sim::VisitSimConfig);
   CLI::Option* seed_option =
       app.add_option("--seed", seed, "sensor noise seed (default: sim.yaml sensors.seed)")
-          ->check(CLI::Range(0L, 2147483647L));
+          ->check(gaits::KeyRangeCheck(sim_fields, "sensors.seed"));
   app.add_option(
       "--record", record_dir,
       "folder for sensors.csv, truth.csv, commands.csv, legs.csv, scene.json, summary.json");
@@ -132,18 +134,17 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"flat", "stairs", "obstacles"}));
   app.add_option("--log-level", log_level, "trace..off");
   gaits::GaitOptions gait_options;  // --speed, --stand-height, ... (NaN: the gait file's value)
-  gaits::AddGaitOptions(app, &gait_options);
-  // Conditions (robustness tests): finite here, their ranges are the sim.yaml keys' ones.
+  gaits::AddGaitOptions(app, &gait_options, sim_fields);
+  // Conditions (robustness tests): each takes the range of its sim.yaml key.
   std::array<ConditionFlag, 8> condition_flags = ConditionFlags();
   for (ConditionFlag& f : condition_flags) {
-    app.add_option(f.flag, f.value,
-                   std::string("override ") + f.key + " (its range: docs/config.md)")
-        ->check(cli::FiniteRange(-1e6, 1e6));
+    app.add_option(f.flag, f.value, std::string("override ") + f.key)
+        ->check(gaits::KeyRangeCheck(sim_fields, f.key));
   }
   std::vector<double> payload_com_m;
   app.add_option("--payload-com", payload_com_m, "override payload.com_offset_m: X Y Z in {B}, m")
       ->expected(3)
-      ->check(cli::FiniteRange(-1e6, 1e6));
+      ->check(gaits::KeyRangeCheck(sim_fields, "payload.com_offset_m"));
   double progress_s = 0.0;
   app.add_option("--progress", progress_s,
                  "log progress every this many simulated seconds (0: off)")

@@ -117,7 +117,7 @@ TEST(SimServerCli, SeedZeroIsUsedNotTheDefault) {
 
 // Condition flags: each sets a sim.yaml key; the key's range applies and the error names both.
 TEST(SimServerCli, FrictionZeroRefused) {
-  ExpectRefused(Sim({"--friction", "0"}), "--friction", "terrain.friction");
+  ExpectRefused(Sim({"--friction", "0"}), "--friction", "[0.05, 3]");
 }
 TEST(SimServerCli, SlopeSixtyDegreesRefused) {
   ExpectRefused(Sim({"--slope", "60"}), "--slope", "[-20, 20]");
@@ -126,7 +126,7 @@ TEST(SimServerCli, PayloadHeavierThanTheRobotRefused) {
   ExpectRefused(Sim({"--payload-mass", "40"}), "--payload-mass", "heavier than the robot");
 }
 TEST(SimServerCli, PayloadComOutsideRangeRefused) {
-  ExpectRefused(Sim({"--payload-com", "0", "0", "3"}), "--payload-com", "payload.com_offset_m");
+  ExpectRefused(Sim({"--payload-com", "0", "0", "3"}), "--payload-com", "[-0.5, 0.5]");
 }
 TEST(SimServerCli, NegativeJointFrictionRefused) {
   ExpectRefused(Sim({"--joint-coulomb", "-1"}), "--joint-coulomb");
