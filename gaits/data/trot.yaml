@@ -21,18 +21,18 @@ start:
 swing:                      # toe swing shape (fractions of the swing), see ToeSwingProfile
   lift_fraction: 0.25       # faster lift: >= 12 mm within the first 10 % of the swing
   match_ground_speed: true  # toe keeps the stance's ground speed at lift-off / touch-down
-  approach_height_m: 0.005  # touch-down approach: the last 10 % of the swing lowers the toe
-  approach_fraction: 0.1    # slowly from 5 mm (an early touch-down is soft). Without it the trot
-                            # was on the edge of a bouncing mode (2 touch-downs per cycle, hind
-                            # toes ramming ~750 N, front toes slipping back): with a 2-4 kg
-                            # payload or friction 1.2 it fell into it and ran 0.19-0.23 m/s.
-  touchdown_height_hind_m: 0.006  # soft loading of the hind legs: the body pitches nose-up and
-  load_fraction: 0.3        # sags, a hind hip is ~6 mm low at touch-down; the hind swing ends
-                            # 6 mm high and the toe is lowered over 30 % of the stance (fronts:
-                            # no offset). Without it the hind toes rammed the ground (~265 N) and
-                            # bounced (2 touch-downs per cycle). Raising the front touch-down
-                            # (4 mm) instead also ends the bouncing, but the fronts then land
-                            # late (true stance 0.50) and the diagonals agree only 67 %.
+  touchdown_height_m: 0.004       # soft loading of every leg: the swing ends this high and the
+  touchdown_height_hind_m: 0.010  # toe is lowered over 30 % of the stance (hind legs higher: the
+  load_fraction: 0.3        # body pitches nose-up and sags at the rear). With 0 / 6 mm the
+                            # trot was on the edge of a bouncing mode (2 touch-downs per cycle,
+                            # hind toes ramming ~750 N, front toes slipping): with a 2-4 kg
+                            # payload or friction 1.2 it fell into it and ran 0.19-0.23 m/s;
+                            # 4 / 10 mm keeps 1 touch-down per cycle and 0.39 m/s in those
+                            # cells (seed 1, 20 s). The fronts land later (true stance 0.50, the
+                            # diagonals agree 67 %). Tried: a slow touch-down approach (5 mm
+                            # over the last 10 % of the swing) also ends the bouncing and keeps
+                            # the fronts' stance, but the contact RMS with noise x2 was 13.6 mm
+                            # (7.3 mm with this); 10 mm hind alone still bounces.
 limits:                     # measured (sim_server, 12 s, seed 1): at stand height 0.26 the trot
   stand_height_m: [0.22, 0.25]  # runs 0.22 m/s for 0.4 (hind legs in stance 0.38 of 0.65)
   swing_height_m: [0.02, 0.08]
