@@ -6,16 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "seed_stream.hpp"
+
 namespace legwheel::sim {
 namespace {
 
-// A stream of its own for the motion (the sensor noise and the heights draw elsewhere).
-uint64_t MotionSeed(uint64_t seed) {
-  uint64_t z = seed + 0x9e3779b97f4a7c15ULL * 0x6d07e0ULL;  // SplitMix64 of a shifted seed
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
+// The motion's own stream.
+constexpr uint64_t kMotionStream = 0x6d07e0ULL;
 
 class VariedSource final : public gaits::CommandSource {
  public:
@@ -49,7 +46,7 @@ class VariedSource final : public gaits::CommandSource {
 
 VariedClock::VariedClock(const MotionVariationConfig& config, uint64_t seed) {
   if (config.rate_amplitude <= 0.0) return;
-  std::mt19937_64 rng(MotionSeed(seed));
+  std::mt19937_64 rng(StreamSeed(seed, kMotionStream));
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (size_t k = 0; k < amplitude_s_.size(); ++k) {
     const double period_s = config.period_s * (0.5 + u(rng));

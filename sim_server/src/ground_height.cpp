@@ -5,16 +5,13 @@
 #include <cmath>
 #include <random>
 
+#include "seed_stream.hpp"
+
 namespace legwheel::sim {
 namespace {
 
-// A stream of its own for the heights (the sensor noise draws from the seed as it is).
-uint64_t HeightSeed(uint64_t seed) {
-  uint64_t z = seed + 0x9e3779b97f4a7c15ULL * 0x5eed7e11ULL;  // SplitMix64 of a shifted seed
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
+// The heights' own stream.
+constexpr uint64_t kHeightStream = 0x5eed7e11ULL;
 
 // Normalised Gaussian kernel of standard deviation sigma_cells, half width 3 sigma.
 std::vector<double> Kernel(double sigma_cells) {
@@ -50,7 +47,7 @@ GroundHeight::GroundHeight(const TerrainConfig& terrain, uint64_t seed)
   const std::vector<double> k = Kernel(0.5 * r.correlation_m / grid_);
   const int half = static_cast<int>(k.size() / 2);
   const int px = nx_ + 2 * half, py = ny_ + 2 * half;
-  std::mt19937_64 rng(HeightSeed(seed));
+  std::mt19937_64 rng(StreamSeed(seed, kHeightStream));
   std::normal_distribution<double> unit(0.0, 1.0);
   std::vector<double> white(static_cast<size_t>(px) * py);
   for (double& v : white) v = unit(rng);

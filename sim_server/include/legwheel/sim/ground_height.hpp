@@ -20,8 +20,9 @@ class GroundHeight {
   GroundHeight(const TerrainConfig& terrain, uint64_t seed);
 
   /// Ground height at (x_W, y_W), m: tan(slope) x on a slope; on rough ground bilinear between
-  /// the grid's heights (Bullet's two triangles per cell differ by < 0.1 mm at the shipped
-  /// grid), 0 outside the grid. No allocation.
+  /// the grid's heights (Bullet's two triangles per cell differ from it by about
+  /// rms x (grid / correlation)^2, an estimate: ~0.05 mm at 2 cm RMS on the shipped grid), 0
+  /// outside the grid. No allocation.
   double At(double x_W, double y_W) const;
 
   bool rough() const { return !heights_.empty(); }
