@@ -137,11 +137,11 @@ int main(int argc, char** argv) {
         "shutting down: samples received {}, accepted {}, rejected {}, other robot id {}, "
         "seq gaps {} (samples missing {}), observer resets {}, gaps bridged {} ({} samples "
         "interpolated), superseded (stepped, not answered) {}, stale backlogs dropped {} ({} "
-        "samples), resent samples answered again {}, simulator restarts {}, outages {}, "
-        "estimates published {}, publish failures {}",
+        "samples), resent samples answered again {}, resent copies merged {}, simulator "
+        "restarts {}, outages {}, estimates published {}, publish failures {}",
         c.samples_received, c.samples_accepted, c.samples_rejected, c.samples_foreign, c.seq_gaps,
         c.samples_missing, resets, c.gaps_bridged, bridged_samples, c.samples_superseded,
-        c.backlog_drops, c.samples_dropped, c.duplicates, c.restarts, c.outages,
+        c.backlog_drops, c.samples_dropped, c.duplicates, c.copies_merged, c.restarts, c.outages,
         c.estimates_published, c.publish_failures);
     const legwheel::transport::LatencySummary rx = link.ReceiveDelayStats();
     log->info(

@@ -182,6 +182,7 @@ int main(int argc, char** argv) {
     std::optional<CsvWriter<MotorCommand>> commands_csv;
     std::optional<CsvWriter<ContactEstimate>> estimates_csv;
     std::ofstream arrivals_csv;
+    std::ofstream timing_csv;                    // lockstep: where each sample's time went
     std::optional<LegPointsCsvWriter> legs_csv;  // the simulated joint points, for viewers
     LegPointsSample leg_points;
 #ifdef LEGWHEEL_WITH_DDS
@@ -209,6 +210,11 @@ int main(int argc, char** argv) {
         // When each estimate arrived (the seq just published), for scoring the controller's view.
         arrivals_csv.open((dir / "estimate_arrivals.csv").string());
         arrivals_csv << "seq,received_at_seq\n";
+        if (loop_options.mode == transport::ClockMode::kLockstep) {
+          timing_csv.open((dir / "lockstep_timing.csv").string());
+          timing_csv << "seq,total_us,loss_recovery_us,own_delay_us,round_trip_us,compute_us,"
+                        "resends\n";
+        }
       }
 #endif
     }
@@ -264,6 +270,12 @@ int main(int argc, char** argv) {
           for (int i = 0; i < n; ++i) {
             estimates_csv->Write(estimates[i]);
             arrivals_csv << estimates[i].seq << ',' << out.sensors.seq << '\n';
+          }
+          if (timing_csv.is_open() && n > 0) {
+            const transport::LockstepTiming& t = loop->last_lockstep_timing();
+            timing_csv << t.seq << ',' << t.total_us << ',' << t.loss_recovery_us << ','
+                       << t.own_delay_us << ',' << t.round_trip_us << ','
+                       << estimates[0].compute_time_us << ',' << t.resends << '\n';
           }
         }
       }

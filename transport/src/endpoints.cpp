@@ -75,6 +75,12 @@ bool Writer<T>::Write(const T& sample, uint32_t robot_id) {
 }
 
 template <class T>
+bool Writer<T>::WriteStamped(const T& sample, int64_t source_time_ns, uint32_t robot_id) {
+  Wire<T>::To(sample, robot_id, &impl_->sample);
+  return dds_write_ts(impl_->raw.writer, &impl_->sample, source_time_ns) == DDS_RETCODE_OK;
+}
+
+template <class T>
 int Writer<T>::MatchedReaders() const {
   return impl_->raw.MatchedReaders();
 }

@@ -57,11 +57,23 @@ struct EstimatorLink::Impl {
     rejected.robot_id = participant.options().robot_id;
     rejected.status = kEstimateBadInput;
     for (LegEstimate& leg : rejected.legs) leg = LegEstimate{ContactState::kInvalid};
-    if (estimates.Write(rejected)) {
+    if (Write(rejected)) {
       ++counters.estimates_published;
     } else {
       ++counters.publish_failures;
     }
+  }
+
+  // Writes an estimate stamped with the write time of the sample copy it answers.
+  bool Write(const ContactEstimate& e) {
+    return head_written_ns > 0 ? estimates.WriteStamped(e, head_written_ns) : estimates.Write(e);
+  }
+
+  // True if `s` is a resent copy of a sample still waiting for its answer: the newest queued
+  // one, or (nothing queued) the one handed on and not yet answered.
+  bool IsPendingCopy(const SensorSample& s) const {
+    if (count > 0) return queue[(head + count - 1) % kQueue].seq == s.seq;
+    return handed_unanswered && handed_seq == s.seq;
   }
 
   // Moves every sample of our robot id that DDS holds into the queue (no wait); samples of
@@ -83,6 +95,10 @@ struct EstimatorLink::Impl {
               "{} more ignored since the last report",
               slot.seq, slot.robot_id, samples.topic_name(), own, suppressed);
         }
+        continue;
+      }
+      if (IsPendingCopy(slot)) {
+        ++counters.copies_merged;
         continue;
       }
       written_ns[(head + count) % kQueue] = meta.source_time_ns;
@@ -185,7 +201,9 @@ struct EstimatorLink::Impl {
   int64_t head_written_ns = 0;               // ... of the sample just taken off the queue
   LatencyHistogram receive_delay;
   size_t head = 0, count = 0;
-  bool backlog_dropped = false;  // the queue's head follows a dropped backlog
+  bool backlog_dropped = false;    // the queue's head follows a dropped backlog
+  bool handed_unanswered = false;  // the sample last handed on has not been answered yet
+  uint64_t handed_seq = 0;         // ... its seq
   bool have_arrival = false, in_outage = false;
   Clock::time_point last_arrival{};
   ContactEstimate rejected;
@@ -253,6 +271,8 @@ SampleEvent EstimatorLink::NextSample(double timeout_s, SensorSample* out, Sampl
     const SampleEvent event = m.Classify(*out, now, info);
     if (event == SampleEvent::kLateDuplicate) continue;
     m.backlog_dropped = false;
+    m.handed_unanswered = true;
+    m.handed_seq = out->seq;
     if (event == SampleEvent::kDuplicate) return event;
     m.have_seq = true;
     m.expected_seq = out->seq + 1;
@@ -269,7 +289,8 @@ bool EstimatorLink::Publish(const ContactEstimate& estimate) {
   Impl& m = *impl_;
   m.out = estimate;
   m.out.robot_id = m.participant.options().robot_id;
-  if (m.estimates.Write(m.out)) {
+  m.handed_unanswered = false;
+  if (m.Write(m.out)) {
     ++m.counters.estimates_published;
     return true;
   }

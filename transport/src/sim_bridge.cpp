@@ -103,6 +103,7 @@ struct SimBridge::Impl {
             continue;
           }
           PublishRecord& rec = publish_ring[e.seq % kPublishRing];
+          AnswerTiming timing{rec.t_wall_ns, written_ns[i], arrival_wall_ns};
           if (!rec.valid && rec.seq == e.seq && rec.t_ns != 0) {
             ++counters.estimates_duplicate;  // answer to a resent sample, already answered
             continue;
@@ -115,6 +116,7 @@ struct SimBridge::Impl {
           if (e.status & kEstimateBadInput) ++counters.estimates_bad_input;
           if (rec.valid && rec.seq == e.seq) {
             const int64_t age_ns = arrival_ns - rec.t_ns;
+            recovery.Add(1e-3 * static_cast<double>(written_ns[i] - rec.t_wall_ns));
             latency.Add(1e-3 * static_cast<double>(age_ns));
             compute.Add(e.compute_time_us);
             rec.valid = false;
@@ -124,14 +126,16 @@ struct SimBridge::Impl {
             }
           } else {
             ++counters.estimates_unmatched;
+            timing = AnswerTiming{};
           }
-          transit.Add(1e-3 * static_cast<double>(arrival_wall_ns - written_ns[i]));
+          round_trip.Add(1e-3 * static_cast<double>(arrival_wall_ns - written_ns[i]));
           if (arrival_count == kArrivalRing) {
             ++counters.estimates_dropped;
             continue;
           }
           arrival_at_ns[(arrival_head + arrival_count) % kArrivalRing] = arrival_ns;
           arrival_ring[(arrival_head + arrival_count) % kArrivalRing] = e;
+          arrival_timing[(arrival_head + arrival_count) % kArrivalRing] = timing;
           ++arrival_count;
         }
       }
@@ -145,6 +149,7 @@ struct SimBridge::Impl {
     if (arrival_count == 0) return false;
     *out = arrival_ring[arrival_head];
     popped_arrival_ns = arrival_at_ns[arrival_head];
+    popped_timing = arrival_timing[arrival_head];
     arrival_head = (arrival_head + 1) % kArrivalRing;
     --arrival_count;
     return true;
@@ -152,9 +157,19 @@ struct SimBridge::Impl {
 
   struct PublishRecord {
     uint64_t seq = 0;
-    int64_t t_ns = 0;
+    int64_t t_ns = 0;       // first write, steady clock
+    int64_t t_wall_ns = 0;  // ... its source timestamp (wall clock)
     bool valid = false;
   };
+
+  // Writes the sample with a source timestamp taken here (the estimator echoes it).
+  bool WriteSample() {
+    const int64_t wall_ns = WallNs();
+    const bool ok = samples.WriteStamped(sample_out, wall_ns);
+    std::lock_guard<std::mutex> lock(mutex);
+    last_write_ns = wall_ns;
+    return ok;
+  }
 
   Participant participant;
   Writer<SensorSample> samples;
@@ -173,8 +188,11 @@ struct SimBridge::Impl {
   std::array<PublishRecord, kPublishRing> publish_ring{};
   std::array<ContactEstimate, kArrivalRing> arrival_ring{};
   std::array<int64_t, kArrivalRing> arrival_at_ns{};  // steady clock, per queued estimate
+  std::array<AnswerTiming, kArrivalRing> arrival_timing{};
   int64_t popped_arrival_ns = 0;
-  LatencyHistogram sample_write, transit, wake;
+  AnswerTiming popped_timing;
+  int64_t last_write_ns = 0;
+  LatencyHistogram sample_write, round_trip, recovery, wake;
   size_t arrival_head = 0, arrival_count = 0;
   LatencyHistogram latency, compute;
   SimBridgeCounters counters;
@@ -218,16 +236,19 @@ bool SimBridge::PublishSample(const SensorSample& sample) {
   Impl& m = *impl_;
   m.sample_out = sample;
   m.sample_out.robot_id = m.participant.options().robot_id;
+  const int64_t w0 = NowNs();
+  const int64_t wall_ns = WallNs();
   {
     std::lock_guard<std::mutex> lock(m.mutex);
     Impl::PublishRecord& rec = m.publish_ring[sample.seq % kPublishRing];
     rec.seq = sample.seq;
-    rec.t_ns = NowNs();
+    rec.t_ns = w0;
+    rec.t_wall_ns = wall_ns;
     rec.valid = true;
     m.last_seq_published = sample.seq;
+    m.last_write_ns = wall_ns;
   }
-  const int64_t w0 = NowNs();
-  const bool ok = m.samples.Write(m.sample_out);
+  const bool ok = m.samples.WriteStamped(m.sample_out, wall_ns);
   const int64_t w1 = NowNs();
   std::lock_guard<std::mutex> lock(m.mutex);
   m.sample_write.Add(1e-3 * static_cast<double>(w1 - w0));
@@ -259,7 +280,7 @@ bool SimBridge::PublishSecondary(const GroundTruth& truth) {
 
 bool SimBridge::Resend() {
   Impl& m = *impl_;
-  const bool ok = m.samples.Write(m.sample_out);
+  const bool ok = m.WriteSample();
   std::lock_guard<std::mutex> lock(m.mutex);
   ++m.counters.samples_resent;
   if (!ok) ++m.counters.publish_failures;
@@ -271,7 +292,8 @@ void SimBridge::SetMaxEstimateAge(double age_s) {
   impl_->max_age_ns = age_s > 0.0 && age_s < 1e9 ? static_cast<int64_t>(age_s * 1e9) : INT64_MAX;
 }
 
-bool SimBridge::WaitForEstimate(uint64_t seq, double timeout_s, ContactEstimate* out) {
+bool SimBridge::WaitForEstimate(uint64_t seq, double timeout_s, ContactEstimate* out,
+                                AnswerTiming* timing) {
   Impl& m = *impl_;
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(timeout_s));
@@ -280,6 +302,7 @@ bool SimBridge::WaitForEstimate(uint64_t seq, double timeout_s, ContactEstimate*
     while (m.PopLocked(out)) {
       if (out->seq == seq) {  // older (or stray) answers are consumed and dropped
         m.wake.Add(1e-3 * static_cast<double>(NowNs() - m.popped_arrival_ns));
+        if (timing != nullptr) *timing = m.popped_timing;
         return true;
       }
     }
@@ -310,7 +333,13 @@ LatencySummary SimBridge::ComputeTimeStats() const {
 
 LatencyBreakdown SimBridge::BreakdownStats() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  return {impl_->sample_write.Summary(), impl_->transit.Summary(), impl_->wake.Summary()};
+  return {impl_->sample_write.Summary(), impl_->round_trip.Summary(), impl_->recovery.Summary(),
+          impl_->wake.Summary()};
+}
+
+int64_t SimBridge::last_write_ns() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->last_write_ns;
 }
 
 SimBridgeCounters SimBridge::counters() const {

@@ -21,6 +21,10 @@ Clock::duration Seconds(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
 }
 
+int64_t NanosBetween(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(b - a).count();
+}
+
 long VoluntarySwitches() {
   rusage ru{};
   getrusage(RUSAGE_THREAD, &ru);
@@ -31,6 +35,18 @@ std::string Trim(double v) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%g", v);
   return buf;
+}
+
+// "lockstep": {...}, for summary.json (lockstep only; empty otherwise).
+std::string LockstepJson(const SimLoopOptions& o, const SimLoopStats& s) {
+  if (o.mode != ClockMode::kLockstep) return "";
+  return "\"lockstep\": {\"loss_recovery_us\": " + LatencyJson(s.loss_recovery_us) +
+         ", \"own_delay_us\": " + LatencyJson(s.own_delay_us) +
+         ", \"resent_samples\": " + std::to_string(s.resent_samples) +
+         ", \"max_resends\": " + std::to_string(s.max_resends) +
+         ", \"slow_sample_s\": " + Trim(o.slow_sample_s) +
+         ", \"slow_samples\": " + std::to_string(s.slow_samples) +
+         ", \"slow_by_loss_recovery\": " + std::to_string(s.slow_by_loss_recovery) + "}, ";
 }
 
 }  // namespace
@@ -64,6 +80,14 @@ SimLoop::SimLoop(const TransportOptions& transport, const SimLoopOptions& option
         "max_catchup_s >= 0 (got " +
         Trim(options_.handshake_resend_s) + ", " + Trim(options_.outage_log_s) + ", " +
         Trim(options_.max_estimate_age_s) + ", " + Trim(options_.max_catchup_s) + ")");
+  }
+  if (!(options_.resend_backoff >= 1.0 && options_.resend_backoff <= 10.0) ||
+      !(options_.resend_max_s > 0.0) || !(options_.slow_sample_s > 0.0)) {
+    throw TransportError(
+        "SimLoopOptions: resend_backoff must be in [1, 10], resend_max_s and slow_sample_s > 0 "
+        "(got " +
+        Trim(options_.resend_backoff) + ", " + Trim(options_.resend_max_s) + ", " +
+        Trim(options_.slow_sample_s) + ")");
   }
   // Lockstep: the simulated clock waits for every estimate, so none is ever stale.
   bridge_.SetMaxEstimateAge(options_.mode == ClockMode::kLockstep ? 0.0
@@ -189,6 +213,7 @@ int SimLoop::Tick(const SensorSample& sample, const GroundTruth& truth, ContactE
   } else {
     bridge_.Publish(sample, truth);
   }
+  const auto published = Clock::now();
   last_seq_ = sample.seq;
   ++stats_.ticks;
   const bool handshake = options_.mode == ClockMode::kLockstep || options_.start_handshake;
@@ -202,28 +227,51 @@ int SimLoop::Tick(const SensorSample& sample, const GroundTruth& truth, ContactE
   if (options_.mode == ClockMode::kLockstep) {
     if (capacity < 1) throw TransportError("SimLoop::Tick: capacity must be >= 1");
     // Best-effort samples and estimates: a round trip that takes much longer than usual lost a
-    // packet; resend the sample (the estimator answers a repeated seq with the same estimate).
+    // packet; resend the sample (the estimator answers a repeated seq with the same estimate),
+    // each further resend of it a little later (a stalled estimator is not flooded).
     const auto give_up = t0 + Seconds(options_.estimate_timeout_s);
+    // A load spike inflates the mean and the deviation: never wait more than 3 mean round
+    // trips, nor more than twice the link's own round trip (the floor) + resend_max_s.
+    const double max_resend_s = 2.0 * rtt_floor_s_ + options_.resend_max_s;
+    const double first_resend_s = std::clamp(
+        std::min(rtt_mean_s_ + 4.0 * rtt_dev_s_, 3.0 * rtt_mean_s_ + options_.resend_min_s),
+        options_.resend_min_s, std::max(options_.resend_min_s, max_resend_s));
+    double resend_s = first_resend_s;
     bool resent = false;
+    // Time this process added before each copy: its writes, its resend timer's lateness.
+    int64_t own_ns = NanosBetween(t0, published);
+    num_copies_ = 0;
+    copies_[num_copies_++] = {bridge_.last_write_ns(), own_ns};
+    AnswerTiming answer;
     for (;;) {
-      // A load spike inflates the deviation: never wait more than 3 mean round trips.
-      const double resend_s = std::max(
-          options_.resend_min_s,
-          std::min(rtt_mean_s_ + 4.0 * rtt_dev_s_, 3.0 * rtt_mean_s_ + options_.resend_min_s));
-      const double left_s = std::chrono::duration<double>(give_up - Clock::now()).count();
-      if (bridge_.WaitForEstimate(sample.seq, std::min(resend_s, std::max(left_s, 0.0)), out)) {
-        break;
-      }
-      if (Clock::now() >= give_up) {
+      const auto wait_from = Clock::now();
+      const double left_s = std::chrono::duration<double>(give_up - wait_from).count();
+      const double wait_s = std::min(resend_s, std::max(left_s, 0.0));
+      if (bridge_.WaitForEstimate(sample.seq, wait_s, out, &answer)) break;
+      const auto now = Clock::now();
+      if (now >= give_up) {
         throw TransportError("lockstep: no estimate for sample seq " + std::to_string(sample.seq) +
                              " within " + Trim(options_.estimate_timeout_s) + " s (" +
                              bridge_.DescribeLink() + "); is estimator_service still running?");
       }
+      // A timer firing late: this process was not running (a machine stall, not the link).
+      own_ns += std::max<int64_t>(0, NanosBetween(wait_from + Seconds(wait_s), now));
       bridge_.Resend();
+      own_ns += NanosBetween(now, Clock::now());
+      if (num_copies_ < copies_.size()) copies_[num_copies_++] = {bridge_.last_write_ns(), own_ns};
       resent = true;
+      resend_s = std::min(resend_s * options_.resend_backoff, max_resend_s);
     }
+    RecordLockstepTiming(sample.seq, answer);
     if (!resent) {  // undisturbed round trips set the resend time (as TCP's RTO)
-      const double err_s = std::chrono::duration<double>(Clock::now() - t0).count() - rtt_mean_s_;
+      // Clipped: a round trip that spanned a stall of the machine (both processes waiting,
+      // seen here as one slow answer) must not set the resend time for the samples after it.
+      const double rtt_s = std::min(std::chrono::duration<double>(Clock::now() - t0).count(),
+                                    2.0 * rtt_mean_s_ + options_.resend_min_s);
+      const double err_s = rtt_s - rtt_mean_s_;
+      // The floor follows a faster round trip at once and a slower one only slowly (a longer
+      // link delay), so it stays the link's own round trip under load.
+      rtt_floor_s_ = rtt_s < rtt_floor_s_ ? rtt_s : rtt_floor_s_ + (rtt_s - rtt_floor_s_) / 256.0;
       rtt_mean_s_ += err_s / 8.0;
       rtt_dev_s_ += (std::abs(err_s) - rtt_dev_s_) / 4.0;
     }
@@ -270,10 +318,44 @@ int SimLoop::Finish(double grace_s, ContactEstimate* out, int capacity) {
   return n;
 }
 
+// Splits the lockstep sample's time into loss recovery (waiting for copies that were lost, less
+// the time this process added: its writes, its timer's lateness) and the answered copy's round
+// trip, and counts it.
+void SimLoop::RecordLockstepTiming(uint64_t seq, const AnswerTiming& answer) {
+  LockstepTiming& t = lockstep_timing_;
+  t = LockstepTiming{};
+  t.seq = seq;
+  t.resends = static_cast<uint32_t>(num_copies_ - 1);
+  int64_t own_ns = copies_[num_copies_ - 1].own_ns;  // more than 64 copies: all of it
+  for (size_t i = 0; i < num_copies_; ++i) {
+    if (copies_[i].write_ns == answer.answered_write_ns) own_ns = copies_[i].own_ns;
+  }
+  if (answer.first_write_ns != 0) {
+    t.total_us = 1e-3 * static_cast<double>(answer.arrival_ns - answer.first_write_ns);
+    t.round_trip_us = 1e-3 * static_cast<double>(answer.arrival_ns - answer.answered_write_ns);
+    t.own_delay_us = 1e-3 * static_cast<double>(own_ns);
+    t.loss_recovery_us =
+        std::max(0.0, 1e-3 * static_cast<double>(answer.answered_write_ns - answer.first_write_ns) -
+                          t.own_delay_us);
+  }
+  loss_recovery_us_.Add(t.loss_recovery_us);
+  if (t.resends > 0) {
+    ++stats_.resent_samples;
+    stats_.max_resends = std::max<uint64_t>(stats_.max_resends, t.resends);
+    own_delay_us_.Add(t.own_delay_us);
+  }
+  if (t.total_us > 1e6 * options_.slow_sample_s) {
+    ++stats_.slow_samples;
+    if (t.loss_recovery_us > 1e6 * options_.slow_sample_s) ++stats_.slow_by_loss_recovery;
+  }
+}
+
 SimLoopStats SimLoop::stats() const {
   SimLoopStats s = stats_;
   s.bridge_work_us = work_us_.Summary();
   s.lateness_us = lateness_us_.Summary();
+  s.loss_recovery_us = loss_recovery_us_.Summary();
+  s.own_delay_us = own_delay_us_.Summary();
   return s;
 }
 
@@ -287,8 +369,9 @@ std::string SimLoop::SummaryJsonMembers() const {
          "\"e2e_latency_us\": " + LatencyJson(bridge_.LatencyStats()) + ", " +
          "\"estimator_compute_us\": " + LatencyJson(bridge_.ComputeTimeStats()) + ", " +
          "\"latency_breakdown_us\": {\"sample_write\": " + LatencyJson(b.sample_write_us) +
-         ", \"estimate_transit\": " + LatencyJson(b.estimate_transit_us) +
-         ", \"sim_wake\": " + LatencyJson(b.wake_us) + "}, " +
+         ", \"answered_round_trip\": " + LatencyJson(b.answered_round_trip_us) +
+         ", \"resend_recovery\": " + LatencyJson(b.resend_recovery_us) +
+         ", \"sim_wake\": " + LatencyJson(b.wake_us) + "}, " + LockstepJson(options_, s) +
          "\"dds\": {\"domain\": " + u(bridge_.options().domain_id) + ", \"namespace\": \"" +
          bridge_.options().ns + "\", \"robot_id\": " + u(bridge_.options().robot_id) +
          ", \"samples_published\": " + u(c.samples_published) +

@@ -31,6 +31,10 @@ class Writer {
   /// (GroundTruth). Returns false (and never blocks beyond the reliability max-blocking time)
   /// if Cyclone refused the write.
   bool Write(const T& sample, uint32_t robot_id = 0);
+  /// As Write(), with the DDS source timestamp set to `source_time_ns` (wall clock, ns) instead
+  /// of now: the estimator stamps an estimate with the write time of the sample copy it
+  /// answers, so the simulator can tell which of its copies (first or resent) got through.
+  bool WriteStamped(const T& sample, int64_t source_time_ns, uint32_t robot_id = 0);
   /// Number of readers currently matched (publication matched status).
   int MatchedReaders() const;
   /// Full DDS topic name.

@@ -16,6 +16,8 @@
 // can bridge it without resetting; longer gaps, and a seq going backwards (simulator
 // restarted), are kGap. Silence longer than outage_log_s and the resumption are logged once
 // each, with their length.
+// A resent copy of a sample that is still queued, or handed on and not yet answered, is not
+// queued again (counted in copies_merged): one answer, carrying the first copy's write time.
 // Rejected samples never reach the caller: the link answers them itself with an estimate
 // carrying kEstimateBadInput (so a lockstep simulator is not left waiting), counts them and
 // logs them rate-limited (logger "transport").
@@ -69,6 +71,8 @@ struct EstimatorLinkCounters {
   uint64_t backlog_drops = 0;       ///< times a stale backlog was dropped
   uint64_t samples_dropped = 0;     ///< samples in those backlogs (never handed on)
   uint64_t duplicates = 0;          ///< kDuplicate events and late copies of older seqs
+  uint64_t copies_merged = 0;       ///< resent copies of a sample still queued or being stepped:
+                                    ///< not queued again (its first copy gets the answer)
   uint64_t restarts = 0;            ///< seq went backwards (simulator restarted)
   uint64_t outages = 0;             ///< silences longer than outage_log_s that ended
   uint64_t estimates_published = 0;
@@ -88,7 +92,9 @@ class EstimatorLink {
   /// *info (if given) says how many samples were lost before it and whether a newer one is
   /// queued. Never allocates on the sample path (the rare log lines aside).
   SampleEvent NextSample(double timeout_s, SensorSample* out, SampleInfo* info = nullptr);
-  /// Publishes an estimate (robot_id overwritten with the link's). False if the write failed.
+  /// Publishes an estimate (robot_id overwritten with the link's) with the DDS source
+  /// timestamp of the sample copy last handed on (the one it answers), so the simulator can
+  /// tell a lost-and-resent sample from a slow answer. False if the write failed.
   bool Publish(const ContactEstimate& estimate);
   /// Forgets the last seq, so the next sample is not reported as a gap (after a deliberate
   /// reset of the estimator).

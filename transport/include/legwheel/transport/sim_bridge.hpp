@@ -45,10 +45,22 @@ struct SimBridgeCounters {
 
 /// Where the time of one lockstep round trip goes, as seen by the simulator (us).
 struct LatencyBreakdown {
-  LatencySummary sample_write_us;      ///< Publish(): the sensor_sample write itself
-  LatencySummary estimate_transit_us;  ///< estimator's write (source timestamp, wall clock) ->
-                                       ///< arrival here; one machine or synchronised clocks
-  LatencySummary wake_us;              ///< arrival -> WaitForEstimate() returning it
+  LatencySummary sample_write_us;  ///< Publish(): the sensor_sample write itself
+  /// The write of the sample copy an estimate answers (the estimator stamps its estimate with
+  /// that copy's source timestamp) -> the estimate's arrival here: transit both ways plus the
+  /// estimator's work, wall clock (one machine, or synchronised clocks).
+  LatencySummary answered_round_trip_us;
+  /// The first write of a sample -> the write of the copy that was answered: time lost to lost
+  /// packets (0 unless resent), including any lateness of the simulator's own resend timer.
+  LatencySummary resend_recovery_us;
+  LatencySummary wake_us;  ///< arrival -> WaitForEstimate() returning it
+};
+
+/// When the estimate WaitForEstimate() returned was sent for, and when it came (wall clock ns).
+struct AnswerTiming {
+  int64_t first_write_ns = 0;     ///< first write of the sample
+  int64_t answered_write_ns = 0;  ///< write of the copy that was answered (first or resent)
+  int64_t arrival_ns = 0;         ///< arrival of the estimate
 };
 
 class SimBridge {
@@ -89,7 +101,11 @@ class SimBridge {
   /// Waits up to `timeout_s` for the estimate answering sample `seq`; estimates of older seqs
   /// that arrive meanwhile are consumed (they count for latency). True and *out filled if it
   /// came; false on timeout (counted).
-  bool WaitForEstimate(uint64_t seq, double timeout_s, ContactEstimate* out);
+  bool WaitForEstimate(uint64_t seq, double timeout_s, ContactEstimate* out,
+                       AnswerTiming* timing = nullptr);
+  /// Wall-clock write time (the DDS source timestamp) of the last sample written by
+  /// PublishSample() or Resend(), ns.
+  int64_t last_write_ns() const;
 
   /// Moves every estimate that has arrived into out[0..capacity); returns how many. Never
   /// blocks, never allocates. Estimates beyond `capacity` stay queued for the next call.

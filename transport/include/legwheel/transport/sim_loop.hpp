@@ -14,6 +14,7 @@
 // silence of the estimator longer than outage_log_s and its end are logged once, with length.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -39,8 +40,18 @@ struct SimLoopOptions {
   double period_s = 0.001;          ///< realtime tick period (1 kHz), s
   double estimate_timeout_s = 1.0;  ///< lockstep: longest wait for one estimate, s
   /// lockstep: a sample unanswered for max(this, mean + 4 x mean deviation of the undisturbed
-  /// round trips, at most 3 x mean + this) is resent, s
+  /// round trips, at most 3 x mean + this and the cap below) is resent, s
   double resend_min_s = 0.0005;
+  /// lockstep: each further resend of the same sample waits this factor longer (a stalled
+  /// estimator is not flooded with copies) ...
+  double resend_backoff = 1.5;
+  /// ... up to twice the link's own round trip (the minimum of the recent undisturbed round
+  /// trips, slowly rising) + this; the first resend time is capped there too, so a load spike
+  /// cannot stretch the loss recovery, s
+  double resend_max_s = 0.004;
+  /// lockstep: a sample whose estimate takes longer than this is counted as slow, by cause
+  /// (loss recovery or a stall of a process), s
+  double slow_sample_s = 0.05;
   double connect_timeout_s = 30.0;  ///< lockstep: longest wait for the estimator at Start(), s
   /// realtime: SCHED_FIFO priority (1..99) of the thread calling Start()/Tick(); 0 = leave the
   /// scheduling alone. On a loaded machine this is what keeps the 1 kHz deadline (measured,
@@ -73,6 +84,25 @@ struct SimLoopStats {
   uint64_t outages = 0;                    ///< estimator silences longer than outage_log_s
   double outage_total_s = 0.0, outage_max_s = 0.0;  ///< their lengths (ended ones), s
   double handshake_s = 0.0;                         ///< first sample published -> answered, s
+  /// lockstep: per sample, first write -> write of the answered copy, less the time this
+  /// process added before that copy (its writes, its resend timer's lateness: a stall here,
+  /// not of the link), us
+  LatencySummary loss_recovery_us;
+  LatencySummary own_delay_us;         ///< lockstep: that added time, per resent sample, us
+  uint64_t resent_samples = 0;         ///< lockstep: samples resent at least once
+  uint64_t max_resends = 0;            ///< lockstep: most resends of one sample
+  uint64_t slow_samples = 0;           ///< lockstep: samples slower than slow_sample_s ...
+  uint64_t slow_by_loss_recovery = 0;  ///< ... of which loss recovery alone took that long
+};
+
+/// Timing of the last lockstep sample, for sim_server's lockstep_timing.csv (us, wall clock).
+struct LockstepTiming {
+  uint64_t seq = 0;
+  double total_us = 0.0;          ///< first write -> estimate arrived
+  double loss_recovery_us = 0.0;  ///< first write -> answered copy written, less own_delay_us
+  double own_delay_us = 0.0;   ///< time this process added before that copy: writes, timer lateness
+  double round_trip_us = 0.0;  ///< answered copy written -> estimate arrived
+  uint32_t resends = 0;
 };
 
 class SimLoop {
@@ -106,6 +136,8 @@ class SimLoop {
   /// "dds": {samples_published, estimates_received, ..., deadline_misses, ...}
   std::string SummaryJsonMembers() const;
 
+  /// lockstep: the timing of the sample of the last Tick().
+  const LockstepTiming& last_lockstep_timing() const { return lockstep_timing_; }
   /// The bridge underneath (latency statistics, counters, DescribeLink()).
   SimBridge& bridge() { return bridge_; }
   /// The loop options in use.
@@ -120,15 +152,26 @@ class SimLoop {
   SimBridge bridge_;
   std::chrono::steady_clock::time_point next_deadline_{};
   std::chrono::steady_clock::time_point started_{}, last_tick_{};  // Start() .. last Tick()
-  LatencyHistogram work_us_, lateness_us_;
+  void RecordLockstepTiming(uint64_t seq, const AnswerTiming& answer);
+  LatencyHistogram work_us_, lateness_us_, loss_recovery_us_, own_delay_us_;
+  LockstepTiming lockstep_timing_;
+  // lockstep: the copies of the current sample: write time and the time this process had
+  // added before it, ns
+  struct Copy {
+    int64_t write_ns = 0;
+    int64_t own_ns = 0;
+  };
+  std::array<Copy, 64> copies_{};
+  size_t num_copies_ = 0;
   SimLoopStats stats_;
   RateLimiter resync_log_{1.0};
   bool handshaken_ = false;
   bool in_outage_ = false;
   uint64_t last_seq_ = 0;
-  double rtt_mean_s_ = 0.0005;  // lockstep round trips without resend: smoothed mean, s
-  double rtt_dev_s_ = 0.0;      // ... and smoothed mean deviation, s
-  int64_t outage_from_ns_ = 0;  // arrival of the last estimate before the outage
+  double rtt_mean_s_ = 0.0005;   // lockstep round trips without resend: smoothed mean, s
+  double rtt_dev_s_ = 0.0;       // ... and smoothed mean deviation, s
+  double rtt_floor_s_ = 0.0005;  // ... and their slowly rising minimum, s
+  int64_t outage_from_ns_ = 0;   // arrival of the last estimate before the outage
   uint64_t received_before_outage_ = 0;
 };
 
