@@ -18,18 +18,18 @@
         <Peer address="estimator"/>
       </Peers>
     </Discovery>
-    <!-- Receive buffers small enough to be recycled (memory flat over hours). Cyclone keeps a
-         received message in its receive buffer while it is queued for asynchronous delivery
-         (discovery: every peer's SPDP every 30 s), so the buffer's fill pointer creeps forward
-         and each new page touched adds to the resident size until the buffer is full and
-         replaced: with the default 1 MiB buffer that took hours and measured as ~8 kB/min of
-         RSS growth. 96 KiB (below malloc's mmap threshold, so a replaced buffer is reused) with
-         64 KiB chunks (the largest UDP datagram still fits). Measured: SPDP every 20 ms,
-         default sizing +600 kB in 40 s, these sizes flat (scripts/net/soak.py for the real
-         run). -->
+    <!-- Small receive buffers (memory flat over hours). Cyclone keeps a received message in
+         its receive buffer while it is queued for asynchronous delivery (discovery: every
+         peer's SPDP every 30 s), so the buffer's fill pointer creeps forward, each new page
+         touched adding to the resident size, until the buffer is full and replaced: with the
+         default 1 MiB buffer that took hours, ~8 kB/min of RSS. 32 KiB buffers, each its own
+         mapping (the processes set malloc's mmap threshold to 16 KiB,
+         legwheel/transport/heap_settings.hpp), are replaced every few minutes and returned to
+         the system. 16 KiB chunks: a datagram must fit one, and Cyclone's own (and ROS 2's)
+         largest is MaxMessageSize, 14720 B by default. -->
     <Sizing>
-      <ReceiveBufferSize>96 KiB</ReceiveBufferSize>
-      <ReceiveBufferChunkSize>64 KiB</ReceiveBufferChunkSize>
+      <ReceiveBufferSize>32 KiB</ReceiveBufferSize>
+      <ReceiveBufferChunkSize>16 KiB</ReceiveBufferChunkSize>
     </Sizing>
     <!-- Retransmission tuned for 1 kHz lockstep over a lossy link (measured with
          scripts/net/impair_matrix.py, transport/README.md): a lost sample or estimate is

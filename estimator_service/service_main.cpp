@@ -21,6 +21,7 @@
 #include "legwheel/robot_description.hpp"
 #include "legwheel/transport/estimator_link.hpp"
 #include "legwheel/transport/gap_bridge.hpp"
+#include "legwheel/transport/heap_settings.hpp"
 
 namespace {
 
@@ -30,6 +31,7 @@ void OnSignal(int) { g_stop = 1; }
 }  // namespace
 
 int main(int argc, char** argv) {
+  legwheel::transport::KeepLargeBlocksOutOfTheHeap();  // memory flat over hours
   CLI::App app{"Contact estimator service (DDS): sensor samples in, contact estimates out"};
   std::string robot_path = legwheel::DefaultConfigPath("robot.yaml");
   std::string config_path = legwheel::DefaultConfigPath("estimator.yaml");
@@ -90,6 +92,7 @@ int main(int argc, char** argv) {
     legwheel::ContactEstimate estimate, scratch;
     legwheel::transport::SampleInfo info;
     bool have_previous = false;
+    auto next_trim = Clock::now() + std::chrono::seconds(10);
     uint64_t resets = 0, bridged_samples = 0;
     while (!g_stop) {
       using legwheel::transport::SampleEvent;
@@ -119,6 +122,10 @@ int main(int argc, char** argv) {
         if (!info.superseded) link.Publish(estimate);
         previous = sample;
         have_previous = true;
+      }
+      if (Clock::now() >= next_trim) {  // free pages back to the system, between samples
+        legwheel::transport::ReturnFreeHeap();
+        next_trim += std::chrono::seconds(10);
       }
       if (stats_period_s > 0.0 && Clock::now() >= next_stats) {
         const auto c = link.counters();

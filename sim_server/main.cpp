@@ -22,6 +22,7 @@
 #include "legwheel/sim/run_summary.hpp"
 #include "legwheel/sim/simulation.hpp"
 #ifdef LEGWHEEL_WITH_DDS
+#include "legwheel/transport/heap_settings.hpp"
 #include "legwheel/transport/sim_loop.hpp"
 #endif
 
@@ -188,6 +189,7 @@ int main(int argc, char** argv) {
 #ifdef LEGWHEEL_WITH_DDS
     std::unique_ptr<transport::SimLoop> loop;
     if (mode != "offline") {
+      transport::KeepLargeBlocksOutOfTheHeap();  // memory flat over hours (before any DDS entity)
       loop_options.mode = transport::ParseClockMode(mode);
       dds.publish_clock = !no_clock;
       loop_options.start_handshake = !no_handshake;
@@ -244,6 +246,9 @@ int main(int argc, char** argv) {
       if (legs_csv) legs_csv->Flush();
     };
     auto last_flush = run_start;
+#ifdef LEGWHEEL_WITH_DDS
+    long flushes = 0;
+#endif
     std::signal(SIGINT, OnStopSignal);
     std::signal(SIGTERM, OnStopSignal);
     for (long k = 0; k < ticks && g_signal == 0; ++k) {
@@ -262,6 +267,9 @@ int main(int argc, char** argv) {
       if (t1 - last_flush >= std::chrono::seconds(1)) {
         flush_all();
         last_flush = t1;
+#ifdef LEGWHEEL_WITH_DDS
+        if (loop && ++flushes % 10 == 0) transport::ReturnFreeHeap();  // every 10 s
+#endif
       }
 #ifdef LEGWHEEL_WITH_DDS
       if (loop) {

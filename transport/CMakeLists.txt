@@ -12,6 +12,7 @@ add_library(legwheel_transport
   src/endpoints.cpp
   src/estimator_link.cpp
   src/gap_bridge.cpp
+  src/heap_settings.cpp
   src/latency_stats.cpp
   src/participant.cpp
   src/sample_validation.cpp

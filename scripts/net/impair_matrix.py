@@ -4,17 +4,22 @@ impaired link, for every case x clock mode, and a table of what the controller w
 
     impair_matrix.py [--cases veth,delay1,delay5,loss1,loss10,outage2] [--modes lockstep,realtime]
                      [--duration 10] [--out DIR] [--build-dir build] [--check-replay]
-                     [--cyclone-base docker/cyclonedds.xml] [--max-wall-ratio R --max-e2e-ms M]
+                     [--cyclone-base docker/cyclonedds.xml] [--max-wall-ratio R]
+                     [--max-recovery-ms M]
 
 Cases: veth (plain veth pair); the others run through link_emulator (TUN, no netem): delay1
 (1 ms each way), delay5 (5 +- 1 ms), loss1 / loss10 (1 % / 10 % of packets each way), outage2
 (link down for 2 s, 3 s into the run). Writes DIR/matrix.md and DIR/matrix.json: wall time of
 the DDS loop, e2e latency, deadline misses, samples never answered, observer resets, stale
-estimates, and the accuracy of the controller's view (estimate_score). --check-replay: every
-lockstep run must answer every sample and equal the offline replay (by seq). --max-wall-ratio /
---max-e2e-ms: lockstep runs of a loss case must finish within R x the veth run's loop wall time
-and no sample may take longer than M ms. Exit 77 when namespaces are not available here
-(the reason is printed), 1 when a check fails.
+estimates, and the accuracy of the controller's view (estimate_score); for lockstep also where
+each sample's time went (sim_server's lockstep_timing.csv): loss recovery (first write to the
+write of the copy that was answered, less the simulator's own delays) and the answered copy's
+round trip (transit, the estimator's work, and any stall of a process). --check-replay: every
+lockstep run must answer every sample and equal the offline replay (by seq). --max-wall-ratio:
+lockstep runs of a loss case must finish within R x the veth run's loop wall time;
+--max-recovery-ms: no lockstep sample's loss recovery may exceed M ms (a stall of a process on
+this shared machine is not loss recovery and is reported apart). Exit 77 when namespaces are
+not available here (the reason is printed), 1 when a check fails.
 """
 import argparse
 import json
@@ -61,6 +66,16 @@ def estimator_counters(log_text):
         mm = re.search(rx, line)
         out[k] = int(mm.group(1)) if mm else None
     return out
+
+
+def lockstep_recovery_total_s(path):
+    """Sum of the per-sample loss recovery of a lockstep run (lockstep_timing.csv), s."""
+    total = 0.0
+    with open(path) as f:
+        col = f.readline().strip().split(",").index("loss_recovery_us")
+        for line in f:
+            total += float(line.split(",")[col])
+    return total * 1e-6
 
 
 def run_one(args, bins, case, mode, work):
@@ -113,6 +128,11 @@ def run_one(args, bins, case, mode, work):
     for k in ("deadline_misses", "estimates_received", "estimates_stale", "outages",
               "outage_max_s", "resyncs", "wall_lost_s", "samples_resent", "handshake_s"):
         row[k] = dds.get(k)
+    if "lockstep" in summ:
+        row["lockstep"] = summ["lockstep"]
+        row["answered_round_trip_us"] = summ["latency_breakdown_us"]["answered_round_trip"]
+        row["lockstep"]["loss_recovery_total_s"] = lockstep_recovery_total_s(
+            os.path.join(rec, "lockstep_timing.csv"))
     sc = subprocess.run([bins["estimate_score"], rec, "--settle", "2"], capture_output=True,
                         text=True)
     if sc.returncode == 0:
@@ -148,15 +168,20 @@ def markdown(rows, duration):
     L = [f"# Two hosts over an impaired link: trot {duration:g} s\n",
          "| link | mode | loop wall s | e2e p50 / p99 / max ms | deadline misses | lost samples | "
          "observer resets | stale | outages (max s) | controller view single-leg / overall "
-         "(coverage) | answered single-leg / overall (coverage) |",
-         "|---|---|---|---|---|---|---|---|---|---|---|"]
+         "(coverage) | answered single-leg / overall (coverage) | lockstep loss recovery p99 / "
+         "max / total | slowest answered round trip ms |",
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         if r.get("sim_exit") != 0:
             L.append(f"| {r['case']} | {r['mode']} | failed (exit {r.get('sim_exit')}) |"
-                     + " |" * 8)
+                     + " |" * 10)
             continue
         e = r["e2e_latency_us"]
         cv, an = r.get("controller_view", {}), r.get("answered", {})
+        ls = r.get("lockstep")
+        rec = (f"{ls['loss_recovery_us']['p99'] / 1e3:.1f} / {ls['loss_recovery_us']['max'] / 1e3:.1f}"
+               f" ms / {ls['loss_recovery_total_s']:.2f} s" if ls else "n/a")
+        rtt = f"{r['answered_round_trip_us']['max'] / 1e3:.1f}" if ls else "n/a"
         L.append(
             f"| {r['case']} | {r['mode']} | {fmt(r['loop_wall_s'], '.1f')} | "
             f"{e['p50'] / 1e3:.2f} / {e['p99'] / 1e3:.2f} / {e['max'] / 1e3:.1f} | "
@@ -166,11 +191,15 @@ def markdown(rows, duration):
             f"{100 * cv.get('single_leg_accuracy', 0):.2f} / "
             f"{100 * cv.get('overall_accuracy', 0):.2f} % ({100 * cv.get('coverage', 0):.1f} %) | "
             f"{100 * an.get('single_leg_accuracy', 0):.2f} / "
-            f"{100 * an.get('overall_accuracy', 0):.2f} % ({100 * an.get('coverage', 0):.1f} %) |")
+            f"{100 * an.get('overall_accuracy', 0):.2f} % ({100 * an.get('coverage', 0):.1f} %) | "
+            f"{rec} | {rtt} |")
     L.append("\nloop wall: sim_server's DDS loop (handshake to last tick); e2e: sample published "
              "to its estimate received (p99 is capped at 50 ms by the histogram, max is exact); "
              "lost: samples never answered; controller view: every sample scored against the "
-             "newest estimate received before it (estimate_score), warm-up included.")
+             "newest estimate received before it (estimate_score), warm-up included; loss "
+             "recovery: per lockstep sample, first write to the write of the copy that was "
+             "answered, less the simulator's own delays; the slowest answered round trip is "
+             "transit + estimator work + any stall of a process (machine load, not loss).")
     return "\n".join(L) + "\n"
 
 
@@ -186,7 +215,7 @@ def main():
     ap.add_argument("--cyclone-base", default=os.path.join(ROOT, "docker", "cyclonedds.xml"))
     ap.add_argument("--check-replay", action="store_true")
     ap.add_argument("--max-wall-ratio", type=float, default=0.0)
-    ap.add_argument("--max-e2e-ms", type=float, default=0.0)
+    ap.add_argument("--max-recovery-ms", type=float, default=0.0)
     args = ap.parse_args()
     cases = [c for c in args.cases.split(",") if c]
     modes = [m for m in args.modes.split(",") if m]
@@ -240,10 +269,10 @@ def main():
             if ratio > args.max_wall_ratio:
                 failures.append(f"{r['case']} lockstep: loop wall {r['loop_wall_s']:.1f} s is "
                                 f"{ratio:.2f} x the veth run (limit {args.max_wall_ratio:g} x)")
-        if args.max_e2e_ms > 0 and r["e2e_latency_us"]["max"] > 1e3 * args.max_e2e_ms:
-            failures.append(f"{r['case']} lockstep: a sample took "
-                            f"{r['e2e_latency_us']['max'] / 1e3:.1f} ms (limit "
-                            f"{args.max_e2e_ms:g} ms)")
+        worst = r["lockstep"]["loss_recovery_us"]["max"]
+        if args.max_recovery_ms > 0 and worst > 1e3 * args.max_recovery_ms:
+            failures.append(f"{r['case']} lockstep: a sample's loss recovery took "
+                            f"{worst / 1e3:.1f} ms (limit {args.max_recovery_ms:g} ms)")
     with open(os.path.join(out, "matrix.json"), "w") as f:
         json.dump({"duration_s": args.duration, "cyclone_base": args.cyclone_base,
                    "rows": rows}, f, indent=2)

@@ -119,11 +119,13 @@ endif()
 # Two hosts over a real link: sim_server and estimator_service in two network namespaces joined
 # by a veth pair (scripts/net/netlab.py), lockstep trot 3 s, every sample answered and equal to
 # the offline replay. Then the short impairment matrix: veth and 10 % loss each way (through
-# link_emulator), lockstep 3 s, every sample answered and equal to the replay; the loss run
-# within 4x the veth run's loop time and no sample over 250 ms (loose: this shared 2-core
-# machine stalls processes for 100 ms at times; the targets 2x / 50 ms are measured with
-# scripts/net/impair_matrix.py, transport/README.md). Before the best-effort loop topics and the
-# lockstep resend the same run took 130 s with samples up to 946 ms. Run serially. Skipped
+# link_emulator), lockstep 3 s, every sample answered and equal to the replay; no sample's loss
+# recovery (first write to the write of the copy that got answered, less the simulator's own
+# delays) over 50 ms, and the loss run within 4x the veth run's loop time (loose: the loop time
+# includes the stalls of this shared 2-core machine, ~100 ms at times even without loss; the 2x
+# target is measured with scripts/net/impair_matrix.py, transport/README.md). Before the
+# best-effort loop topics and the lockstep resend the same run took 130 s with samples up to
+# 946 ms. Run serially. Skipped
 # (exit 77, reason printed) where namespaces cannot be made (not root, no `ip netns`); the
 # namespaces are deleted on every exit path.
 if(HAVE_DDS AND TARGET sim_server AND TARGET estimator_service AND TARGET estimator_replay
@@ -132,7 +134,7 @@ if(HAVE_DDS AND TARGET sim_server AND TARGET estimator_service AND TARGET estima
       --modes lockstep --duration 3 --check-replay)
   add_test(NAME netns_lockstep_two_hosts_equals_replay COMMAND ${NETNS_MATRIX} --cases veth)
   add_test(NAME netns_impair_matrix_short_loss10_lockstep
-    COMMAND ${NETNS_MATRIX} --cases veth,loss10 --max-wall-ratio 4 --max-e2e-ms 250)
+    COMMAND ${NETNS_MATRIX} --cases veth,loss10 --max-wall-ratio 4 --max-recovery-ms 50)
   set_tests_properties(netns_lockstep_two_hosts_equals_replay
     netns_impair_matrix_short_loss10_lockstep PROPERTIES
     LABELS "dds;integration;netns" SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
