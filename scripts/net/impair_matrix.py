@@ -5,7 +5,7 @@ impaired link, for every case x clock mode, and a table of what the controller w
     impair_matrix.py [--cases veth,delay1,delay5,loss1,loss10,outage2] [--modes lockstep,realtime]
                      [--duration 10] [--out DIR] [--build-dir build] [--check-replay]
                      [--cyclone-base docker/cyclonedds.xml] [--max-wall-ratio R]
-                     [--max-recovery-ms M]
+                     [--max-recovery-ms M] [--max-recovery-share S]
 
 Cases: veth (plain veth pair); the others run through link_emulator (TUN, no netem): delay1
 (1 ms each way), delay5 (5 +- 1 ms), loss1 / loss10 (1 % / 10 % of packets each way), outage2
@@ -18,7 +18,9 @@ round trip (transit, the estimator's work, and any stall of a process). --check-
 lockstep run must answer every sample and equal the offline replay (by seq). --max-wall-ratio:
 lockstep runs of a loss case must finish within R x the veth run's loop wall time;
 --max-recovery-ms: no lockstep sample's loss recovery may exceed M ms (a stall of a process on
-this shared machine is not loss recovery and is reported apart). Exit 77 when namespaces are
+this shared machine is not loss recovery and is reported apart); --max-recovery-share: the loss
+recovery of a lockstep loss run may add up to at most S x the veth run's loop wall time (the
+wall-time target without the machine's stalls: S = 1 is "at most 2 x"). Exit 77 when namespaces are
 not available here (the reason is printed), 1 when a check fails.
 """
 import argparse
@@ -216,6 +218,7 @@ def main():
     ap.add_argument("--check-replay", action="store_true")
     ap.add_argument("--max-wall-ratio", type=float, default=0.0)
     ap.add_argument("--max-recovery-ms", type=float, default=0.0)
+    ap.add_argument("--max-recovery-share", type=float, default=0.0)
     args = ap.parse_args()
     cases = [c for c in args.cases.split(",") if c]
     modes = [m for m in args.modes.split(",") if m]
@@ -263,12 +266,21 @@ def main():
     for r in rows:
         if r.get("sim_exit") != 0 or r["mode"] != "lockstep" or not r["case"].startswith("loss"):
             continue
+        if "lockstep" in base:
+            r["wall_ratio_to_veth"] = r["loop_wall_s"] / base["lockstep"]["loop_wall_s"]
         if args.max_wall_ratio > 0 and "lockstep" in base:
-            ratio = r["loop_wall_s"] / base["lockstep"]["loop_wall_s"]
-            r["wall_ratio_to_veth"] = ratio
+            ratio = r["wall_ratio_to_veth"]
             if ratio > args.max_wall_ratio:
                 failures.append(f"{r['case']} lockstep: loop wall {r['loop_wall_s']:.1f} s is "
                                 f"{ratio:.2f} x the veth run (limit {args.max_wall_ratio:g} x)")
+        if args.max_recovery_share > 0 and "lockstep" in base:
+            share = r["lockstep"]["loss_recovery_total_s"] / base["lockstep"]["loop_wall_s"]
+            r["recovery_share_of_veth_wall"] = share
+            if share > args.max_recovery_share:
+                failures.append(f"{r['case']} lockstep: loss recovery added "
+                                f"{r['lockstep']['loss_recovery_total_s']:.2f} s, {share:.2f} x "
+                                f"the veth run's loop wall time (limit "
+                                f"{args.max_recovery_share:g} x)")
         worst = r["lockstep"]["loss_recovery_us"]["max"]
         if args.max_recovery_ms > 0 and worst > 1e3 * args.max_recovery_ms:
             failures.append(f"{r['case']} lockstep: a sample's loss recovery took "

@@ -121,9 +121,10 @@ endif()
 # the offline replay. Then the short impairment matrix: veth and 10 % loss each way (through
 # link_emulator), lockstep 3 s, every sample answered and equal to the replay; no sample's loss
 # recovery (first write to the write of the copy that got answered, less the simulator's own
-# delays) over 50 ms, and the loss run within 4x the veth run's loop time (loose: the loop time
-# includes the stalls of this shared 2-core machine, ~100 ms at times even without loss; the 2x
-# target is measured with scripts/net/impair_matrix.py, transport/README.md). Before the
+# delays) over 50 ms, and all loss recovery together at most the veth run's loop time (the 2x
+# target without this shared 2-core machine's stalls, which reach ~100 ms at times even
+# without loss and are reported apart; the loop times are in scripts/net/impair_matrix.py's
+# table, transport/README.md). Before the
 # best-effort loop topics and the lockstep resend the same run took 130 s with samples up to
 # 946 ms. Run serially. Skipped
 # (exit 77, reason printed) where namespaces cannot be made (not root, no `ip netns`); the
@@ -134,7 +135,7 @@ if(HAVE_DDS AND TARGET sim_server AND TARGET estimator_service AND TARGET estima
       --modes lockstep --duration 3 --check-replay)
   add_test(NAME netns_lockstep_two_hosts_equals_replay COMMAND ${NETNS_MATRIX} --cases veth)
   add_test(NAME netns_impair_matrix_short_loss10_lockstep
-    COMMAND ${NETNS_MATRIX} --cases veth,loss10 --max-wall-ratio 4 --max-recovery-ms 50)
+    COMMAND ${NETNS_MATRIX} --cases veth,loss10 --max-recovery-ms 50 --max-recovery-share 1)
   set_tests_properties(netns_lockstep_two_hosts_equals_replay
     netns_impair_matrix_short_loss10_lockstep PROPERTIES
     LABELS "dds;integration;netns" SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
