@@ -3,14 +3,17 @@
 sample-to-estimate latency, in one run and under the same Cyclone config, over loopback and
 over a veth link between two network namespaces, with a per-hop breakdown.
 
-    latency_bench.py [--links loopback,veth] [--duration 5] [--build-dir build] [--out DIR]
+    latency_bench.py [--links loopback,veth] [--duration 5] [--repeat 1] [--build-dir build]
+                     [--out DIR]
 
 ddsperf prints half the round trip ("ping" latency); it is doubled here. Per link: ddsperf RTT
 p50 / p99, then the project's lockstep trot: e2e p50 / p99 (sim_server's summary.json),
 estimator compute p50 / p99, and the breakdown: the sample write, sample written -> taken by
 the estimator (estimator_service's log), estimate written -> arrived at the simulator, and
 arrival -> the simulation thread holding it. Targets (loopback): e2e p50 <= 1.15 x (RTT p50 +
-compute p50), p99 <= 1.5 x (RTT p99 + compute p99). Writes DIR/latency.md and latency.json.
+compute p50), p99 <= 1.5 x (RTT p99 + compute p99). --repeat N measures every link N times,
+interleaved (ddsperf and the project's run side by side each time; this machine is shared and
+noisy), and adds the spread. Writes DIR/latency.md and latency.json.
 """
 import argparse
 import json
@@ -66,10 +69,10 @@ def run_pair(start, a_cmd, b_cmd, logs, wait_s):
     return rc
 
 
-def measure(args, link, out):
-    d = os.path.join(out, link)
+def measure(args, link, out, rep=0):
+    d = os.path.join(out, link if args.repeat == 1 else f"{link}_{rep + 1}")
     os.makedirs(d, exist_ok=True)
-    res = {"link": link}
+    res = {"link": link, "repeat": rep + 1}
     domain = 40 + os.getpid() % 50
     lab = None
     if link == "loopback":
@@ -134,7 +137,7 @@ def measure(args, link, out):
 
 def markdown(rows):
     L = ["| link | ddsperf RTT p50 / p99 | compute p50 / p99 | e2e p50 / p99 / max | target p50 "
-         "/ p99 (met) | sample write | sample transit p50 / p99 | estimate transit p50 / p99 | "
+         "/ p99 (met) | sample write | sample transit p50 / p99 | answered round trip p50 / p99 | "
          "sim wake p50 / p99 |", "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         if "error" in r or not r.get("ddsperf_rtt_us"):
@@ -148,11 +151,25 @@ def markdown(rows):
                  f"{e['max']:.0f} us | {r['target_p50_us']:.0f} / {r['target_p99_us']:.0f} us "
                  f"({'yes' if r['p50_met'] else 'no'} / {'yes' if r['p99_met'] else 'no'}) | "
                  f"{pp(b.get('sample_write'))} us | {pp(b.get('sample_transit'))} us | "
-                 f"{pp(b.get('estimate_transit'))} us | {pp(b.get('sim_wake'))} us |")
+                 f"{pp(b.get('answered_round_trip'))} us | {pp(b.get('sim_wake'))} us |")
     L.append("\nRTT: ddsperf ping/pong 1000 Hz, 300 B, its one-way figure doubled. e2e: "
              "sim_server lockstep trot, sample published -> estimate received. Sample transit "
-             "includes the estimator's wake-up and take; estimate transit the simulator's. "
-             "Transit figures compare wall clocks of one machine.")
+             "(written -> taken by the estimator) includes the estimator's wake-up and take; the "
+             "answered round trip runs from the write of the copy answered to the estimate's "
+             "arrival (both transits, wake-up and compute). Transit figures compare wall clocks "
+             "of one machine.")
+    spread = {}
+    for r in rows:
+        if "error" not in r and r.get("ddsperf_rtt_us"):
+            spread.setdefault(r["link"], []).append(
+                r["e2e_us"]["p50"] / (r["ddsperf_rtt_us"]["p50"] + r["compute_us"]["p50"]))
+    if any(len(v) > 1 for v in spread.values()):
+        L.append("\n| link | runs | e2e p50 / (RTT p50 + compute p50): median (min - max) | p50 "
+                 "target met |\n|---|---|---|---|")
+        for link, v in spread.items():
+            v = sorted(v)
+            L.append(f"| {link} | {len(v)} | {v[len(v) // 2]:.2f} ({v[0]:.2f} - {v[-1]:.2f}) | "
+                     f"{sum(x <= 1.15 for x in v)} of {len(v)} |")
     return "\n".join(L) + "\n"
 
 
@@ -160,6 +177,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--links", default="loopback,veth")
     ap.add_argument("--duration", type=float, default=5.0)
+    ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--build-dir", default=os.path.join(ROOT, "build"))
     ap.add_argument("--out", default="")
     a = ap.parse_args()
@@ -170,7 +188,9 @@ def main():
         print(f"veth skipped: {netlab.why_not_available()}")
         links.remove("veth")
     out = a.out or tempfile.mkdtemp(prefix="legwheel_latency_")
-    rows = [measure(a, link, out) for link in links]
+    if a.repeat < 1:
+        ap.error("--repeat must be >= 1")
+    rows = [measure(a, link, out, i) for i in range(a.repeat) for link in links]
     with open(os.path.join(out, "latency.json"), "w") as f:
         json.dump(rows, f, indent=2)
     md = markdown(rows)
