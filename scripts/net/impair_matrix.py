@@ -80,6 +80,45 @@ def lockstep_recovery_total_s(path):
     return total * 1e-6
 
 
+def late_unflagged(rec, max_age_ms):
+    """Realtime: estimates that arrived more than max_age_ms after their sample (arrival record:
+    the seq published at arrival, 1 ms per seq) without the stale bit (kEstimateStale, 1 << 4)."""
+    try:
+        with open(os.path.join(rec, "estimate_arrivals.csv")) as f:
+            arrivals = [tuple(int(x) for x in line.split(",")) for line in f.readlines()[1:]]
+        with open(os.path.join(rec, "estimates.csv")) as f:
+            head = f.readline().strip().split(",")
+            col = head.index("status")
+            status = [int(float(line.split(",")[col])) for line in f]
+    except (OSError, ValueError):
+        return None
+    return sum(1 for (seq, at), st in zip(arrivals, status)
+               if at - seq > max_age_ms + 1 and not st & 16)
+
+
+def targets(rows):
+    """The realtime targets: 10 % loss within 3 points of the loss-free run (controller view,
+    single-leg) with no observer reset; 5 ms link: e2e p99 within 2 x (2 x 5 ms + compute p50),
+    every late estimate marked stale."""
+    by = {(r["case"], r["mode"]): r for r in rows if r.get("sim_exit") == 0}
+    out = {}
+    base, loss = by.get(("veth", "realtime")), by.get(("loss10", "realtime"))
+    if base and loss and "controller_view" in base and "controller_view" in loss:
+        d = 100 * (loss["controller_view"]["single_leg_accuracy"] -
+                   base["controller_view"]["single_leg_accuracy"])
+        resets = (loss["estimator"] or {}).get("resets")
+        out["loss10_realtime"] = {"single_leg_change_points": d, "observer_resets": resets,
+                                  "met": d >= -3.0 and resets == 0}
+    d5 = by.get(("delay5", "realtime"))
+    if d5:
+        bound_us = 2 * (2 * 5000.0 + d5["compute_us"]["p50"])
+        out["delay5_realtime"] = {"e2e_p99_us": d5["e2e_latency_us"]["p99"], "bound_us": bound_us,
+                                  "late_unflagged": d5.get("late_unflagged"),
+                                  "met": d5["e2e_latency_us"]["p99"] <= bound_us
+                                  and d5.get("late_unflagged") == 0}
+    return out
+
+
 def run_one(args, bins, case, mode, work):
     params = dict(CASES[case])
     outage_at = params.pop("outage_at_s", None)
@@ -127,6 +166,9 @@ def run_one(args, bins, case, mode, work):
     row["samples"] = summ["samples"]
     row["loop_wall_s"] = dds.get("run_wall_s")
     row["e2e_latency_us"] = summ["e2e_latency_us"]
+    row["compute_us"] = summ["estimator_compute_us"]
+    if mode == "realtime":
+        row["late_unflagged"] = late_unflagged(rec, 1e3 * dds.get("max_estimate_age_s", 0.02))
     for k in ("deadline_misses", "estimates_received", "estimates_stale", "outages",
               "outage_max_s", "resyncs", "wall_lost_s", "samples_resent", "handshake_s"):
         row[k] = dds.get(k)
@@ -285,11 +327,14 @@ def main():
         if args.max_recovery_ms > 0 and worst > 1e3 * args.max_recovery_ms:
             failures.append(f"{r['case']} lockstep: a sample's loss recovery took "
                             f"{worst / 1e3:.1f} ms (limit {args.max_recovery_ms:g} ms)")
+    tg = targets(rows)
     with open(os.path.join(out, "matrix.json"), "w") as f:
         json.dump({"duration_s": args.duration, "cyclone_base": args.cyclone_base,
-                   "rows": rows}, f, indent=2)
+                   "rows": rows, "targets": tg}, f, indent=2)
     with open(os.path.join(out, "matrix.md"), "w") as f:
         f.write(markdown(rows, args.duration))
+        for name, t in tg.items():
+            f.write(f"\n{name}: {json.dumps(t)}\n")
     print(open(os.path.join(out, "matrix.md")).read())
     for x in failures:
         print("FAIL:", x)
