@@ -3,8 +3,8 @@
 sample-to-estimate latency, in one run and under the same Cyclone config, over loopback and
 over a veth link between two network namespaces, with a per-hop breakdown.
 
-    latency_bench.py [--links loopback,veth] [--duration 5] [--repeat 1] [--build-dir build]
-                     [--out DIR]
+    latency_bench.py [--links loopback,veth] [--duration 5] [--repeat 1] [--rt-priority P]
+                     [--build-dir build] [--out DIR]
 
 ddsperf prints half the round trip ("ping" latency); it is doubled here. Per link: ddsperf RTT
 p50 / p99, then the project's lockstep trot: e2e p50 / p99 (sim_server's summary.json),
@@ -13,7 +13,9 @@ the estimator (estimator_service's log), estimate written -> arrived at the simu
 arrival -> the simulation thread holding it. Targets (loopback): e2e p50 <= 1.15 x (RTT p50 +
 compute p50), p99 <= 1.5 x (RTT p99 + compute p99). --repeat N measures every link N times,
 interleaved (ddsperf and the project's run side by side each time; this machine is shared and
-noisy), and adds the spread. Writes DIR/latency.md and latency.json.
+noisy), and adds the spread; --rt-priority P runs every process (ddsperf's too) with
+SCHED_FIFO priority P (chrt), so the other load of the machine counts less. Writes
+DIR/latency.md and latency.json.
 """
 import argparse
 import json
@@ -72,7 +74,8 @@ def run_pair(start, a_cmd, b_cmd, logs, wait_s):
 def measure(args, link, out, rep=0):
     d = os.path.join(out, link if args.repeat == 1 else f"{link}_{rep + 1}")
     os.makedirs(d, exist_ok=True)
-    res = {"link": link, "repeat": rep + 1}
+    res = {"link": link, "repeat": rep + 1, "rt_priority": args.rt_priority}
+    chrt = ["chrt", "-f", str(args.rt_priority)] if args.rt_priority > 0 else []
     domain = 40 + os.getpid() % 50
     lab = None
     if link == "loopback":
@@ -80,13 +83,14 @@ def measure(args, link, out, rep=0):
         env = dict(os.environ, CYCLONEDDS_URI="file://" + xml)
 
         def start(side, argv, log):
-            return subprocess.Popen(argv, stdout=open(log, "w"), stderr=subprocess.STDOUT,
-                                    env=env)
+            return subprocess.Popen([*chrt, *argv], stdout=open(log, "w"),
+                                    stderr=subprocess.STDOUT, env=env)
     else:
         xml = netlab.cyclone_xml(os.path.join(ROOT, "docker", "cyclonedds.xml"),
                                  os.path.join(d, "cyclonedds.xml"))
         env = dict(os.environ, CYCLONEDDS_URI="file://" + xml)
-        lab = netlab.NetLab(f"lat{os.getpid() % 1000}", log_dir=d).__enter__()
+        lab = netlab.NetLab(f"lat{os.getpid() % 1000}", log_dir=d,
+                            rt_priority=args.rt_priority).__enter__()
 
         def start(side, argv, log):
             return lab.popen(side, argv, log, env)
@@ -178,6 +182,7 @@ def main():
     ap.add_argument("--links", default="loopback,veth")
     ap.add_argument("--duration", type=float, default=5.0)
     ap.add_argument("--repeat", type=int, default=1)
+    ap.add_argument("--rt-priority", type=int, default=0)
     ap.add_argument("--build-dir", default=os.path.join(ROOT, "build"))
     ap.add_argument("--out", default="")
     a = ap.parse_args()

@@ -36,7 +36,11 @@ def main():
     ap.add_argument("--minutes", type=float, default=60.0)
     ap.add_argument("--build-dir", default=os.path.join(ROOT, "build"))
     ap.add_argument("--out", default="")
-    ap.add_argument("--domain", type=int, default=150 + os.getpid() % 60)
+    # Outside the tests' domain ids ([10, 229], tests/unit/transport/dds_test_env.hpp): other
+    # participants on the soak's domain are discovered by both processes, and what Cyclone keeps
+    # of them stays resident (measured: two dds_peer processes on the domain for 3 s, estimator
+    # +96 kB, sim_server +112 kB, for good).
+    ap.add_argument("--domain", type=int, default=231)
     a = ap.parse_args()
     if a.minutes < 2:
         ap.error("--minutes must be >= 2 (the reference is the RSS at 1 min)")

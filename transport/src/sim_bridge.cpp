@@ -321,6 +321,15 @@ int SimBridge::PollEstimates(ContactEstimate* out, int capacity) {
   return n;
 }
 
+void SimBridge::ClearLatencyStats() {
+  Impl& m = *impl_;
+  std::lock_guard<std::mutex> lock(m.mutex);
+  for (LatencyHistogram* h :
+       {&m.latency, &m.compute, &m.sample_write, &m.round_trip, &m.recovery, &m.wake}) {
+    h->Clear();
+  }
+}
+
 LatencySummary SimBridge::LatencyStats() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->latency.Summary();

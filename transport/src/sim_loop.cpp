@@ -138,6 +138,7 @@ void SimLoop::Handshake(const SensorSample& sample, ContactEstimate* out) {
   }
   handshaken_ = true;
   stats_.handshake_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  bridge_.ClearLatencyStats();  // the handshake is timed apart (handshake_s)
   if (bridge_.counters().samples_resent > 0) {
     GetLogger("transport")
         ->info("start handshake: first sample seq {} answered after {:.3f} s ({} resends)",

@@ -49,8 +49,9 @@ TEST_F(SimLoopTest, LockstepReturnsTheEstimateOfEachSample) {
   }
   const std::string json = "{" + loop.SummaryJsonMembers() + "}";
   EXPECT_NE(json.find("\"clock_mode\": \"lockstep\""), std::string::npos) << json;
-  EXPECT_NE(json.find("\"e2e_latency_us\": {\"count\": 200"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"estimator_compute_us\": {\"count\": 200"), std::string::npos) << json;
+  // The first sample is the start handshake, timed apart (handshake_s).
+  EXPECT_NE(json.find("\"e2e_latency_us\": {\"count\": 199"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"estimator_compute_us\": {\"count\": 199"), std::string::npos) << json;
 }
 
 TEST_F(SimLoopTest, LockstepWithoutEstimatorFailsClearly) {

@@ -111,6 +111,9 @@ class SimBridge {
   /// blocks, never allocates. Estimates beyond `capacity` stay queued for the next call.
   int PollEstimates(ContactEstimate* out, int capacity);
 
+  /// Forgets the latency, compute and per-hop statistics so far (after the start handshake,
+  /// whose resends every 50 ms say nothing about the link). Allocates nothing.
+  void ClearLatencyStats();
   /// Publish -> receive latency over every estimate received so far, us.
   LatencySummary LatencyStats() const;
   /// The estimator's own compute time (ContactEstimate::compute_time_us) over the same estimates.
