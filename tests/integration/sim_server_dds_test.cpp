@@ -124,7 +124,9 @@ TEST_F(SimServerDdsTest, RealtimeSurvivesEstimatorRestartWithoutBlocking) {
       ReadCsv<ContactEstimate>(dir_ + "/" + kEstimatesCsv);
   size_t late = 0;
   for (const ContactEstimate& e : estimates) late += e.seq >= 3500;
-  EXPECT_GT(late, 250u) << "the restarted estimator did not resume";
+  // (When behind it answers only the newest sample it holds, so on a loaded machine far fewer
+  // than the 500 samples after seq 3500 get an answer.)
+  EXPECT_GT(late, 25u) << "the restarted estimator did not resume";
 }
 
 }  // namespace

@@ -238,7 +238,7 @@ int SimLoop::Tick(const SensorSample& sample, const GroundTruth& truth, ContactE
         std::min(rtt_mean_s_ + 4.0 * rtt_dev_s_, 3.0 * rtt_mean_s_ + options_.resend_min_s),
         options_.resend_min_s, std::max(options_.resend_min_s, max_resend_s));
     double resend_s = first_resend_s;
-    bool resent = false;
+    uint32_t resends = 0;
     // Time this process added before each copy: its writes, its resend timer's lateness.
     int64_t own_ns = NanosBetween(t0, published);
     num_copies_ = 0;
@@ -260,11 +260,11 @@ int SimLoop::Tick(const SensorSample& sample, const GroundTruth& truth, ContactE
       bridge_.Resend();
       own_ns += NanosBetween(now, Clock::now());
       if (num_copies_ < copies_.size()) copies_[num_copies_++] = {bridge_.last_write_ns(), own_ns};
-      resent = true;
+      ++resends;
       resend_s = std::min(resend_s * options_.resend_backoff, max_resend_s);
     }
-    RecordLockstepTiming(sample.seq, answer);
-    if (!resent) {  // undisturbed round trips set the resend time (as TCP's RTO)
+    RecordLockstepTiming(sample.seq, resends, answer);
+    if (resends == 0) {  // undisturbed round trips set the resend time (as TCP's RTO)
       // Clipped: a round trip that spanned a stall of the machine (both processes waiting,
       // seen here as one slow answer) must not set the resend time for the samples after it.
       const double rtt_s = std::min(std::chrono::duration<double>(Clock::now() - t0).count(),
@@ -322,11 +322,11 @@ int SimLoop::Finish(double grace_s, ContactEstimate* out, int capacity) {
 // Splits the lockstep sample's time into loss recovery (waiting for copies that were lost, less
 // the time this process added: its writes, its timer's lateness) and the answered copy's round
 // trip, and counts it.
-void SimLoop::RecordLockstepTiming(uint64_t seq, const AnswerTiming& answer) {
+void SimLoop::RecordLockstepTiming(uint64_t seq, uint32_t resends, const AnswerTiming& answer) {
   LockstepTiming& t = lockstep_timing_;
   t = LockstepTiming{};
   t.seq = seq;
-  t.resends = static_cast<uint32_t>(num_copies_ - 1);
+  t.resends = resends;
   int64_t own_ns = copies_[num_copies_ - 1].own_ns;  // more than 64 copies: all of it
   for (size_t i = 0; i < num_copies_; ++i) {
     if (copies_[i].write_ns == answer.answered_write_ns) own_ns = copies_[i].own_ns;

@@ -4,7 +4,6 @@
 // resends back off while the estimator is silent.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -19,41 +18,6 @@ namespace legwheel::transport {
 namespace {
 
 using std::chrono::milliseconds;
-
-// A stand-in estimator that answers every sample, but sleeps `stall` before taking the sample
-// `stall_seq` (as a process the machine did not run for a while).
-class StallingEstimator {
- public:
-  StallingEstimator(const TransportOptions& options, uint64_t stall_seq, milliseconds stall)
-      : link_(options, SampleLimits{}), stall_seq_(stall_seq), stall_(stall) {
-    thread_ = std::thread([this] { Run(); });
-  }
-  ~StallingEstimator() {
-    stop_ = true;
-    thread_.join();
-  }
-  EstimatorLinkCounters counters() const { return link_.counters(); }
-
- private:
-  void Run() {
-    SensorSample s;
-    while (!stop_) {
-      const SampleEvent ev = link_.NextSample(0.05, &s);
-      if (ev == SampleEvent::kTimeout) continue;
-      link_.Publish(test::EchoEstimator::Answer(s));
-      if (s.seq + 1 == stall_seq_ && !stalled_) {
-        stalled_ = true;
-        std::this_thread::sleep_for(stall_);  // the next sample and its copies queue up
-      }
-    }
-  }
-  EstimatorLink link_;
-  uint64_t stall_seq_;
-  milliseconds stall_;
-  bool stalled_ = false;
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
-};
 
 class LockstepTimingTest : public ::testing::Test {
  protected:
@@ -115,7 +79,7 @@ TEST_F(LockstepTimingTest, AnswerCarriesTheWriteTimeOfTheCopyItAnswers) {
 }
 
 TEST_F(LockstepTimingTest, StalledEstimatorIsASlowRoundTripNotLossRecovery) {
-  StallingEstimator estimator(options_, 50, milliseconds(80));
+  test::EchoEstimator estimator(options_, 50, milliseconds(80));
   SimLoopStats stats;
   const LockstepTiming t = RunLockstep(100, 50, &stats);
   EXPECT_EQ(t.seq, 50u);
@@ -130,7 +94,7 @@ TEST_F(LockstepTimingTest, StalledEstimatorIsASlowRoundTripNotLossRecovery) {
 TEST_F(LockstepTimingTest, ResendsBackOffWhileTheEstimatorIsSilent) {
   // 80 ms of silence: resending every 0.5 ms would be 160 copies; backing off by 1.5 up to
   // 2 x round trip + 4 ms, about 20.
-  StallingEstimator estimator(options_, 50, milliseconds(80));
+  test::EchoEstimator estimator(options_, 50, milliseconds(80));
   SimLoopStats stats;
   const LockstepTiming t = RunLockstep(100, 50, &stats);
   EXPECT_GE(t.resends, 1u);

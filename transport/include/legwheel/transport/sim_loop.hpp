@@ -152,7 +152,7 @@ class SimLoop {
   SimBridge bridge_;
   std::chrono::steady_clock::time_point next_deadline_{};
   std::chrono::steady_clock::time_point started_{}, last_tick_{};  // Start() .. last Tick()
-  void RecordLockstepTiming(uint64_t seq, const AnswerTiming& answer);
+  void RecordLockstepTiming(uint64_t seq, uint32_t resends, const AnswerTiming& answer);
   LatencyHistogram work_us_, lateness_us_, loss_recovery_us_, own_delay_us_;
   LockstepTiming lockstep_timing_;
   // lockstep: the copies of the current sample: write time and the time this process had
