@@ -18,6 +18,19 @@
         <Peer address="estimator"/>
       </Peers>
     </Discovery>
+    <!-- Small receive buffers (memory flat over hours). Cyclone keeps a received message in
+         its receive buffer while it is queued for asynchronous delivery (discovery: every
+         peer's SPDP every 30 s), so the buffer's fill pointer creeps forward, each new page
+         touched adding to the resident size, until the buffer is full and replaced: with the
+         default 1 MiB buffer that took hours, ~8 kB/min of RSS. 32 KiB buffers, each its own
+         mapping (the processes set malloc's mmap threshold to 16 KiB,
+         legwheel/transport/heap_settings.hpp), are replaced every few minutes and returned to
+         the system. 16 KiB chunks: a datagram must fit one, and Cyclone's own (and ROS 2's)
+         largest is MaxMessageSize, 14720 B by default. -->
+    <Sizing>
+      <ReceiveBufferSize>32 KiB</ReceiveBufferSize>
+      <ReceiveBufferChunkSize>16 KiB</ReceiveBufferChunkSize>
+    </Sizing>
     <!-- Retransmission tuned for 1 kHz lockstep over a lossy link (measured with
          scripts/net/impair_matrix.py, transport/README.md): a lost sample or estimate is
          noticed at the next heartbeat (at most 1 ms after the write while data is unacked,

@@ -21,6 +21,7 @@
 #include "legwheel/robot_description.hpp"
 #include "legwheel/transport/estimator_link.hpp"
 #include "legwheel/transport/gap_bridge.hpp"
+#include "legwheel/transport/heap_settings.hpp"
 
 namespace {
 
@@ -30,6 +31,7 @@ void OnSignal(int) { g_stop = 1; }
 }  // namespace
 
 int main(int argc, char** argv) {
+  legwheel::transport::KeepLargeBlocksOutOfTheHeap();  // memory flat over hours
   CLI::App app{"Contact estimator service (DDS): sensor samples in, contact estimates out"};
   std::string robot_path = legwheel::DefaultConfigPath("robot.yaml");
   std::string config_path = legwheel::DefaultConfigPath("estimator.yaml");
@@ -90,6 +92,7 @@ int main(int argc, char** argv) {
     legwheel::ContactEstimate estimate, scratch;
     legwheel::transport::SampleInfo info;
     bool have_previous = false;
+    auto next_trim = Clock::now() + std::chrono::seconds(10);
     uint64_t resets = 0, bridged_samples = 0;
     while (!g_stop) {
       using legwheel::transport::SampleEvent;
@@ -120,6 +123,10 @@ int main(int argc, char** argv) {
         previous = sample;
         have_previous = true;
       }
+      if (Clock::now() >= next_trim) {  // free pages back to the system, between samples
+        legwheel::transport::ReturnFreeHeap();
+        next_trim += std::chrono::seconds(10);
+      }
       if (stats_period_s > 0.0 && Clock::now() >= next_stats) {
         const auto c = link.counters();
         log->info(
@@ -137,11 +144,11 @@ int main(int argc, char** argv) {
         "shutting down: samples received {}, accepted {}, rejected {}, other robot id {}, "
         "seq gaps {} (samples missing {}), observer resets {}, gaps bridged {} ({} samples "
         "interpolated), superseded (stepped, not answered) {}, stale backlogs dropped {} ({} "
-        "samples), resent samples answered again {}, simulator restarts {}, outages {}, "
-        "estimates published {}, publish failures {}",
+        "samples), resent samples answered again {}, resent copies merged {}, simulator "
+        "restarts {}, outages {}, estimates published {}, publish failures {}",
         c.samples_received, c.samples_accepted, c.samples_rejected, c.samples_foreign, c.seq_gaps,
         c.samples_missing, resets, c.gaps_bridged, bridged_samples, c.samples_superseded,
-        c.backlog_drops, c.samples_dropped, c.duplicates, c.restarts, c.outages,
+        c.backlog_drops, c.samples_dropped, c.duplicates, c.copies_merged, c.restarts, c.outages,
         c.estimates_published, c.publish_failures);
     const legwheel::transport::LatencySummary rx = link.ReceiveDelayStats();
     log->info(

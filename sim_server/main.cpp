@@ -25,6 +25,7 @@
 #include "legwheel/sim/run_summary.hpp"
 #include "legwheel/sim/simulation.hpp"
 #ifdef LEGWHEEL_WITH_DDS
+#include "legwheel/transport/heap_settings.hpp"
 #include "legwheel/transport/sim_loop.hpp"
 #endif
 
@@ -253,11 +254,13 @@ int main(int argc, char** argv) {
     std::optional<CsvWriter<MotorCommand>> commands_csv;
     std::optional<CsvWriter<ContactEstimate>> estimates_csv;
     std::ofstream arrivals_csv;
+    std::ofstream timing_csv;                    // lockstep: where each sample's time went
     std::optional<LegPointsCsvWriter> legs_csv;  // the simulated joint points, for viewers
     LegPointsSample leg_points;
 #ifdef LEGWHEEL_WITH_DDS
     std::unique_ptr<transport::SimLoop> loop;
     if (mode != "offline") {
+      transport::KeepLargeBlocksOutOfTheHeap();  // memory flat over hours (before any DDS entity)
       loop_options.mode = transport::ParseClockMode(mode);
       dds.publish_clock = !no_clock;
       loop_options.start_handshake = !no_handshake;
@@ -280,6 +283,11 @@ int main(int argc, char** argv) {
         // When each estimate arrived (the seq just published), for scoring the controller's view.
         arrivals_csv.open((dir / "estimate_arrivals.csv").string());
         arrivals_csv << "seq,received_at_seq\n";
+        if (loop_options.mode == transport::ClockMode::kLockstep) {
+          timing_csv.open((dir / "lockstep_timing.csv").string());
+          timing_csv << "seq,total_us,loss_recovery_us,own_delay_us,round_trip_us,compute_us,"
+                        "resends\n";
+        }
       }
 #endif
     }
@@ -309,6 +317,9 @@ int main(int argc, char** argv) {
       if (legs_csv) legs_csv->Flush();
     };
     auto last_flush = run_start;
+#ifdef LEGWHEEL_WITH_DDS
+    long flushes = 0;
+#endif
     std::signal(SIGINT, OnStopSignal);
     std::signal(SIGTERM, OnStopSignal);
     for (long k = 0; k < ticks && g_signal == 0; ++k) {
@@ -327,6 +338,9 @@ int main(int argc, char** argv) {
       if (t1 - last_flush >= std::chrono::seconds(1)) {
         flush_all();
         last_flush = t1;
+#ifdef LEGWHEEL_WITH_DDS
+        if (loop && ++flushes % 10 == 0) transport::ReturnFreeHeap();  // every 10 s
+#endif
       }
 #ifdef LEGWHEEL_WITH_DDS
       if (loop) {
@@ -335,6 +349,12 @@ int main(int argc, char** argv) {
           for (int i = 0; i < n; ++i) {
             estimates_csv->Write(estimates[i]);
             arrivals_csv << estimates[i].seq << ',' << out.sensors.seq << '\n';
+          }
+          if (timing_csv.is_open() && n > 0) {
+            const transport::LockstepTiming& t = loop->last_lockstep_timing();
+            timing_csv << t.seq << ',' << t.total_us << ',' << t.loss_recovery_us << ','
+                       << t.own_delay_us << ',' << t.round_trip_us << ','
+                       << estimates[0].compute_time_us << ',' << t.resends << '\n';
           }
         }
       }
