@@ -35,7 +35,9 @@ climb:
 start:
   delay_s: 0.2
   ramp_s: 1.0
-limits:                     # measured working range; --stair-height / --stair-depth outside it
-  stair_rise_m: [0.10, 0.12]  #   is refused
-  stair_run_m: [0.30, 0.30]   # 0.28 plans but pitches the body over 30 deg (a fall) at 0.10 and
-                              #   0.12; 0.26 and 0.32 are out of the leg's reach at 0.12
+limits:                     # measured working range (seed 1, 3 steps); --stair-height /
+  stair_rise_m: [0.08, 0.12]  #   --stair-depth outside it is refused. Climbs at run 0.30 m: rise
+  stair_run_m: [0.30, 0.30]   #   0.08, 0.10, 0.12; also 0.08 / 0.40. Falls (body pitch over 30
+                              #   deg): 0.12 / 0.32, 0.10 / 0.32, 0.12 / 0.40 (planned by the
+                              #   adapted stride / stand height), 0.12 / 0.28. Not planned (toe
+                              #   targets out of reach): 0.14 and 0.16 at 0.30

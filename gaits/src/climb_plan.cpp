@@ -487,7 +487,40 @@ class ClimbPlanner {
 
 void PlanClimb(const RobotDescription& robot, GaitPlan* plan) {
   plan->rho_m = robot.linkage.r;
-  ClimbPlanner(robot, plan).Run();
+  const Gait asked = plan->gait;
+  if (asked.climb.rim_on_edge) {  // the rim-on-edge climb plans the file's values only
+    ClimbPlanner(robot, plan).Run();
+    return;
+  }
+  // Stairs steeper than kMaxPitchRad: the body pitches less than the stair (the plan pitches
+  // about as far as the simulated body tolerates before it tips past its fall tilt).
+  const StairGeometry& s = asked.stairs;
+  const double slope = std::atan2(s.rise_m, s.depth_m);
+  const double gain0 = std::min(asked.climb.pitch_gain, kMaxPitchRad / slope);
+  std::string first_error;
+  for (const ClimbAdaptation& c : ClimbAdaptations()) {
+    plan->gait = asked;
+    Gait& g = plan->gait;
+    g.period_s = asked.period_s * c.stride_scale;
+    g.stand_height_m = asked.stand_height_m + c.stand_offset_m;
+    g.climb.pitch_gain = gain0;
+    if (g.stand_height_m < asked.limits.stand_height_m[0] ||
+        g.stand_height_m > asked.limits.stand_height_m[1]) {
+      continue;
+    }
+    try {
+      ClimbPlanner(robot, plan).Run();
+      return;
+    } catch (const ConfigError& e) {
+      if (first_error.empty()) first_error = e.what();
+    }
+  }
+  plan->gait = asked;
+  throw ConfigError(first_error +
+                    " (also with the stand height moved by up to 0.03 m and strides down to "
+                    "0.55 of the planned; the stairs this climb plans are limits.stair_rise_m / "
+                    "stair_run_m in " +
+                    asked.source + ")");
 }
 
 }  // namespace legwheel::gaits

@@ -2,6 +2,9 @@
 // pose on it and one foothold of a leg (a toe on a tread, or an upper rim pinned on a nosing).
 #pragma once
 
+#include <cmath>
+#include <vector>
+
 #include "legwheel/linkage.hpp"
 #include "legwheel/rim.hpp"
 #include "plan_internal.hpp"
@@ -12,6 +15,28 @@ constexpr double kDt = 0.005;  // planning grid, s
 // Least FitEdgePoint score of a rim resting on a nosing: the tyre normal at least ~6 deg below
 // the horizontal (friction takes the rest) and the leg 5 mm off the stair.
 constexpr double kMinEdgeScore = 0.1;
+
+// Largest body pitch the climb plans, rad: on steeper stairs climb.pitch_gain is lowered to it
+// (the default 0.12 m / 0.30 m stair, 21.8 deg, climbs; 0.12 / 0.28, 23.2 deg, tips over 30 deg).
+constexpr double kMaxPitchRad = 22.0 * M_PI / 180.0;
+
+// One way of fitting the climb to a stair the gait file's values do not reach on: the period
+// (stride at the same speed) scaled and the stand height moved. Tried in order; the first
+// that plans wins, so a stair the file's values plan on keeps them.
+struct ClimbAdaptation {
+  double stride_scale = 1.0;
+  double stand_offset_m = 0.0;
+};
+inline const std::vector<ClimbAdaptation>& ClimbAdaptations() {
+  static const std::vector<ClimbAdaptation> list = [] {
+    std::vector<ClimbAdaptation> l;
+    for (double scale : {1.0, 0.85, 0.7, 0.55}) {
+      for (double dz : {0.0, -0.01, 0.01, -0.02, 0.02, -0.03, 0.03}) l.push_back({scale, dz});
+    }
+    return l;
+  }();
+  return list;
+}
 
 // C1 clamp of u to [0, n] with quadratic corners of half-width w.
 inline double SoftClamp(double u, double n, double w) {

@@ -71,7 +71,7 @@ std::string ErrorOf(double rise, double run, const char* gait = "climb") {
 TEST(ClimbRim, StairOutsideMeasuredRangeNamesOptionAndRange) {
   const std::string high = ErrorOf(0.14, 0.30);
   EXPECT_NE(high.find("--stair-height 0.14"), std::string::npos) << high;
-  EXPECT_NE(high.find("[0.1, 0.12]"), std::string::npos) << high;
+  EXPECT_NE(high.find("[0.08, 0.12]"), std::string::npos) << high;
   EXPECT_EQ(ErrorOf(0.10, 0.30), "");
 }
 

@@ -1,5 +1,5 @@
 // The robot's own moves in the Bullet simulation: the transform scenario, wheel mode over the
-// obstacle course, and the run summary's warnings.
+// obstacle course, the stair climb, and the run summary's warnings.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -87,6 +87,18 @@ TEST(WheelObstaclesSim, WheelLeavesTheGroundOffTheFourCentimetreBump) {
   }
   EXPECT_GT(body_x, drop_x + 0.5) << "the robot did not get over the 4 cm bump";
   EXPECT_GE(longest, 0.02) << "no wheel left the ground for 20 ms off the 4 cm bump";
+}
+
+// The highest stair the climb was measured to climb (0.12 m rise, 0.30 m run): all three steps,
+// without a fall.
+TEST(ClimbSim, ClimbsThreeStepsOfTheHighestMeasuredRise) {
+  SimConfig cfg = LoadSimConfig(DefaultConfigPath("sim.yaml"));
+  cfg.terrain.type = TerrainType::kStairs;
+  cfg.terrain.stairs.height_m = 0.12;
+  cfg.terrain.stairs.depth_m = 0.30;
+  const RunSummary s = RunScenario("climb", cfg, {}, 40.0);
+  EXPECT_FALSE(s.Fell());
+  EXPECT_EQ(s.StepsClimbed(), 3);
 }
 
 // A run far slower than commanded, or with a leg in stance far longer than planned, is named.
