@@ -14,10 +14,16 @@
 namespace legwheel::sim {
 namespace {
 
+// Where the allocations go, so that no compiler may elide them (clang drops an unused new).
+void* volatile g_sink = nullptr;
+
 TEST(SimAllocation, CounterSeesAllocations) {
   legwheel::test::AllocCount counting;
   std::vector<int>* v = new std::vector<int>(100);
+  g_sink = v;
+  g_sink = v->data();
   void* p = std::malloc(64);
+  g_sink = p;
   const long n = counting.Stop();
   std::free(p);
   delete v;
