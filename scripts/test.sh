@@ -7,9 +7,9 @@
 #      seconds each (default 30), its run count in the log;
 #   3. LEGWHEEL_TSAN=1 only: scripts/test_sanitizers.sh thread, the TSan build (build-tsan) of
 #      the transport and service tests (a separate command: not yet measured within CI's time).
-# The hardening jobs run only with LEGWHEEL_HARDENING=1 until the ASan + UBSan tests are green
-# (six estimator tests fail in build-san); LEGWHEEL_HARDENING=0 (the default) stops after the
-# normal tests.
+# The hardening jobs run only with LEGWHEEL_HARDENING=1 until the whole run is measured within
+# CI's time from a cold build (docs/running.md); LEGWHEEL_HARDENING=0 (the default) stops after
+# the normal tests.
 # Prints each stage's wall time, its CPU time (user + system of every process it ran: on a
 # machine shared with other work the wall time grows, the CPU time does not) and the machine's
 # load, and a summary line at the end.
