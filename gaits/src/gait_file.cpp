@@ -162,14 +162,22 @@ void CheckGaitFileRules(const Gait& g) {
   }
 }
 
+// Throws ConfigError "<flag> <option>: outside the range [lo, hi] <unit> <why>" for gait g.
+[[noreturn]] void RefuseOption(const Gait& g, const char* flag, double option, double lo, double hi,
+                               const std::string& unit, const std::string& why) {
+  std::ostringstream os;
+  os << flag << " " << option << ": outside the range [" << lo << ", " << hi << "] " << unit << " "
+     << why;
+  throw ConfigError(g.source + ": gait '" + g.name + "': " + os.str());
+}
+
 // Refuses an option outside the range the gait was measured to work in, naming the option.
 void CheckWithin(const Gait& g, double option, const std::array<double, 2>& range, const char* flag,
                  const char* what) {
   if (std::isnan(option) || (option >= range[0] - 1e-9 && option <= range[1] + 1e-9)) return;
-  std::ostringstream os;
-  os << flag << " " << option << ": outside the range [" << range[0] << ", " << range[1]
-     << "] m in which " << what << " was measured to work (limits in " << g.source << ")";
-  throw ConfigError(g.source + ": gait '" + g.name + "': " + os.str());
+  RefuseOption(
+      g, flag, option, range[0], range[1], "m",
+      std::string("in which ") + what + " was measured to work (limits in " + g.source + ")");
 }
 
 // Refuses an option outside the range of the gait key it overrides (the key's range as
@@ -178,10 +186,8 @@ void CheckOptionInKeyRange(const Gait& g, double option, const char* key, const 
   if (std::isnan(option)) return;
   for (const ConfigFieldInfo& f : DescribeFields(g, VisitGait)) {
     if (f.path != key || (option >= f.min && option <= f.max)) continue;
-    std::ostringstream os;
-    os << flag << " " << option << ": outside the range [" << f.min << ", " << f.max << "] "
-       << f.unit << " of " << key << " for this gait";
-    throw ConfigError(g.source + ": gait '" + g.name + "': " + os.str());
+    RefuseOption(g, flag, option, f.min, f.max, f.unit,
+                 std::string("of ") + key + " for this gait");
   }
 }
 
