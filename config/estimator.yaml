@@ -35,16 +35,19 @@ detector:
   # Final detector only: wheel-mode fallback for legs at the theta0 stop (their motor torques
   # carry almost no load). Stance when w_body F_z > fraction * m g, theta <= theta0 + tol, the
   # leg's share of the body wrench exceeds stop_min_force_n and its lowest tyre point is within
-  # the band of the lowest of all legs. 0 = off. A leg above theta0 + stop_on_tol_deg is held
-  # off the stop by its motors: where its lowest tyre point's |dz/dtheta| >= stop_theta_row_min_m
-  # the theta row sees the load and the torque detector decides alone. Tuned on the
-  # wheel_obstacles recording of seed 11 (estimator_service/README.md).
+  # the band of the lowest of all legs. The share is a least-squares split of the body wrench
+  # with each leg's beta row and, for a leg held off the stop by its motors (theta above
+  # theta0 + stop_on_tol_deg), its theta row, weighted stop_theta_row_weight (on the stop the
+  # theta row is a bound: the load at least the motors' torque). stop_theta_row_min_m: where a
+  # held-off leg's |dz/dtheta| is at least this the torque detector decides alone (1 = never).
+  # Tuned on the wheel_obstacles recordings of seeds 11 and 12 (estimator_service/README.md).
   stop_weight_fraction: 0.5
   stop_theta_tol_deg: 1.0
-  stop_height_band_m: 0.05
-  stop_min_force_n: 15.0
+  stop_height_band_m: 0.08
+  stop_min_force_n: 35.0
   stop_on_tol_deg: 0.15
-  stop_theta_row_min_m: 0.03
+  stop_theta_row_min_m: 1.0
+  stop_theta_row_weight: 30.0
 adaptation:                    # online noise and payload estimates (final detector only;
                                # estimator_service/README.md)
   enabled: true

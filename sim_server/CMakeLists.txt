@@ -12,6 +12,7 @@ add_library(legwheel_sim
   src/bullet_world.cpp
   src/solver_schedule.cpp
   src/ground_height.cpp
+  src/obstacle_layout.cpp
   src/terrain.cpp
   src/robot_builder.cpp
   src/leg_builder.cpp

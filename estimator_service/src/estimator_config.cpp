@@ -91,6 +91,10 @@ void VisitEstimatorConfig(ConfigVisitor& v, EstimatorConfig& c) {
             "wheel-mode fallback: off the stop, the torque detector decides where the lowest "
             "tyre point's |dz/dtheta| is at least this"},
            d.stop_theta_row_min_m, 0.0, 1.0);
+  v.Number({"detector.stop_theta_row_weight", "",
+            "wheel-mode fallback: weight of the theta rows of legs held off the stop in the "
+            "split of the body wrench, relative to the beta rows; 0 = left out"},
+           d.stop_theta_row_weight, 0.0, 100.0);
   LocalisationConfig& l = c.localisation;
   v.Bool({"localisation.enabled", "", "contact point localisation (eqs. 13-18) on or off"},
          l.enabled);

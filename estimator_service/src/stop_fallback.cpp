@@ -55,26 +55,38 @@ Eigen::Matrix<double, 4, 2> BodyRowsOfLegForce(const DynamicsModel& model, int l
   return A;
 }
 
+// The joint rows of the legs legs[0..m) in the split: per leg, the beta row (the stop does not
+// act on beta) and, for a leg held off the stop by its motors, the theta row; each row's
+// measured generalized force (N m) and its scale (1/m; 0: the row is left out).
+struct StopJointRows {
+  std::array<double, kNumLegs> beta_scale{}, tau_beta{};
+  std::array<double, kNumLegs> theta_scale{}, tau_theta{};
+};
+
 // Least squares for (F_x, F_z) (hip frame, N) of the legs legs[0..m): rows = the body rows
-// `target` times row_scale, and each leg's beta row (tau_beta = -z F_x + x F_z at its lowest
-// tyre point, the stop does not act on beta) tau_beta[k] times beta_scale[k]; a ridge of
+// `target` times row_scale, each leg's beta row (tau_beta = -z F_x + x F_z at its lowest tyre
+// point) and theta row (tau_theta = dp/dtheta . F, where given) times their scales; a ridge of
 // `ridge` times (1 + the diagonal) (min-norm where the legs are statically indeterminate).
 Eigen::Matrix<double, 2 * kNumLegs, 1> SplitOverStopLegs(
     const DynamicsModel& model, const StopLegs& stop, const std::array<int, kNumLegs>& legs, int m,
-    const Vec4& target, const Vec4& row_scale, const std::array<double, kNumLegs>& beta_scale,
-    const std::array<double, kNumLegs>& tau_beta, double ridge, double sr, double cr, double sp,
-    double cp) {
-  Eigen::Matrix<double, 4 + kNumLegs, 2 * kNumLegs> A =
-      Eigen::Matrix<double, 4 + kNumLegs, 2 * kNumLegs>::Zero();
-  Eigen::Matrix<double, 4 + kNumLegs, 1> b = Eigen::Matrix<double, 4 + kNumLegs, 1>::Zero();
+    const Vec4& target, const Vec4& row_scale, const StopJointRows& rows, double ridge, double sr,
+    double cr, double sp, double cp) {
+  constexpr int kRows = 4 + 2 * kNumLegs;
+  Eigen::Matrix<double, kRows, 2 * kNumLegs> A = Eigen::Matrix<double, kRows, 2 * kNumLegs>::Zero();
+  Eigen::Matrix<double, kRows, 1> b = Eigen::Matrix<double, kRows, 1>::Zero();
   b.head<4>() = row_scale.cwiseProduct(target);
   for (int k = 0; k < m; ++k) {
-    const Vec2& p = stop.lowest[legs[k]].rp.p_H;
+    const RimPoint& rp = stop.lowest[legs[k]].rp;
+    const Vec2& p = rp.p_H;
     A.block<4, 2>(0, 2 * k) =
         row_scale.asDiagonal() * BodyRowsOfLegForce(model, legs[k], p, sr, cr, sp, cp);
-    A(4 + k, 2 * k) = -beta_scale[k] * p.y();
-    A(4 + k, 2 * k + 1) = beta_scale[k] * p.x();
-    b[4 + k] = beta_scale[k] * tau_beta[k];
+    A(4 + k, 2 * k) = -rows.beta_scale[k] * p.y();
+    A(4 + k, 2 * k + 1) = rows.beta_scale[k] * p.x();
+    b[4 + k] = rows.beta_scale[k] * rows.tau_beta[k];
+    const int t = 4 + kNumLegs + k;
+    A(t, 2 * k) = rows.theta_scale[k] * rp.J_eta(0, 0);
+    A(t, 2 * k + 1) = rows.theta_scale[k] * rp.J_eta(1, 0);
+    b[t] = rows.theta_scale[k] * rows.tau_theta[k];
   }
   Eigen::Matrix<double, 2 * kNumLegs, 2 * kNumLegs> N = A.transpose() * A;
   for (int i = 0; i < 2 * kNumLegs; ++i) N(i, i) += i < 2 * m ? ridge * (1.0 + N(i, i)) : 1.0;
@@ -85,7 +97,8 @@ Eigen::Matrix<double, 2 * kNumLegs, 1> SplitOverStopLegs(
 
 std::array<double, kNumLegs> StopLegVerticalForces(const DynamicsModel& model, const StopLegs& stop,
                                                    const VecQ& tau_hat, double roll_rad,
-                                                   double pitch_rad) {
+                                                   double pitch_rad, double theta_row_weight,
+                                                   double bound_min_force_n) {
   std::array<double, kNumLegs> fz{};
   if (!stop.any) return fz;
   const double sr = std::sin(roll_rad), cr = std::cos(roll_rad), sp = std::sin(pitch_rad),
@@ -109,13 +122,39 @@ std::array<double, kNumLegs> StopLegVerticalForces(const DynamicsModel& model, c
   // A relative ridge: the beta rows see a tyre point's vertical force only through its small
   // fore-aft offset, which would let the noise of those rows drive the diagonal (twist) mode.
   constexpr double kRidge = 1e-3;
-  std::array<double, kNumLegs> beta_scale{}, tau_beta{};
+  StopJointRows rows;
   for (int k = 0; k < m; ++k) {
-    beta_scale[k] = 1.0 / std::max(0.05, stop.lowest[legs[k]].rp.p_H.norm());
-    tau_beta[k] = tau_hat[BetaIndex(legs[k])];
+    const int leg = legs[k];
+    rows.beta_scale[k] = 1.0 / std::max(0.05, stop.lowest[leg].rp.p_H.norm());
+    rows.tau_beta[k] = tau_hat[BetaIndex(leg)];
+    // Held off the stop by its motors: the theta row carries the leg's own load through
+    // dp/dtheta (on the stop, the stop's reaction is in it too).
+    if (!stop.on_stop[leg]) {
+      rows.theta_scale[k] = theta_row_weight * rows.beta_scale[k];
+      rows.tau_theta[k] = tau_hat[ThetaIndex(leg)];
+    }
   }
-  const Eigen::Matrix<double, 2 * kNumLegs, 1> f = SplitOverStopLegs(
-      model, stop, legs, m, target, row_scale, beta_scale, tau_beta, kRidge, sr, cr, sp, cp);
+  Eigen::Matrix<double, 2 * kNumLegs, 1> f =
+      SplitOverStopLegs(model, stop, legs, m, target, row_scale, rows, kRidge, sr, cr, sp, cp);
+  // On the stop, the theta row holds the motors' torque against the stop, a bound on the
+  // load's (the stop adds the rest). Where that bound alone means a vertical load above
+  // bound_min_force_n (the motors hold the leg off the stop and the load pressed it on) and
+  // the split implies less, the leg is given that much (its row as an equality), once.
+  bool bound_added = false;
+  for (int k = 0; k < m && theta_row_weight > 0.0; ++k) {
+    const int leg = legs[k];
+    if (!stop.on_stop[leg]) continue;
+    const Mat2& J = stop.lowest[leg].rp.J_eta;
+    const double tau_theta = tau_hat[ThetaIndex(leg)];
+    const bool bound_loads = J(1, 0) < 0.0 && tau_theta < bound_min_force_n * J(1, 0);
+    if (bound_loads && J(0, 0) * f[2 * k] + J(1, 0) * f[2 * k + 1] > tau_theta) {
+      rows.theta_scale[k] = theta_row_weight * rows.beta_scale[k];
+      rows.tau_theta[k] = tau_theta;
+      bound_added = true;
+    }
+  }
+  if (bound_added)
+    f = SplitOverStopLegs(model, stop, legs, m, target, row_scale, rows, kRidge, sr, cr, sp, cp);
   for (int k = 0; k < m; ++k) fz[legs[k]] = -sp * f[2 * k] + cp * cr * f[2 * k + 1];
   return fz;
 }
@@ -127,7 +166,8 @@ std::array<bool, kNumLegs> StopStance(const DetectorConfig& config, const Dynami
   if (stop.any && config.mode == DetectorMode::kFinal && config.stop_weight_fraction > 0.0 &&
       tau_hat[kIdxZ] > config.stop_weight_fraction * model.m_total * model.gravity) {
     const std::array<double, kNumLegs> fz =
-        StopLegVerticalForces(model, stop, tau_hat, roll_rad, pitch_rad);
+        StopLegVerticalForces(model, stop, tau_hat, roll_rad, pitch_rad,
+                              config.stop_theta_row_weight, config.stop_min_force_n);
     double z_min = 1e300;
     for (int leg = 0; leg < kNumLegs; ++leg) z_min = std::min(z_min, stop.lowest[leg].z_W);
     const double cr = std::cos(roll_rad), sp = std::sin(pitch_rad), cp = std::cos(pitch_rad);
@@ -168,13 +208,13 @@ bool AssignStopContacts(const DynamicsModel& model, const LocalisationConfig& co
   const double s_roll = std::sqrt(config.roll_torque_weight);
   const double sw = std::sqrt(config.pitch_torque_weight);  // beta: about y too
   const Vec4 row_scale(1.0, 1.0, s_roll, sw);
-  std::array<double, kNumLegs> beta_scale{}, tau_beta{};
+  StopJointRows rows;
   for (int k = 0; k < m; ++k) {
-    beta_scale[k] = sw;
-    tau_beta[k] = out->legs[legs[k]].tau_beta_nm;
+    rows.beta_scale[k] = sw;
+    rows.tau_beta[k] = out->legs[legs[k]].tau_beta_nm;
   }
-  const Eigen::Matrix<double, 2 * kNumLegs, 1> f = SplitOverStopLegs(
-      model, stop, legs, m, target, row_scale, beta_scale, tau_beta, 1e-9, sr, cr, sp, cp);
+  const Eigen::Matrix<double, 2 * kNumLegs, 1> f =
+      SplitOverStopLegs(model, stop, legs, m, target, row_scale, rows, 1e-9, sr, cr, sp, cp);
   for (int k = 0; k < m; ++k) {
     const int leg = legs[k];
     const TyrePoint& tp = stop.lowest[leg];

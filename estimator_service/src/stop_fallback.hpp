@@ -53,10 +53,18 @@ void FindStopLegs(const LinkageGeometry& linkage, const DynamicsModel& model, co
 /// rows by the tyre point's distance from the hip. Min-norm where the split is statically
 /// indeterminate: four legs carrying the robot on one diagonal look like four equal loads,
 /// while a pair of legs off the ground (front, hind, one side) is seen. 0 for legs off the
-/// stop and when no leg is at the stop. Attitude roll_rad, pitch_rad. No allocation.
+/// stop and when no leg is at the stop. A stop leg held off the stop by its motors (not
+/// on_stop) adds its theta row (tau_theta = dp/dtheta . F at its lowest tyre point, the PD
+/// loop's reaction to the leg's own load) with theta_row_weight (0: left out) times its beta
+/// row's scale: where dp/dtheta has a vertical part it tells a loaded leg from one in the air
+/// that the body rows alone cannot (the diagonal mode). On the stop the theta row is a bound
+/// (the stop adds to the motors' torque): where it alone means a vertical load above
+/// bound_min_force_n (N) and the split gives less, the row is added as an equality and the
+/// split solved again. Attitude roll_rad, pitch_rad. No allocation.
 std::array<double, kNumLegs> StopLegVerticalForces(const DynamicsModel& model, const StopLegs& stop,
                                                    const VecQ& tau_hat, double roll_rad,
-                                                   double pitch_rad);
+                                                   double pitch_rad, double theta_row_weight,
+                                                   double bound_min_force_n);
 
 /// Wheel-mode fallback of the final detector: per leg, true when the leg is at the stop (but
 /// not held just off it by its motors, above stop_on_tol_rad, where the theta row sees the

@@ -1,7 +1,8 @@
 # Wheel mode over obstacles (not in the paper): the wheel gait at 0.3 m/s over the simulator's
-# obstacle course (sim_server picks terrain.type obstacles for this scenario: bumps of 2, 4 and
-# 6 cm, then two 4 cm platforms with a 10 cm gap), where wheels really leave the ground at the
-# edges.
+# obstacle course (sim_server picks terrain.type obstacles for this scenario, drawn from the
+# run's seed: a 2 cm full-width bump, 4 and 6 cm bumps under one wheel track, then two 4 cm
+# platforms with a 10 cm gap; docs/simulation.md), where wheels really leave the ground at the
+# drops and while one track climbs (the rigid chassis then rests on three wheels).
 name: wheel_obstacles
 kind: wheel
 motion:

@@ -45,7 +45,8 @@ Simulation::Simulation(const RobotDescription& robot, const SimConfig& config,
                        const gaits::InitialPose& pose)
     : impl_(std::make_unique<Impl>(robot, config)) {
   Impl& s = *impl_;
-  BuildTerrain(s.config.terrain, GroundHeight(s.config.terrain, s.config.noise.seed), &s.world);
+  BuildTerrain(s.config.terrain, GroundHeight(s.config.terrain, s.config.noise.seed),
+               s.config.noise.seed, &s.world);
   BuildBody(s.robot, s.config.physics, pose, s.config.terrain.slope_rad, &s.world, &s.parts);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     BuildLeg(s.robot, s.config, leg, pose.legs[leg], &s.world, &s.parts);

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <vector>
 
+#include "legwheel/sim/obstacle_layout.hpp"
+
 namespace legwheel::sim {
 namespace {
 
@@ -98,15 +100,15 @@ void AddBlock(const TerrainConfig& t, double x0, double x1, double h, double e, 
   AddTerrainPiece(t, std::move(box), X, w);
 }
 
-// A full-width bump on the ground: a ramp up from x0 (slope o.ramp_slope_deg: a wheel in wheel
-// mode cannot climb a sharp 4 cm edge with the tyre's friction), a flat top h high up to
+// A bump on the ground across y0..y1: a ramp up from x0 (slope o.ramp_slope_deg: a wheel in
+// wheel mode cannot climb a sharp 4 cm edge with the tyre's friction), a flat top h high up to
 // x0 + o.bump_length_m, and a sharp drop there, off which the wheels fall.
-void AddBump(const TerrainConfig& t, double x0, double h, BulletWorld* w) {
-  const ObstaclesConfig& o = t.obstacles;
+void AddBump(const TerrainConfig& t, const ObstaclesConfig& o, double x0, double h, double y0,
+             double y1, BulletWorld* w) {
   const double x_top = x0 + h / std::tan(o.ramp_slope_deg * M_PI / 180.0);
   const double x1 = x0 + o.bump_length_m;
   auto hull = std::make_unique<btConvexHullShape>();
-  for (double y : {-2.0, 2.0}) {
+  for (double y : {y0, y1}) {
     hull->addPoint(btVector3(x0, y, 0.0), false);
     hull->addPoint(btVector3(x_top, y, h), false);
     hull->addPoint(btVector3(x1, y, h), false);
@@ -119,23 +121,41 @@ void AddBump(const TerrainConfig& t, double x0, double h, BulletWorld* w) {
   AddTerrainPiece(t, std::move(hull), X, w);
 }
 
-// The wheel-mode obstacle course of ObstaclesConfig: bumps, then two platforms with a gap.
-void AddObstacles(const TerrainConfig& t, BulletWorld* w) {
-  const ObstaclesConfig& o = t.obstacles;
+// The wheel-mode obstacle course o: bumps (full width or one track), then two platforms with a
+// gap.
+void AddObstacles(const TerrainConfig& t, const ObstaclesConfig& o, BulletWorld* w) {
+  constexpr double kHalfWidth = 2.0;  // a full-width piece spans |y| <= this, m
   for (size_t k = 0; k < o.bump_heights_m.size(); ++k) {
-    AddBump(t, o.BumpX(static_cast<int>(k)), o.bump_heights_m[k], w);
+    const int side = o.bump_sides[k];
+    const double y0 = side > 0 ? o.track_inner_y_m : side < 0 ? -o.track_outer_y_m : -kHalfWidth;
+    const double y1 = side > 0 ? o.track_outer_y_m : side < 0 ? -o.track_inner_y_m : kHalfWidth;
+    AddBump(t, o, o.BumpX(static_cast<int>(k)), o.bump_heights_m[k], y0, y1, w);
   }
   // Platforms: ramp up onto the first, a gap, the second (its front edge sharp, as the gap's
-  // far side), and off its end.
+  // far side), and a ramp down off its end (a full-width drop there would ground the body).
   const double x0 = o.PlatformX();
-  AddBump(t, x0, o.platform_height_m, w);
+  AddBump(t, o, x0, o.platform_height_m, -kHalfWidth, kHalfWidth, w);
   const double x1 = x0 + o.bump_length_m + o.gap_m;
-  AddBlock(t, x1, x1 + o.platform_length_m, o.platform_height_m, o.edge_radius_m, w);
+  const double x2 = x1 + o.platform_length_m;
+  AddBlock(t, x1, x2, o.platform_height_m, o.edge_radius_m, w);
+  const double x3 = x2 + o.platform_height_m / std::tan(o.ramp_slope_deg * M_PI / 180.0);
+  auto ramp = std::make_unique<btConvexHullShape>();
+  for (double y : {-kHalfWidth, kHalfWidth}) {
+    ramp->addPoint(btVector3(x2, y, 0.0), false);
+    ramp->addPoint(btVector3(x2, y, o.platform_height_m), false);
+    ramp->addPoint(btVector3(x3, y, 0.0), false);
+  }
+  ramp->recalcLocalAabb();
+  ramp->setMargin(0.0);
+  btTransform X;
+  X.setIdentity();
+  AddTerrainPiece(t, std::move(ramp), X, w);
 }
 
 }  // namespace
 
-void BuildTerrain(const TerrainConfig& config, const GroundHeight& ground, BulletWorld* world) {
+void BuildTerrain(const TerrainConfig& config, const GroundHeight& ground, uint64_t seed,
+                  BulletWorld* world) {
   if (ground.rough()) {
     AddRoughGround(config, ground, world);
   } else {
@@ -148,7 +168,7 @@ void BuildTerrain(const TerrainConfig& config, const GroundHeight& ground, Bulle
       AddStairs(config, world);
       break;
     case TerrainType::kObstacles:
-      AddObstacles(config, world);
+      AddObstacles(config, DrawObstacles(config.obstacles, seed), world);
       break;
   }
 }

@@ -15,7 +15,9 @@
 namespace legwheel::sim {
 
 /// Adds the terrain of `config` to `world` (which owns it); `ground` is the ground's height
-/// made from the same config (its grid is copied into the heightfield shape).
-void BuildTerrain(const TerrainConfig& config, const GroundHeight& ground, BulletWorld* world);
+/// made from the same config (its grid is copied into the heightfield shape); `seed` (the
+/// run's) draws the obstacle course (DrawObstacles).
+void BuildTerrain(const TerrainConfig& config, const GroundHeight& ground, uint64_t seed,
+                  BulletWorld* world);
 
 }  // namespace legwheel::sim

@@ -83,15 +83,18 @@ struct DetectorConfig {
   /// all legs. stop_weight_fraction = 0 turns the fallback off.
   double stop_weight_fraction = 0.5;
   double stop_theta_tol_rad = DegToRad(1.0);
-  double stop_height_band_m = 0.05;
+  double stop_height_band_m = 0.08;
   /// Wheel-mode fallback: a leg at the stop is in stance only while its share of the body
   /// wrench (least-squares split over the legs at the stop) exceeds this vertical force, N.
-  double stop_min_force_n = 15.0;
+  double stop_min_force_n = 35.0;
   /// Wheel-mode fallback: a leg with theta above theta0 + this is held off the stop by its
   /// motors (not resting on it); there, where |dz_W/dtheta| of its lowest tyre point >=
   /// stop_theta_row_min_m (m/rad), the theta row sees the load and the torque detector decides.
   double stop_on_tol_rad = DegToRad(0.15);
-  double stop_theta_row_min_m = 0.03;
+  double stop_theta_row_min_m = 1.0;
+  /// Weight of the theta rows of legs held off the stop in the fallback's split of the body
+  /// wrench (StopLegVerticalForces), relative to the beta rows; 0 = left out.
+  double stop_theta_row_weight = 30.0;
 };
 
 /// Contact point localisation (paper eqs. 13-18).

@@ -119,16 +119,24 @@ struct StairsConfig {
   double edge_radius_m = 0.01;
 };
 
-/// Obstacle course for wheel mode along +x (terrain.type: obstacles): one full-width bump per
-/// height, bumps_spacing_m apart from start_x_m (a ramp up, a flat top, a sharp drop at
-/// bump_length_m), then a platform_height_m bump and, gap_m after it, a platform of the same
-/// height (a short gap).
+/// Obstacle course for wheel mode along +x (terrain.type: obstacles): one bump per height,
+/// bumps_spacing_m apart from start_x_m (a ramp up, a flat top, a sharp drop at bump_length_m),
+/// then a full-width platform_height_m bump and, gap_m after it, a platform of the same height
+/// (a short gap) with a ramp down off its end. Bump k spans the whole width (bump_sides[k] = 0) or
+/// one wheel track only
+/// (+1: left, -1: right; |y| from track_inner_y_m to track_outer_y_m, beside the body): in
+/// wheel mode the body's underside is only R + r - body height / 2 = 34 mm above the wheels'
+/// contacts, so a full-width drop higher than that grounds the body on the edge. The run uses
+/// the course drawn from its seed (DrawObstacles, obstacle_layout.hpp) around these values.
 struct ObstaclesConfig {
   double start_x_m = 1.0;                                  ///< foot of the first ramp, m
   std::array<double, 3> bump_heights_m{0.02, 0.04, 0.06};  ///< one bump per height, m
-  double bump_length_m = 0.6;                              ///< ramp foot to drop, m
-  double ramp_slope_deg = 15.0;                            ///< slope of the ramps, deg
-  double bumps_spacing_m = 1.4;                            ///< ramp foot to ramp foot, m
+  std::array<int, 3> bump_sides{0, 1, -1};                 ///< 0 full width, +1 left, -1 right
+  double track_inner_y_m = 0.18;  ///< one-track bump from |y| = this (body half width 0.165 m)
+  double track_outer_y_m = 0.6;   ///< to |y| = this, m
+  double bump_length_m = 0.6;     ///< ramp foot to drop, m
+  double ramp_slope_deg = 15.0;   ///< slope of the ramps, deg
+  double bumps_spacing_m = 1.15;  ///< ramp foot to ramp foot, m
   double platform_height_m = 0.04;
   double platform_length_m = 0.8;
   double gap_m = 0.10;  ///< between the last bump and the platform, m

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "legwheel/gaits/command_source.hpp"
+#include "legwheel/sim/obstacle_layout.hpp"
 #include "legwheel/sim/run_summary.hpp"
 #include "legwheel/sim/simulation.hpp"
 
@@ -58,14 +59,14 @@ TEST(TransformSim, PassesFromTheta0ToLegsAndBack) {
   EXPECT_GT(s.MeanForwardSpeedMps(), 0.05);
 }
 
-// Wheel mode over the obstacle course: past the 4 cm bump's drop the wheels really leave the
-// ground (a true lift-off of at least 20 ms with the leg's hip just past the drop), and the
-// robot gets over it.
+// Wheel mode over the obstacle course (the seed's draw): past the drop of the 4 cm bump, under
+// one wheel track, the wheels really leave the ground (a true lift-off of at least 20 ms with
+// the leg's hip just past the drop), and the robot gets over it.
 TEST(WheelObstaclesSim, WheelLeavesTheGroundOffTheFourCentimetreBump) {
   SimConfig cfg = LoadSimConfig(DefaultConfigPath("sim.yaml"));
   cfg.terrain.type = TerrainType::kObstacles;
-  const ObstaclesConfig& o = cfg.terrain.obstacles;
-  ASSERT_NEAR(o.bump_heights_m[1], 0.04, 1e-12);
+  const ObstaclesConfig o = DrawObstacles(cfg.terrain.obstacles, cfg.noise.seed);
+  ASSERT_NEAR(o.bump_heights_m[1], 0.04, 0.005);
   const double drop_x = o.BumpX(1) + o.bump_length_m;
   SimRunner runner(Robot(), cfg, gaits::CreateCommandSource("wheel_obstacles", Robot()));
   std::array<double, kNumLegs> t_off{};
