@@ -6,10 +6,11 @@
 #   2. scripts/fuzz.sh: every libFuzzer target (same build-san folder) for LEGWHEEL_FUZZ_TIME
 #      seconds each (default 30), its run count in the log;
 #   3. LEGWHEEL_TSAN=1 only: scripts/test_sanitizers.sh thread, the TSan build (build-tsan) of
-#      the transport and service tests (a separate command: not yet measured within CI's time).
-# The hardening jobs run only with LEGWHEEL_HARDENING=1 until the whole run is measured within
-# CI's time from a cold build (docs/running.md); LEGWHEEL_HARDENING=0 (the default) stops after
-# the normal tests.
+#      the transport and service tests (a separate command: Cyclone DDS, built without TSan,
+#      still yields library-internal reports that fail a run now and then: docs/running.md).
+# The hardening jobs 1 and 2 run by default (a cold run on this 2-core machine, nothing cached,
+# took 32 min: docs/running.md); LEGWHEEL_HARDENING=0 stops after the normal tests, for a
+# quick local check.
 # Prints each stage's wall time, its CPU time (user + system of every process it ran: on a
 # machine shared with other work the wall time grows, the CPU time does not) and the machine's
 # load, and a summary line at the end.
@@ -39,7 +40,7 @@ t=$(date +%s)
 BUILD_DIR=${BUILD_DIR:-build}
 ctest --test-dir "$BUILD_DIR" --output-on-failure --timeout 600 -j2
 stage_done "normal tests" "$t"
-if [ "${LEGWHEEL_HARDENING:-0}" != 1 ]; then
+if [ "${LEGWHEEL_HARDENING:-1}" = 0 ]; then
   summary
   exit 0
 fi

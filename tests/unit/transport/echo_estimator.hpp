@@ -28,11 +28,18 @@ class EchoEstimator {
       : link_(options, SampleLimits{}), stall_seq_(stall_seq), stall_(stall) {
     thread_ = std::thread([this] { Run(); });
   }
-  ~EchoEstimator() {
+  ~EchoEstimator() { Stop(); }
+  /// Stops answering (joins the answering thread); idempotent.
+  void Stop() {
     stop_ = true;
-    thread_.join();
+    if (thread_.joinable()) thread_.join();
   }
-  EstimatorLinkCounters counters() const { return link_.counters(); }
+  /// Stops answering, then returns the link's counters: the link is single-threaded, so they
+  /// are read only once its thread has ended.
+  EstimatorLinkCounters counters() {
+    Stop();
+    return link_.counters();
+  }
   int gaps_seen() const { return gaps_seen_; }
   /// The seq of the first sample handed on (UINT64_MAX before any).
   uint64_t first_seq() const { return first_seq_; }

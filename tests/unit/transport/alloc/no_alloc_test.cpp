@@ -2,7 +2,10 @@
 // PollEstimates, WaitForEstimate, EstimatorLink::NextSample / Publish, the conversions, the
 // validation and the statistics. (Cyclone itself, a C library, mallocs a serialised sample per
 // write inside dds_write; that is not counted here and is outside our control.)
-// Global operator new is replaced in this executable only, counting while armed.
+// Global operator new is replaced in this executable only, counting while armed. Under TSan
+// the sanitizer runtime owns operator new (a second definition does not link), so there the
+// paths still run (for the race checks) and each test ends skipped with the reason; the counts
+// are checked in the normal and ASan builds.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -17,11 +20,25 @@
 #include "legwheel/transport/sample_validation.hpp"
 #include "legwheel/transport/sim_bridge.hpp"
 
+#if defined(__SANITIZE_THREAD__)
+#define LEGWHEEL_NEW_OWNED_BY_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define LEGWHEEL_NEW_OWNED_BY_SANITIZER 1
+#endif
+#endif
+
 namespace {
 std::atomic<bool> g_armed{false};
 std::atomic<long> g_news{0};
 }  // namespace
 
+#ifdef LEGWHEEL_NEW_OWNED_BY_SANITIZER
+// Ends a test whose path has run but whose count cannot be taken in this build.
+#define LEGWHEEL_SKIP_COUNT_UNDER_SANITIZER() \
+  GTEST_SKIP() << "operator new belongs to the TSan runtime here; counted in the normal build"
+#else
+#define LEGWHEEL_SKIP_COUNT_UNDER_SANITIZER() (void)0
 void* operator new(std::size_t n) {
   if (g_armed.load(std::memory_order_relaxed)) g_news.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n ? n : 1)) return p;
@@ -29,6 +46,7 @@ void* operator new(std::size_t n) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 namespace legwheel::transport {
 namespace {
@@ -46,6 +64,7 @@ TEST(NoAlloc, TheGuardCounts) {
   Armed armed;
   void* p = ::operator new(sizeof(int));  // a direct call: not elided like a new-expression
   ::operator delete(p);
+  LEGWHEEL_SKIP_COUNT_UNDER_SANITIZER();
   EXPECT_EQ(armed.count(), 1);
 }
 
@@ -61,6 +80,7 @@ TEST(NoAlloc, ValidationAndStatistics) {
     limiter.Allow(std::chrono::steady_clock::now(), &suppressed);
   }
   (void)h.Summary();
+  LEGWHEEL_SKIP_COUNT_UNDER_SANITIZER();
   EXPECT_EQ(armed.count(), 0);
 }
 
@@ -95,6 +115,7 @@ TEST(NoAlloc, LockstepRoundTripsOverDds) {
     ASSERT_TRUE(bridge.WaitForEstimate(k, 1.0, got));
     bridge.PollEstimates(got, 8);
   }
+  LEGWHEEL_SKIP_COUNT_UNDER_SANITIZER();
   EXPECT_EQ(armed.count(), 0) << "C++ heap allocations on the per-sample path";
 }
 
