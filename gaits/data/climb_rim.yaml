@@ -47,6 +47,7 @@ climb:
   edge_before_m: 0.25       #   of a riser it has not climbed rests an upper rim on its nosing
   edge_after_m: 0.10
   edge_radius_m: 0.01       # nosing rounding (sim.yaml terrain.stairs.edge_radius)
+  closed_loop: false        # true: re-anchor stances on leg odometry, wait for touch-downs (measured worse)
 start:
   delay_s: 0.2
   ramp_s: 1.0

@@ -246,6 +246,12 @@ class ClimbPlanner {
       for (int j = std::max(0, k - w2); j <= std::min(n - 1, k + w2); ++j, ++cnt) sum += wide[j];
       shift_[k] = sum / cnt;
     }
+    // The robot is spawned with its COM at x = 0: the shift the smoothing spreads back to t = 0
+    // (before the first swing) is taken out over the start delay, so the plan starts where the
+    // robot is (a shift left at t = 0 offsets every foothold against the stair).
+    const double s0 = shift_[0];
+    const double t_fade = std::max(g_.start_delay_s, kDt);
+    for (int k = 0; k < n; ++k) shift_[k] -= s0 * (1.0 - SmoothStep(k * kDt / t_fade));
   }
 
   double ToeDistance(double theta) const {

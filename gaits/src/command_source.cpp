@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "climb_feedback.hpp"
 #include "legwheel/config_reader.hpp"
 #include "legwheel/gaits/gait_plan.hpp"
 #include "legwheel/gaits/transform_plan.hpp"
@@ -149,6 +150,8 @@ std::unique_ptr<CommandSource> CreateCommandSource(const std::string& scenario,
     }
     if (gait.kind == GaitKind::kWheelLift)
       return std::make_unique<WheelLiftSource>(MakeWheelLiftPlan(robot, gait));
+    if (gait.kind == GaitKind::kClimb && gait.climb.closed_loop)
+      return MakeClimbFeedbackSource(robot, MakeGaitPlan(robot, gait));
     return std::make_unique<GaitSource>(MakeGaitPlan(robot, gait));
   }
   std::string names;

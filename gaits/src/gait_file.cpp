@@ -74,6 +74,8 @@ void VisitClimb(ConfigVisitor& v, Gait& g) {
   v.Number({"climb.edge_after_m", "m", "... and in front of it"}, c.edge_after_m, -0.2, 0.3);
   v.Number({"climb.edge_radius_m", "m", "rounding radius of the simulated nosings"},
            c.edge_radius_m, 0.0, 0.03);
+  v.Bool({"climb.closed_loop", "", "re-anchor footholds on leg odometry, wait for touch-downs"},
+         c.closed_loop);
 }
 
 void VisitTransform(ConfigVisitor& v, Gait& g) {

@@ -2,6 +2,8 @@
 file(GLOB GAITS_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(gaits_tests ${GAITS_TESTS})
 target_link_libraries(gaits_tests PRIVATE legwheel_gaits GTest::gtest_main)
+# The closed-loop climb's controller is internal to the library (gaits/src).
+target_include_directories(gaits_tests PRIVATE ${PROJECT_SOURCE_DIR}/gaits/src)
 target_compile_definitions(gaits_tests PRIVATE LEGWHEEL_TEST_CONFIG_DIR="${LEGWHEEL_CONFIG_DIR}")
 gtest_discover_tests(gaits_tests DISCOVERY_TIMEOUT 60)
 

@@ -2,6 +2,8 @@
 // refuse stairs outside their measured range.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "gait_test_util.hpp"
@@ -94,6 +96,24 @@ TEST(ClimbRim, RimClimbPlansRisesUpTo16cmAndRefusesLowerOnes) {
   const std::string low = ErrorOf(0.10, 0.30, "climb_rim");
   EXPECT_NE(low.find("--stair-height 0.1"), std::string::npos) << low;
   EXPECT_NE(low.find("[0.12, 0.16]"), std::string::npos) << low;
+}
+
+// The planned body starts at x = 0, where the simulator spawns the robot, also when the COM
+// margin shifts the body back before the first swing (4 cm with a 2 cm margin): a shift left
+// at t = 0 would offset every foothold against the stair.
+TEST(ClimbRim, PlanStartsWhereTheRobotIsSpawned) {
+  std::ifstream in(GaitFilePath("climb_rim"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string key = "com_margin_m: 0.0 ";
+  ASSERT_NE(yaml.find(key), std::string::npos);
+  yaml.replace(yaml.find(key), key.size(), "com_margin_m: 0.02");
+  const GaitPlan plan = MakeGaitPlan(Robot(), LoadGaitFromString(yaml, "climb_rim, margin 0.02"));
+  EXPECT_NEAR(plan.body_timeline[0][0], 0.0, 1e-9);
+  // The shift is still there before the first swing (LF lifts off at 0.3 s).
+  const size_t k = static_cast<size_t>(0.3 / plan.timeline_dt_s);
+  EXPECT_LT(plan.body_timeline[k][0], -0.02);
 }
 
 }  // namespace

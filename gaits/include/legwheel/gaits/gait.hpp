@@ -55,6 +55,10 @@ struct ClimbParams {
   double edge_before_m = 0.13;  ///< window of touch-down hip x behind the riser face, m
   double edge_after_m = 0.06;   ///< ... and in front of it, m
   double edge_radius_m = 0.01;  ///< rounding radius of the simulated nosings, m
+  /// Run the plan closed-loop on proprioception (climb_feedback.hpp): stances re-anchored
+  /// where the legs touched down, swings aimed from the estimated body, the plan's clock slowed
+  /// while the body lags or a leg waits for its touch-down.
+  bool closed_loop = false;
 };
 
 /// The transform scenario (file section `transform:`): roll in wheel mode at motion.speed_mps,
