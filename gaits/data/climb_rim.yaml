@@ -3,16 +3,13 @@
 # front upper rim on the nosing for one stance and pivots over it (climb.rim_on_edge); the other
 # footholds are toes on the treads. Planned on the default 3 x 0.12 m stair (all twelve rim
 # stances, 19 % of the planned stance samples on an upper rim); in the simulator it does NOT
-# yet climb (seed 1: falls at the second riser, steps_climbed 1, 16 % upper-rim stance). Measured
-# in truth.csv: the body lags the plan already on the flat (2.6 cm after 5 s: legs planned in
-# stance touch down up to 0.3 s late and the body rocks on a diagonal pair); the front rims then
-# meet the nosing further forward on the rim than planned, the edge force turns backward (e.g.
-# RF at the first nosing (-36, 22) N in x, z), the body stalls (vx ~ 0 for 1.3 s) while the hind
-# toes keep pushing and slip (RH 3 cm under (93, 145) N), the lag grows to 8 cm by the second
-# riser, a toe meant for the tread behind a nosing lands on the nosing, and the body slides back
-# on two legs. Slower (0.04 m/s, period 3 s; 0.03 m/s, period 4 s, duty 0.9) tracks the first
-# riser within 2 cm but fails the same way at the second: an open-loop plan cannot absorb the
-# lag; the legs would need the footholds re-anchored where they really landed (leg odometry).
+# climb: seeds 1-3 (open loop, so alike), no fall, steps_climbed 0, 13.3 % upper-rim stance; the
+# front legs get over the first riser, then the body slides back at the second. Measured in
+# truth.csv: the robot stands on a diagonal pair half the time on the flat (the three-leg COM
+# sits on the support triangle's diagonal, com_margin_m 0; 0.03-0.05 does not plan), and the
+# pivoting rims push back on the nosings (mean (-40, 65) N in x, z; backward 89 % of the time).
+# climb.closed_loop (leg odometry, re-anchored stances, waits for touch-downs) falls on seeds
+# 1-3, so it is off. Details: docs/gaits.md, "The climbs".
 # The stair must match the simulator's (config/sim.yaml terrain.stairs); the body COM
 # starts at x = 0.
 name: climb_rim

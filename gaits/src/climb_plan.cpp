@@ -6,7 +6,8 @@
 // point (the alpha chosen below, fixed for the stance) stays on the edge while the hip moves on,
 // so the leg turns over the nosing like a wheel and lifts the body; its next foothold is on the
 // tread above. Everything is planned once on a 5 ms grid; the 1 kHz path interpolates. The
-// body's world position is not measured: the plan trusts that the contacts do not slip.
+// body's world position is not measured: the plan trusts that the contacts do not slip
+// (climb.closed_loop runs it on proprioception instead: climb_feedback.hpp).
 #include <algorithm>
 #include <cmath>
 #include <sstream>
