@@ -57,6 +57,7 @@ adaptation:                    # online noise and payload estimates (final detec
   mass_min_time_s: 2.0         # stance time before the estimate is used
   mass_dead_band_kg: 0.5       # |payload| below this is zero (and this much is taken off)
   mass_max_kg: 20.0            # |payload| clamp
+  payload_inertia_fraction: 0.0 # payload roll/pitch inertia: x (dm / m_body) I_body; 0 = point mass
 localisation:
   enabled: true
   search: fast                 # fast | brute
@@ -66,7 +67,10 @@ localisation:
   pitch_torque_weight: 9.0      # the roll row is the noisier one here (replays: README.md)
   min_jacobian_cond: 0.001
   tangential_force_weight: 0.01 # + kappa F_t^2 per leg (prior: force along the normal); 0 = paper
-  height_weight: 20000.0        # + kappa_h max(0, z - z_lowest)^2, N^2/m^2; 0 = off (paper)
+  height_weight: 2.0e7          # + kappa_h min(max(0, z - z_lowest), cap)^2, N^2/m^2; 0 = off (paper)
+  height_cap_m: 0.005           # heights above this cost the same as this, m
+  ground_time_constant_s: 0.5   # ground plane through the stance legs' tyre points: "lowest"
+                                # along its normal (height prior, payload); 0 = flat ground
   continuity_weight: 1000000.0 # + kappa_p min(|p - p_prev|, cap)^2, N^2/m^2; 0 = off (paper)
   continuity_cap_m: 0.02
   friction_cone_mu: 1.5         # unilateral contact + friction cone on candidates; 0 = off (paper)

@@ -10,6 +10,7 @@ add_library(legwheel_estimator
   src/attitude_filter.cpp
   src/stop_fallback.cpp
   src/adaptation.cpp
+  src/ground_plane.cpp
   src/estimator.cpp)
 target_include_directories(legwheel_estimator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                               PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

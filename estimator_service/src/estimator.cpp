@@ -12,6 +12,8 @@
 //      - M[:, t] a, a = R_W'B f_B - g e_z (IMU at the body COM), then the discrete GMO (eq. 11)
 //   6. DetectContacts: per-leg wrench -> detector (paper eq. 12 or the HMM), wheel-mode
 //      fallback at the theta0 stop
+//   6b. UpdateGround: one leg's tyre point lowest along the ground normal; the ground plane
+//      through the stance legs' points (ground_plane.hpp); then the payload estimate
 //   7. Localise: stance legs -> localisation (eqs. 13-18), fast exact grid search + refinement
 #include "legwheel/estimator/estimator.hpp"
 
@@ -20,6 +22,7 @@
 #include <cmath>
 
 #include "attitude_filter.hpp"
+#include "ground_plane.hpp"
 #include "legwheel/estimator/adaptation.hpp"
 #include "legwheel/estimator/detector.hpp"
 #include "legwheel/estimator/dynamics.hpp"
@@ -91,6 +94,8 @@ struct Estimator::Impl {
         VelocityGainSchedule(c.velocity.encoder_noise_rad / std::sqrt(2.0),
                              c.velocity.accel_noise_radps2, c.sample_period_s, a.noise_max_scale);
     payload_est = PayloadEstimator(a, model.m_total, c.sample_period_s);
+    ground = GroundPlaneEstimator(c.localisation.ground_time_constant_s,
+                                  kGroundDecimation * c.sample_period_s, kMaxGroundSlopeRad);
     Reset();
   }
 
@@ -102,8 +107,11 @@ struct Estimator::Impl {
     attitude.Reset();
     noise_est.Reset();
     payload_est.Reset();
+    ground.Reset();
+    ground_tick = 0;
+    ground_leg = 0;
+    for (auto& p : ground_p_W) p.setZero();
     leg_fz_W.fill(0.0);
-    payload_tick = 0;
     noise_s = 1.0;
     samples = 0;
     have_prev_stamp = false;
@@ -121,7 +129,8 @@ struct Estimator::Impl {
     ComputeModelTerms(s);
     status |= UpdateObservers(s, out);
     DetectContacts(out);
-    if (adapt && samples > warmup_samples) UpdatePayload(s, out);
+    const int ground_updated = UpdateGround();
+    if (adapt && samples > warmup_samples) UpdatePayload(ground_updated, out);
     status |= Localise(out);
     FinishEstimate(s, status, t0, out);
     last = *out;
@@ -223,7 +232,7 @@ struct Estimator::Impl {
       const double dm = payload_est.delta_mass_kg();
       h[kIdxX] -= dm * ax;
       h[kIdxZ] -= dm * (az + model.gravity);
-      const double k = dm / model.m_body;
+      const double k = config.adaptation.payload_inertia_fraction * dm / model.m_body;
       p[kIdxRoll] += k * model.I_body.x() * qd[kIdxRoll];
       p[kIdxPitch] += k * model.I_body.y() * qd[kIdxPitch];
     }
@@ -312,6 +321,8 @@ struct Estimator::Impl {
     out->residual = 0.0;
     const Vec4 w_body = observer.tau_hat().head<4>();
     const double roll = attitude.roll_rad(), pitch = attitude.pitch_rad();
+    localiser.SetGroundNormal(ground.normal_W());
+    localiser_light.SetGroundNormal(ground.normal_W());
     // Every leg to localise at the theta0 stop (wheel mode): their torques cannot place the
     // contacts; the geometric assignment gives all of them, no torque search.
     bool geometric_only = config.localisation.stop_point_from_geometry && stop.any;
@@ -373,25 +384,42 @@ struct Estimator::Impl {
     le.f_contact_H = {cp.f_contact_H.x(), cp.f_contact_H.y()};
   }
 
-  /// Stage 6b (adaptation). Payload estimate (PayloadEstimator): one leg (round robin) gets its
-  /// vertical ground force at its lowest tyre point from its own 30 Hz wrench; the latest
-  /// forces of all legs are summed against the vertical specific force fz_W. All legs, not
-  /// only the detected stance legs: the early lift-off of the final detector would cut the
-  /// lagging tail of the 30 Hz wrench of every unloading leg, a loss proportional to the load
-  /// (trot +4 kg: 3.13 kg found over the stance legs, 3.68 kg over all legs; nominal -0.21 and
-  /// -0.03 kg). A swing leg's wrench averages to about zero.
-  void UpdatePayload(const SensorSample&, const ContactEstimate* out) {
-    // One leg's force every kPayloadDecimation samples (each leg every 16 ms: the estimate
-    // averages over seconds; the rim geometry is the costly part of this stage).
-    constexpr int kPayloadDecimation = 4;
-    if (++payload_tick % kPayloadDecimation == 0) {
-      const int leg = payload_leg;
-      payload_leg = (payload_leg + 1) % kNumLegs;
+  /// Stage 6b. Every kGroundDecimation samples one leg (round robin) gets its tyre point
+  /// lowest along the current ground normal (TyrePointAlongNormal) into ground_tp and, in
+  /// {W'}, ground_p_W; the ground plane is then refitted through the latest points of the
+  /// loaded legs (paper_score). Returns the leg updated, or -1.
+  int UpdateGround() {
+    if (++ground_tick % kGroundDecimation != 0) return -1;
+    const int leg = ground_leg;
+    ground_leg = (ground_leg + 1) % kNumLegs;
+    const Eigen::Matrix3d R = BaseRotation(attitude.roll_rad(), attitude.pitch_rad());
+    const Eigen::Vector3d n_B = R.transpose() * ground.normal_W();
+    ground_tp[leg] = TyrePointAlongNormal(robot.linkage, model.p_BoH_B[leg], q[ThetaIndex(leg)],
+                                          q[BetaIndex(leg)], n_B);
+    const Vec2& p_H = ground_tp[leg].rp.p_H;
+    ground_p_W[leg] = R * (model.p_BoH_B[leg] + Eigen::Vector3d(p_H.x(), 0.0, p_H.y()));
+    // The loaded legs (paper score > 1 on the 30 Hz channel, the localisation's loaded set):
+    // a detected but lightly loaded leg may still be above the ground (touch-down, lift-off).
+    std::array<bool, kNumLegs> use{};
+    for (int k = 0; k < kNumLegs; ++k) use[k] = paper_score[k] > 1.0;
+    ground.Update(ground_p_W, use);
+    return leg;
+  }
+
+  /// Stage 6c (adaptation). Payload estimate (PayloadEstimator): the leg updated by
+  /// UpdateGround (`leg`, -1: none) gets its vertical ground force at that tyre point from its
+  /// own 30 Hz wrench; the latest forces of all legs are summed against the vertical specific
+  /// force fz_W. The point is the lowest along the ground normal: with the world-lowest point
+  /// an 8 deg slope gave +8.3 kg on the hybrid (raw, no payload) and 52 mm contact RMS. All
+  /// legs, not only the detected stance legs: the early lift-off of the final detector would
+  /// cut the lagging tail of the 30 Hz wrench of every unloading leg, a loss proportional to
+  /// the load (trot +4 kg: 3.13 kg found over the stance legs, 3.68 kg over all legs; nominal
+  /// -0.21 and -0.03 kg). A swing leg's wrench averages to about zero.
+  void UpdatePayload(int leg, const ContactEstimate* out) {
+    if (leg >= 0) {
       const LegEstimate& le = out->legs[leg];
-      const double r = attitude.roll_rad(), pt = attitude.pitch_rad();
-      const TyrePoint tp = LowestTyrePoint(robot.linkage, model.p_BoH_B[leg], q[ThetaIndex(leg)],
-                                           q[BetaIndex(leg)], r, pt);
-      leg_fz_W[leg] = VerticalGroundForceW(tp.rp.J_eta, le.f_theta_nm, le.tau_beta_nm, r, pt);
+      leg_fz_W[leg] = VerticalGroundForceW(ground_tp[leg].rp.J_eta, le.f_theta_nm, le.tau_beta_nm,
+                                           attitude.roll_rad(), attitude.pitch_rad());
     }
     // A leg at the theta0 stop (wheel mode) carries its ground force through the stop, not
     // through its motor torques: the balance cannot be made then, and the estimate is held.
@@ -443,8 +471,15 @@ struct Estimator::Impl {
   VelocityGainSchedule gain_schedule;
   PayloadEstimator payload_est;
   std::array<double, kNumLegs> leg_fz_W{};  ///< latest vertical ground force per leg, N
-  int payload_leg = 0;
-  long payload_tick = 0;
+  // Ground plane (stage 6b): one leg's tyre point every kGroundDecimation samples (each leg
+  // every 16 ms: the ground changes over strides; the rim geometry is the costly part).
+  static constexpr int kGroundDecimation = 4;
+  static constexpr double kMaxGroundSlopeRad = 30.0 * M_PI / 180.0;
+  GroundPlaneEstimator ground;
+  std::array<TyrePoint, kNumLegs> ground_tp{};       ///< by leg: latest tyre point
+  std::array<Eigen::Vector3d, kNumLegs> ground_p_W;  ///< the same in {W'}, m
+  int ground_leg = 0;
+  long ground_tick = 0;
   double noise_s = 1.0;  ///< noise scale applied in the last step
   double fz_W = 0.0;     ///< vertical specific force of the last sample, m/s^2
 };

@@ -114,6 +114,11 @@ void VisitEstimatorConfig(ConfigVisitor& v, EstimatorConfig& c) {
   v.Number({"localisation.height_weight", "N^2/m^2",
             "+ kappa_h max(0, z - z_lowest)^2 per leg; 0 = off (paper)"},
            l.height_weight, 0.0, 1e9);
+  v.Number({"localisation.height_cap_m", "m", "heights above this cost the same as this"},
+           l.height_cap_m, 1e-4, 1.0);
+  v.Number({"localisation.ground_time_constant_s", "s",
+            "forgetting of the ground plane through the stance legs' tyre points; 0 = flat"},
+           l.ground_time_constant_s, 0.0, 100.0);
   v.Number({"localisation.continuity_weight", "N^2/m^2",
             "+ kappa_p min(|p - p_prev|, cap)^2 per leg; 0 = off (paper)"},
            l.continuity_weight, 0.0, 1e9);
@@ -162,6 +167,9 @@ void VisitEstimatorConfig(ConfigVisitor& v, EstimatorConfig& c) {
             "|payload| below this is zero (and this much is taken off above it)"},
            a.mass_dead_band_kg, 0.0, 100.0);
   v.Number({"adaptation.mass_max_kg", "kg", "|payload| clamp"}, a.mass_max_kg, 0.0, 100.0);
+  v.Number({"adaptation.payload_inertia_fraction", "",
+            "payload roll/pitch inertia as a fraction of dm / m_body I_body (0: point mass)"},
+           a.payload_inertia_fraction, 0.0, 2.0);
 }
 
 namespace {

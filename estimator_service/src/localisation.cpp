@@ -29,7 +29,8 @@ struct Localiser::Impl {
                  RimPoint* rp, Vec4* prior) const;
   bool CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eigen::Vector2d* f_H,
                    Vec4* prior) const;
-  double HeightW(int k, const Eigen::Vector2d& p_H) const;  // world z above the body COM
+  /// Height of a candidate above the body COM along the ground normal (n_B_), m.
+  double HeightW(int k, const Eigen::Vector2d& p_H) const;
   /// Incumbent of the fast search in pick_ (candidate per stance slot): a seed per leg (the
   /// candidate nearest the previous contact point when warm_ok and the leg was in stance,
   /// else the lowest), improved by coordinate descent. False if a leg has no seed.
@@ -55,6 +56,8 @@ struct Localiser::Impl {
   std::array<RimSegment, kNumLegs> prev_seg_leg_{};  // by leg: last segment
   std::array<double, kNumLegs> prev_alpha_leg_{};    // by leg: last alpha
   double cr_ = 1, sr_ = 0, cp_ = 1, sp_ = 0;         // attitude of the current Solve
+  Eigen::Vector3d n_W_ = Eigen::Vector3d::UnitZ();   // upward ground normal, {W'}
+  Eigen::Vector3d n_B_ = Eigen::Vector3d::UnitZ();   // the same in {B}, current Solve
   std::array<StanceLegInput, kNumLegs> in_;
   std::array<RimGeometry, kNumLegs> geom_;
   std::array<RimGrid, kNumLegs> grids_;
@@ -123,7 +126,7 @@ bool Localiser::Impl::Candidate(int k, RimSegment seg, double alpha, Vec4* w_sca
 double Localiser::Impl::HeightW(int k, const Eigen::Vector2d& p_H) const {
   const Eigen::Vector3d& h = model_.p_BoH_B[in_[k].leg];
   const double cx = h.x() + p_H.x(), cy = h.y(), cz = h.z() + p_H.y();
-  return -sp_ * cx + cp_ * (sr_ * cy + cr_ * cz);
+  return n_B_.x() * cx + n_B_.y() * cy + n_B_.z() * cz;
 }
 
 bool Localiser::Impl::CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eigen::Vector2d* f_H,
@@ -147,7 +150,12 @@ bool Localiser::Impl::CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eig
   // grid point (world z), and the jump from the previous sample's contact point.
   Vec4 r = Vec4::Zero();
   r[0] = sqrt_kt_ * (f_H->x() * -rp.n_H.y() + f_H->y() * rp.n_H.x());
-  if (sqrt_kh_ > 0.0) r[1] = sqrt_kh_ * std::max(0.0, HeightW(k, rp.p_H) - zmin_[k]);
+  if (sqrt_kh_ > 0.0) {
+    // Truncated like the continuity prior: a point far above the lowest (a stair edge) costs
+    // a fixed kappa_h cap^2, so a clear wrench can still place the contact there.
+    const double dz = std::max(0.0, HeightW(k, rp.p_H) - zmin_[k]);
+    r[1] = sqrt_kh_ * std::min(dz, config_.height_cap_m);
+  }
   if (sqrt_kp_ > 0.0 && prev_valid_[in_[k].leg]) {
     // Truncated quadratic: a jump beyond continuity_cap_m costs a fixed kappa_p cap^2, so a
     // clearly better point elsewhere still wins (no lock-in on an early wrong solution).
@@ -326,6 +334,8 @@ bool Localiser::Impl::Solve(const StanceLegInput* legs, int num, const Vec4& w_b
   sr_ = std::sin(roll);
   cp_ = std::cos(pitch);
   sp_ = std::sin(pitch);
+  // n_B = R_W'B^T n_W; for the world vertical this is R's third row (-sp, cp sr, cp cr).
+  n_B_ = BaseRotation(roll, pitch).transpose() * n_W_;
   Vec4 t = w_body;
   t[2] *= sqrt_w_roll_;
   t[3] *= sqrt_w_pitch_;
@@ -416,6 +426,7 @@ bool Localiser::Solve(const StanceLegInput* legs, int num, const Vec4& w_body, d
 Vec4 Localiser::LegWrench(int leg, const Eigen::Vector2d& p_H, const Eigen::Vector2d& f_H) const {
   return impl_->LegWrench(leg, p_H, f_H);
 }
+void Localiser::SetGroundNormal(const Eigen::Vector3d& n_W) { impl_->n_W_ = n_W; }
 const LocalisationConfig& Localiser::config() const { return impl_->config_; }
 const CandidateSet& Localiser::candidates(int k) const { return impl_->sets_[k]; }
 

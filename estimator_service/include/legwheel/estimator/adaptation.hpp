@@ -39,6 +39,9 @@ struct AdaptationConfig {
   /// |m_hat - m_model| below this is treated as zero (and this much is taken off above it).
   double mass_dead_band_kg = 0.5;
   double mass_max_kg = 20.0;  ///< |payload| clamp, kg
+  /// Roll/pitch inertia of the estimated payload dm, as a fraction of a payload spread like
+  /// the body (dm / m_body I_body): 1 = like the body, 0 = a point mass at the COM.
+  double payload_inertia_fraction = 0.0;
 };
 
 /// What the adaptation currently assumes (Estimator::adaptation_state, diagnostics).

@@ -113,7 +113,15 @@ struct LocalisationConfig {
   /// surface), 1/N^2 scale as the wrench rows; 0 = the paper's cost.
   double tangential_force_weight = 0.01;
   /// Prior on the candidate's height above the leg's lowest grid point, N^2/m^2; 0 = off.
-  double height_weight = 20000.0;
+  /// Height along the estimated ground normal (ground_time_constant_s).
+  double height_weight = 2.0e7;
+  /// Heights above this cost the same as this (truncated quadratic), m.
+  double height_cap_m = 0.005;
+  /// Forgetting time of the ground plane fitted through the stance legs' tyre points
+  /// (ground_plane.hpp), s; 0 = flat ground assumed (the normal is the world vertical). The
+  /// normal sets "lowest" for the height prior, the search's seed and the payload estimate's
+  /// tyre points.
+  double ground_time_constant_s = 0.5;
   /// Prior on the jump from the previous sample's contact point of the leg, N^2/m^2; 0 = off.
   double continuity_weight = 1e6;
   /// Jumps longer than this cost the same as this (truncated quadratic), m.

@@ -17,7 +17,8 @@
 // force's line of action explains the wrench equally well; the prior picks the point whose
 // normal carries the force (small friction), which is what the ground does. Two more
 // optional priors of the same additive form (0 = off): height_weight * max(0, z - z_min)^2
-// (z: world height of the candidate, z_min: the leg's lowest grid point; the ground is
+// (z: height of the candidate along the ground normal, SetGroundNormal, by default the world
+// vertical; z_min: the leg's lowest grid point; the ground is
 // below the robot, an obstacle costs its height) and continuity_weight * |p - p_prev|^2 (the
 // contact point rolls, it does not jump, p_prev: the leg's point at the previous sample).
 // Every prior is a per-candidate additive term, so both searches stay exact and agree.
@@ -96,6 +97,9 @@ class Localiser {
   /// Unscaled W_i of a force f_H at hip-frame point p_H of `leg` (eq. 17) at the attitude of
   /// the last Solve.
   Vec4 LegWrench(int leg, const Eigen::Vector2d& p_H, const Eigen::Vector2d& f_H) const;
+  /// The upward unit ground normal in {W'} that "lowest" and "height" refer to (height prior,
+  /// search seed) from the next Solve on; default and after construction the world vertical.
+  void SetGroundNormal(const Eigen::Vector3d& n_W);
   const LocalisationConfig& config() const;
   /// Tests only: candidate set of the last Solve (k = position in the stance list); the type
   /// is internal (src/grid_search.hpp).
