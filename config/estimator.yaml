@@ -69,7 +69,7 @@ localisation:
   tangential_force_weight: 0.01 # + kappa F_t^2 per leg (prior: force along the normal); 0 = paper
   height_weight: 2.0e7          # + kappa_h min(max(0, z - z_lowest), cap)^2, N^2/m^2; 0 = off (paper)
   height_cap_m: 0.005           # heights above this cost the same as this, m
-  ground_time_constant_s: 0.5   # ground plane through the stance legs' tyre points: "lowest"
+  ground_time_constant_s: 0.5   # ground plane through the loaded legs' tyre points: "lowest"
                                 # along its normal (height prior, payload); 0 = flat ground
   continuity_weight: 1000000.0 # + kappa_p min(|p - p_prev|, cap)^2, N^2/m^2; 0 = off (paper)
   continuity_cap_m: 0.02

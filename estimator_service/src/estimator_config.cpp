@@ -112,12 +112,13 @@ void VisitEstimatorConfig(ConfigVisitor& v, EstimatorConfig& c) {
             "+ kappa F_t^2 per stance leg (force along the surface); 0 = the paper's cost"},
            l.tangential_force_weight, 0.0, 100.0);
   v.Number({"localisation.height_weight", "N^2/m^2",
-            "+ kappa_h max(0, z - z_lowest)^2 per leg; 0 = off (paper)"},
+            "+ kappa_h min(max(0, z - z_lowest), cap)^2 per leg, z along the ground normal; "
+            "0 = off (paper)"},
            l.height_weight, 0.0, 1e9);
   v.Number({"localisation.height_cap_m", "m", "heights above this cost the same as this"},
            l.height_cap_m, 1e-4, 1.0);
   v.Number({"localisation.ground_time_constant_s", "s",
-            "forgetting of the ground plane through the stance legs' tyre points; 0 = flat"},
+            "forgetting of the ground plane through the loaded legs' tyre points; 0 = flat"},
            l.ground_time_constant_s, 0.0, 100.0);
   v.Number({"localisation.continuity_weight", "N^2/m^2",
             "+ kappa_p min(|p - p_prev|, cap)^2 per leg; 0 = off (paper)"},

@@ -328,6 +328,58 @@ TEST_F(LocalisationTest, ZeroStanceLegsIsTrivial) {
   for (const auto& l : res.legs) EXPECT_FALSE(l.valid);
 }
 
+TEST_F(LocalisationTest, HeightPriorIsTruncatedAtItsCap) {
+  // Only the height prior: candidates far above the lowest grid point all cost kappa cap^2.
+  std::mt19937 rng(31);
+  LocalisationConfig lc = config.localisation;
+  lc.tangential_force_weight = 0.0;
+  lc.continuity_weight = 0.0;
+  lc.friction_cone_mu = 0.0;
+  lc.height_weight = 1e6;
+  lc.height_cap_m = 0.01;
+  Localiser loc(robot, model, lc);
+  const Case cs = MakeCase(rng, 1, true, lc);
+  LocalisationResult res;
+  ASSERT_TRUE(loc.Solve(cs.in.data(), 1, cs.w_body, cs.q[kIdxRoll], cs.q[kIdxPitch],
+                        SearchMode::kFast, &res));
+  const CandidateSet& set = loc.candidates(0);
+  double lo = 1e300, hi = 0.0;
+  for (int c = 0; c < set.size; ++c) {
+    lo = std::min(lo, set.penalty[c]);
+    hi = std::max(hi, set.penalty[c]);
+  }
+  EXPECT_NEAR(lo, 0.0, 1e-12);   // the lowest point itself
+  EXPECT_NEAR(hi, 100.0, 1e-9);  // 1e6 * 0.01^2: the rim reaches far higher than 1 cm
+}
+
+TEST_F(LocalisationTest, HeightIsMeasuredAlongTheGroundNormal) {
+  // A ground normal tilted 8 deg about y moves the zero-cost (lowest) candidate round the rim.
+  std::mt19937 rng(32);
+  LocalisationConfig lc = config.localisation;
+  lc.tangential_force_weight = 0.0;
+  lc.continuity_weight = 0.0;
+  lc.friction_cone_mu = 0.0;
+  lc.height_weight = 1e6;
+  Localiser loc(robot, model, lc);
+  Case cs = MakeCase(rng, 1, true, lc);
+  cs.q[kIdxRoll] = cs.q[kIdxPitch] = 0.0;
+  auto lowest = [&](const Eigen::Vector3d& n_W) {
+    loc.SetGroundNormal(n_W);
+    LocalisationResult res;
+    EXPECT_TRUE(loc.Solve(cs.in.data(), 1, cs.w_body, 0.0, 0.0, SearchMode::kFast, &res));
+    const CandidateSet& set = loc.candidates(0);
+    int arg = 0;
+    for (int c = 0; c < set.size; ++c)
+      if (set.penalty[c] < set.penalty[arg]) arg = c;
+    return set.grid_index[arg];
+  };
+  const int flat = lowest(Eigen::Vector3d::UnitZ());
+  const double s = DegToRad(8.0);
+  const int tilted = lowest(Eigen::Vector3d(-std::sin(s), 0.0, std::cos(s)));
+  EXPECT_NE(flat, tilted);
+  EXPECT_EQ(flat, lowest(Eigen::Vector3d::UnitZ()));
+}
+
 // The fast search returns exactly the brute-force minimiser (same indices, same cost) on the
 // real candidate sets of random cases, with noise on the target so the minimum is not zero.
 class SearchEquivalenceTest : public LocalisationTest {
