@@ -24,3 +24,9 @@ limits:                     # measured (sim_server, 12 s, seed 1): speed within 
   stand_height_m: [0.178, 0.20] # range, but the true stance fraction is 0.4-0.6 against the
   swing_height_m: [0.02, 0.03]  # planned 0.75 at every height (sim_server warns); 0.16 m stand
                             # and 0.05 m swing do not plan (no fold of the linkage lifts the leg)
+feedback:                   # IMU pitch only (attitude_feedback.hpp; the terrain is never read)
+  foothold_pitch_gain: 1.5  # stance points move fore-aft by 1.5 x stand height x tan(pitch
+  pitch_deadband_deg: 2.0   # beyond 2 deg, low-passed over 1 s), at most 4 cm: on a slope the
+  filter_s: 1.0             # support follows the COM's line of gravity. Uphill 8 deg (seed 11):
+  max_shift_m: 0.04         # trot 0.23 -> 0.37 m/s, hybrid 0.086 -> 0.124 m/s; gain 1.0 gave
+                            # 0.34 m/s for the trot. Level ground stays inside the dead band.

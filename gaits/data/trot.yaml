@@ -36,3 +36,9 @@ swing:                      # toe swing shape (fractions of the swing), see ToeS
 limits:                     # measured (sim_server, 12 s, seed 1): at stand height 0.26 the trot
   stand_height_m: [0.22, 0.25]  # runs 0.22 m/s for 0.4 (hind legs in stance 0.38 of 0.65)
   swing_height_m: [0.02, 0.08]
+feedback:                   # IMU pitch only (attitude_feedback.hpp; the terrain is never read)
+  foothold_pitch_gain: 1.5  # stance points move fore-aft by 1.5 x stand height x tan(pitch
+  pitch_deadband_deg: 2.0   # beyond 2 deg, low-passed over 1 s), at most 4 cm: on a slope the
+  filter_s: 1.0             # support follows the COM's line of gravity. Uphill 8 deg (seed 11):
+  max_shift_m: 0.04         # trot 0.23 -> 0.37 m/s, hybrid 0.086 -> 0.124 m/s; gain 1.0 gave
+                            # 0.34 m/s for the trot. Level ground stays inside the dead band.

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "legwheel/config_reader.hpp"
+#include "legwheel/gaits/attitude_feedback.hpp"
 #include "legwheel/gaits/gait_plan.hpp"
 #include "legwheel/gaits/transform_plan.hpp"
 #include "legwheel/gaits/wheel_lift_plan.hpp"
@@ -36,14 +37,25 @@ class FixedPoseSource final : public CommandSource {
 /// Runs a planned gait: table look-up of the plan at every tick (no allocation).
 class GaitSource final : public CommandSource {
  public:
-  explicit GaitSource(GaitPlan plan) : plan_(std::move(plan)) {
+  GaitSource(const RobotDescription& robot, GaitPlan plan)
+      : plan_(std::move(plan)), feedback_(robot, plan_.gait), theta0_rad_(robot.linkage.theta0) {
     pose_.legs = plan_.neutral;
     pose_.body_height_m = plan_.body_height_m;
   }
   const std::string& Name() const override { return plan_.gait.name; }
   InitialPose Initial() const override { return pose_; }
-  void Command(double t_s, const SensorSample&, MotorCommand* out) override {
-    PlannedMotorAngles(plan_, t_s, &out->motor_angle_rad);
+  void Command(double t_s, const SensorSample& latest, MotorCommand* out) override {
+    if (plan_.gait.kind != GaitKind::kLegged) {
+      PlannedMotorAngles(plan_, t_s, &out->motor_angle_rad);
+      return;
+    }
+    feedback_.Update(t_s, latest);
+    for (int i = 0; i < kNumLegs; ++i) {
+      const LegAngles a = feedback_.Adjust(i, PlannedLegAngles(plan_, i, t_s));
+      const MotorAngles m = ToMotorAngles(a, theta0_rad_);
+      out->motor_angle_rad[2 * i] = m.phi_R_rad;
+      out->motor_angle_rad[2 * i + 1] = m.phi_L_rad;
+    }
   }
   bool Done(double t_s) const override {
     const Gait& g = plan_.gait;
@@ -57,6 +69,8 @@ class GaitSource final : public CommandSource {
 
  private:
   GaitPlan plan_;
+  AttitudeFeedbackLoop feedback_;
+  double theta0_rad_;
   InitialPose pose_;
 };
 
@@ -149,7 +163,7 @@ std::unique_ptr<CommandSource> CreateCommandSource(const std::string& scenario,
     }
     if (gait.kind == GaitKind::kWheelLift)
       return std::make_unique<WheelLiftSource>(MakeWheelLiftPlan(robot, gait));
-    return std::make_unique<GaitSource>(MakeGaitPlan(robot, gait));
+    return std::make_unique<GaitSource>(robot, MakeGaitPlan(robot, gait));
   }
   std::string names;
   for (const char* n : ScenarioNames()) names += std::string(names.empty() ? "" : ", ") + n;

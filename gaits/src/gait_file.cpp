@@ -41,6 +41,18 @@ void VisitToeSwing(ConfigVisitor& v, Gait& g) {
            sw.load_fraction, 0.02, 0.3);
 }
 
+void VisitFeedback(ConfigVisitor& v, Gait& g) {
+  AttitudeFeedback& f = g.feedback;
+  v.Number({"feedback.foothold_pitch_gain", "",
+            "toes follow the COM's line of gravity: gain x stand height x tan(pitch); 0 = off"},
+           f.foothold_pitch_gain, 0.0, 2.0);
+  v.Angle({"feedback.pitch_deadband_deg", "deg", "... of the pitch beyond this dead band"},
+          f.pitch_deadband_rad, 0.0, 10.0);
+  v.Number({"feedback.filter_s", "s", "time constant of the attitude low-pass"}, f.filter_s, 0.05,
+           10.0);
+  v.Number({"feedback.max_shift_m", "m", "bound of the fore-aft shift"}, f.max_shift_m, 0.0, 0.08);
+}
+
 void VisitClimb(ConfigVisitor& v, Gait& g) {
   StairGeometry& s = g.stairs;
   v.Int({"stairs.num_steps", "", "number of steps", kRequired}, s.num_steps, 1, 10);
@@ -282,6 +294,7 @@ void VisitGait(ConfigVisitor& v, Gait& g) {
     v.Angle({"stance.theta_deg", "deg", "lower-rim stance: theta at mid-stance", kRequired},
             g.stance_theta_rad, 30.0, 160.0);
   }
+  if (g.kind == GaitKind::kLegged) VisitFeedback(v, g);
   if (g.kind == GaitKind::kClimb) VisitClimb(v, g);
   VisitLimits(v, g);
 }

@@ -198,6 +198,27 @@ TEST(GaitCommands, CommandDoesNotAllocate) {
   }
 }
 
+// With the body pitched 8 deg nose up the attitude feedback moves every stance point (toe IK,
+// rim-centre Newton) at every tick: still no allocation.
+TEST(GaitCommands, PitchedBodyCommandDoesNotAllocate) {
+  for (const char* name : {"walk", "hybrid", "trot"}) {
+    auto src = CreateCommandSource(name, Robot());
+    SensorSample s;
+    const double half = -4.0 * kDeg;
+    s.q_WB = {std::cos(half), 0.0, std::sin(half), 0.0};
+    MotorCommand out, level;
+    g_allocs = 0;
+    g_count_allocs = true;
+    for (int k = 0; k < 3000; ++k) src->Command(k * 1e-3, s, &out);
+    g_count_allocs = false;
+    EXPECT_EQ(g_allocs.load(), 0) << name;
+    // The feedback acted: the command differs from the level body's.
+    auto ref = CreateCommandSource(name, Robot());
+    for (int k = 0; k < 3000; ++k) ref->Command(k * 1e-3, SensorSample{}, &level);
+    EXPECT_NE(out.motor_angle_rad, level.motor_angle_rad) << name;
+  }
+}
+
 // The planned stance moves the hip at the commanded speed relative to the ground contact,
 // computed independently from the model's rim point (rolling: the contact advances by
 // (contact radius) x (change of contact alpha)), at constant height.

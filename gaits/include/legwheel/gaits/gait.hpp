@@ -117,6 +117,19 @@ struct ToeSwingProfile {
   double load_fraction = 0.1;  ///< of the stance duration
 };
 
+/// Attitude feedback of a legged gait (file section `feedback:`; see
+/// attitude_feedback.hpp): from the IMU's roll and pitch only. All gains 0: the open-loop plan.
+struct AttitudeFeedback {
+  /// Slope / lean: the stance points (toe or rim centres) move fore-aft by gain x stand height x
+  /// tan(low-passed pitch), so the support stays under the COM's line of gravity when the body
+  /// stands pitched.
+  double foothold_pitch_gain = 0.0;
+  /// ... of the pitch beyond this dead band (a level body's own pitching is left to the plan)
+  double pitch_deadband_rad = 0.0;
+  double filter_s = 1.0;      ///< time constant of the attitude low-pass, s
+  double max_shift_m = 0.04;  ///< bound of the shift, m
+};
+
 /// Height of the toe target of `leg` above the stance level at stance fraction u in [0, 1] (soft
 /// loading of ToeSwingProfile; 0 when the leg's touch-down height is 0).
 double StanceLoadOffset(const ToeSwingProfile& swing, int leg, double u);
@@ -156,6 +169,7 @@ struct Gait {
   double swing_height_m = 0.04;  ///< clearance of the stance point in swing
   double body_sway_m = 0.0;      ///< four-beat walks: fore-aft body sway amplitude
   ToeSwingProfile swing;         ///< toe stance: shape of the swing trajectory
+  AttitudeFeedback feedback;     ///< legged: attitude feedback on the plan
   // Stance (legged and climb).
   RimSegment stance_segment = RimSegment::kToe;       ///< front legs: toe, lower_L or lower_R
   RimSegment stance_segment_hind = RimSegment::kToe;  ///< hind legs (default: as the front)

@@ -1,0 +1,44 @@
+// Attitude feedback of the legged gaits (walk, hybrid, trot): what the gait's controller does
+// with the IMU's attitude (the sensor sample's q_WB, as a real robot measures it), on top of the
+// planned joint trajectories. It never reads the terrain or the simulator's condition.
+#pragma once
+
+#include <array>
+
+#include "legwheel/gaits/gait.hpp"
+#include "legwheel/robot_description.hpp"
+#include "legwheel/types.hpp"
+
+namespace legwheel::gaits {
+
+/// Roll and pitch (rad) of an attitude quaternion (w, x, y, z), Z-Y-X Euler angles: pitch > 0
+/// nose down, roll > 0 left side up.
+void RollPitchOf(const std::array<double, 4>& q_WB, double* roll_rad, double* pitch_rad);
+
+/// The feedback's state: the low-passed pitch, updated once per control tick. Does not allocate.
+class AttitudeFeedbackLoop {
+ public:
+  /// Any gait; only a legged one (kind legged) with foothold_pitch_gain > 0 moves the plan.
+  AttitudeFeedbackLoop(const RobotDescription& robot, const Gait& gait);
+  /// Filters the measured pitch of `sample` at sim time t_s (s) and updates the shift.
+  void Update(double t_s, const SensorSample& sample);
+  /// The planned (theta, beta) of `leg` with its stance segment's centre (toe G, or the lower
+  /// rim's centre) moved fore-aft by ToeShiftXM() in the hip frame, through the toe IK or Newton
+  /// on the rim centre. Returns `planned` when inactive or the moved target is out of reach.
+  LegAngles Adjust(int leg, const LegAngles& planned) const;
+  /// Fore-aft shift of the stance points now (hip frame x, m; < 0: backward).
+  double ToeShiftXM() const { return shift_x_m_; }
+
+ private:
+  RobotDescription robot_;
+  AttitudeFeedback fb_;
+  double stand_height_m_;
+  std::array<RimSegment, kNumLegs> segment_{};
+  bool active_ = false;
+  bool started_ = false;
+  double t_last_s_ = 0.0;
+  double pitch_lp_rad_ = 0.0;
+  double shift_x_m_ = 0.0;
+};
+
+}  // namespace legwheel::gaits

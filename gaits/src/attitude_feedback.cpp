@@ -1,0 +1,72 @@
+#include "legwheel/gaits/attitude_feedback.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "legwheel/gaits/gait_plan.hpp"
+#include "legwheel/leg_ik.hpp"
+
+namespace legwheel::gaits {
+
+void RollPitchOf(const std::array<double, 4>& q, double* roll_rad, double* pitch_rad) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  *roll_rad = std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
+  *pitch_rad = std::asin(std::clamp(2.0 * (w * y - z * x), -1.0, 1.0));
+}
+
+AttitudeFeedbackLoop::AttitudeFeedbackLoop(const RobotDescription& robot, const Gait& gait)
+    : robot_(robot), fb_(gait.feedback), stand_height_m_(gait.stand_height_m) {
+  active_ = gait.kind == GaitKind::kLegged && fb_.foothold_pitch_gain > 0.0;
+  for (int leg = 0; leg < kNumLegs; ++leg) segment_[leg] = StanceSegment(gait, leg);
+}
+
+void AttitudeFeedbackLoop::Update(double t_s, const SensorSample& sample) {
+  if (!active_) return;
+  double roll, pitch;
+  RollPitchOf(sample.q_WB, &roll, &pitch);
+  if (!started_) {
+    started_ = true;
+    pitch_lp_rad_ = pitch;
+  } else {
+    const double dt = std::clamp(t_s - t_last_s_, 0.0, 0.1);
+    pitch_lp_rad_ += dt / (fb_.filter_s + dt) * (pitch - pitch_lp_rad_);
+  }
+  t_last_s_ = t_s;
+  // The line of gravity through the COM meets the ground h tan(pitch) ahead of the point below
+  // the body centre (pitch > 0: nose down, it falls forward); the stance points follow it. The
+  // pitch inside the dead band (a level body's own pitching) is left to the plan.
+  const double lean_rad = std::copysign(
+      std::max(0.0, std::abs(pitch_lp_rad_) - fb_.pitch_deadband_rad), pitch_lp_rad_);
+  shift_x_m_ = std::clamp(fb_.foothold_pitch_gain * stand_height_m_ * std::tan(lean_rad),
+                          -fb_.max_shift_m, fb_.max_shift_m);
+}
+
+LegAngles AttitudeFeedbackLoop::Adjust(int leg, const LegAngles& planned) const {
+  if (!active_ || shift_x_m_ == 0.0) return planned;
+  const Vec2 shift(shift_x_m_, 0.0);
+  if (segment_[leg] == RimSegment::kToe) {
+    const Vec2 g = ComputeSegmentPose(robot_, RimSegment::kToe, planned).p_HoC_H;
+    const IkResult ik = SolveToeIk(robot_, g + shift);
+    return ik.ok() ? ik.angles : planned;
+  }
+  // A lower rim: its centre moved by the shift, Newton from the planned angles.
+  const Vec2 target = ComputeSegmentPose(robot_, segment_[leg], planned).p_HoC_H + shift;
+  LegAngles a = planned;
+  for (int it = 0; it < 8; ++it) {
+    const SegmentPose s = ComputeSegmentPose(robot_, segment_[leg], a);
+    const Vec2 f = s.p_HoC_H - target;
+    if (f.norm() < 1e-9) break;
+    const Mat2& j = s.dC_deta;
+    const double det = j(0, 0) * j(1, 1) - j(0, 1) * j(1, 0);
+    if (!(std::abs(det) > 1e-12)) return planned;
+    a.theta_rad -= (j(1, 1) * f(0) - j(0, 1) * f(1)) / det;
+    a.beta_rad -= (-j(1, 0) * f(0) + j(0, 0) * f(1)) / det;
+  }
+  if (!std::isfinite(a.theta_rad) || a.theta_rad < robot_.theta_min ||
+      a.theta_rad > robot_.theta_max) {
+    return planned;
+  }
+  return a;
+}
+
+}  // namespace legwheel::gaits

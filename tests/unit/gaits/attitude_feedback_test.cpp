@@ -1,0 +1,117 @@
+// The gaits' attitude feedback: signs of the attitude, the fore-aft shift on a pitched body, its
+// dead band and bound, and no change with the gain at 0.
+#include "legwheel/gaits/attitude_feedback.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gait_test_util.hpp"
+#include "legwheel/gaits/gait_plan.hpp"
+
+namespace legwheel::gaits {
+namespace {
+
+using test::Robot;
+
+// Sensor sample whose attitude is a rotation by angle_rad about the body axis (ax, ay, az).
+SensorSample Tilted(double angle_rad, double ax, double ay, double az) {
+  SensorSample s;
+  const double c = std::cos(0.5 * angle_rad), sn = std::sin(0.5 * angle_rad);
+  s.q_WB = {c, sn * ax, sn * ay, sn * az};
+  return s;
+}
+
+Gait TrotWith(double foothold_gain, double deadband_rad = 0.0) {
+  Gait g = LoadGait(GaitFilePath("trot"));
+  g.feedback.foothold_pitch_gain = foothold_gain;
+  g.feedback.pitch_deadband_rad = deadband_rad;
+  g.feedback.filter_s = 0.1;
+  g.feedback.max_shift_m = 0.08;
+  return g;
+}
+
+Vec2 ToeOf(const LegAngles& a) {
+  return ComputeSegmentPose(Robot(), RimSegment::kToe, a).p_HoC_H;
+}
+
+// Runs the loop for 2 s (20 filter time constants) at a constant attitude.
+void Hold(AttitudeFeedbackLoop* loop, const SensorSample& s) {
+  for (int k = 0; k <= 2000; ++k) loop->Update(1e-3 * k, s);
+}
+
+TEST(AttitudeFeedback, NoseDownIsPositivePitchAndLeftUpIsPositiveRoll) {
+  double roll, pitch;
+  RollPitchOf(Tilted(0.1, 0, 1, 0).q_WB, &roll, &pitch);
+  EXPECT_NEAR(pitch, 0.1, 1e-12);
+  EXPECT_NEAR(roll, 0.0, 1e-12);
+  RollPitchOf(Tilted(0.1, 1, 0, 0).q_WB, &roll, &pitch);
+  EXPECT_NEAR(roll, 0.1, 1e-12);
+  EXPECT_NEAR(pitch, 0.0, 1e-12);
+}
+
+TEST(AttitudeFeedback, NoseUpMovesEveryToeBackByHeightTimesTanPitch) {
+  const Gait g = TrotWith(1.0);
+  const GaitPlan plan = MakeGaitPlan(Robot(), g);
+  AttitudeFeedbackLoop loop(Robot(), g);
+  const double pitch = -8.0 * M_PI / 180.0;  // nose up: an uphill slope
+  Hold(&loop, Tilted(pitch, 0, 1, 0));
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const LegAngles planned = plan.neutral[leg];
+    const Vec2 d = ToeOf(loop.Adjust(leg, planned)) - ToeOf(planned);
+    EXPECT_NEAR(d.x(), g.stand_height_m * std::tan(pitch), 1e-6) << kLegNames[leg];
+    EXPECT_NEAR(d.y(), 0.0, 1e-6) << kLegNames[leg];
+  }
+}
+
+TEST(AttitudeFeedback, ShiftIsBoundedByMaxShift) {
+  Gait g = TrotWith(1.0);
+  g.feedback.max_shift_m = 0.01;
+  AttitudeFeedbackLoop loop(Robot(), g);
+  Hold(&loop, Tilted(0.3, 0, 1, 0));
+  EXPECT_DOUBLE_EQ(loop.ToeShiftXM(), 0.01);
+}
+
+TEST(AttitudeFeedback, PitchInsideTheDeadBandLeavesThePlanAndBeyondItCounts) {
+  const double db = 2.0 * M_PI / 180.0;
+  const Gait g = TrotWith(1.0, db);
+  AttitudeFeedbackLoop loop(Robot(), g);
+  Hold(&loop, Tilted(0.9 * db, 0, 1, 0));
+  EXPECT_EQ(loop.ToeShiftXM(), 0.0);
+  const GaitPlan plan = MakeGaitPlan(Robot(), g);
+  const LegAngles planned = PlannedLegAngles(plan, kLF, 2.5);
+  EXPECT_EQ(loop.Adjust(kLF, planned).beta_rad, planned.beta_rad);
+  Hold(&loop, Tilted(-3.0 * db, 0, 1, 0));
+  EXPECT_NEAR(loop.ToeShiftXM(), g.stand_height_m * std::tan(-2.0 * db), 1e-6);
+}
+
+TEST(AttitudeFeedback, ZeroGainLeavesThePlanUnchanged) {
+  const Gait g = TrotWith(0.0);
+  const GaitPlan plan = MakeGaitPlan(Robot(), g);
+  AttitudeFeedbackLoop loop(Robot(), g);
+  Hold(&loop, Tilted(0.2, 0.6, 0.8, 0.0));
+  const LegAngles planned = PlannedLegAngles(plan, kRF, 3.1);
+  const LegAngles a = loop.Adjust(kRF, planned);
+  EXPECT_EQ(a.theta_rad, planned.theta_rad);
+  EXPECT_EQ(a.beta_rad, planned.beta_rad);
+}
+
+TEST(AttitudeFeedback, LowerRimCentreFollowsTheShift) {
+  Gait g = LoadGait(GaitFilePath("hybrid"));
+  g.feedback.foothold_pitch_gain = 1.0;
+  g.feedback.pitch_deadband_rad = 0.0;
+  g.feedback.filter_s = 0.1;
+  const GaitPlan plan = MakeGaitPlan(Robot(), g);
+  AttitudeFeedbackLoop loop(Robot(), g);
+  const double pitch = 0.1;
+  Hold(&loop, Tilted(pitch, 0, 1, 0));
+  const RimSegment seg = StanceSegment(g, kLF);
+  const LegAngles planned = plan.neutral[kLF];
+  const Vec2 d = ComputeSegmentPose(Robot(), seg, loop.Adjust(kLF, planned)).p_HoC_H -
+                 ComputeSegmentPose(Robot(), seg, planned).p_HoC_H;
+  EXPECT_NEAR(d.x(), g.stand_height_m * std::tan(pitch), 1e-6);
+  EXPECT_NEAR(d.y(), 0.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace legwheel::gaits
