@@ -44,7 +44,7 @@ void VisitToeSwing(ConfigVisitor& v, Gait& g) {
 void VisitFeedback(ConfigVisitor& v, Gait& g) {
   AttitudeFeedback& f = g.feedback;
   v.Number({"feedback.foothold_pitch_gain", "",
-            "toes follow the COM's line of gravity: gain x stand height x tan(pitch); 0 = off"},
+            "stance points follow the line of gravity: gain x stand height x tan(pitch); 0 = off"},
            f.foothold_pitch_gain, 0.0, 2.0);
   v.Angle({"feedback.pitch_deadband_deg", "deg", "... of the pitch beyond this dead band"},
           f.pitch_deadband_rad, 0.0, 10.0);
