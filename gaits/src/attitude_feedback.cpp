@@ -35,8 +35,8 @@ void AttitudeFeedbackLoop::Update(double t_s, const SensorSample& sample) {
   // The line of gravity through the COM meets the ground h tan(pitch) ahead of the point below
   // the body centre (pitch > 0: nose down, it falls forward); the stance points follow it. The
   // pitch inside the dead band (a level body's own pitching) is left to the plan.
-  const double lean_rad = std::copysign(
-      std::max(0.0, std::abs(pitch_lp_rad_) - fb_.pitch_deadband_rad), pitch_lp_rad_);
+  const double lean_rad =
+      std::copysign(std::max(0.0, std::abs(pitch_lp_rad_) - fb_.pitch_deadband_rad), pitch_lp_rad_);
   shift_x_m_ = std::clamp(fb_.foothold_pitch_gain * stand_height_m_ * std::tan(lean_rad),
                           -fb_.max_shift_m, fb_.max_shift_m);
 }

@@ -31,9 +31,7 @@ Gait TrotWith(double foothold_gain, double deadband_rad = 0.0) {
   return g;
 }
 
-Vec2 ToeOf(const LegAngles& a) {
-  return ComputeSegmentPose(Robot(), RimSegment::kToe, a).p_HoC_H;
-}
+Vec2 ToeOf(const LegAngles& a) { return ComputeSegmentPose(Robot(), RimSegment::kToe, a).p_HoC_H; }
 
 // Runs the loop for 2 s (20 filter time constants) at a constant attitude.
 void Hold(AttitudeFeedbackLoop* loop, const SensorSample& s) {
