@@ -3,11 +3,12 @@
 # dds_peer echo over loopback on a private domain, captures lo, and checks that the topic and
 # type names announced in discovery are the ROS 2 ones. Exit 77 (skip) without tshark or
 # capture rights. Usage: wire_check.sh <dds_peer> <cyclonedds_loopback.xml>
+# WIRE_CHECK_DOMAIN=<id> picks the domain (default: one derived from the process id).
 set -u
 peer=$1
 xml=$2
 command -v tshark >/dev/null || { echo "tshark not installed: skipped"; exit 77; }
-domain=$(( 10 + ($$ * 13) % 220 ))
+domain=${WIRE_CHECK_DOMAIN:-$(( 10 + ($$ * 13) % 220 ))}
 ns="wire_check"
 dir=$(mktemp -d)
 trap 'kill $cap_pid $echo_pid 2>/dev/null; rm -rf "$dir"' EXIT
@@ -25,7 +26,13 @@ cat "$dir/sim.log"
 sleep 0.5
 kill $echo_pid; wait $echo_pid 2>/dev/null
 kill $cap_pid; wait $cap_pid 2>/dev/null
-tshark -r "$dir/cap.pcapng" -Y rtps -T fields -e rtps.param.topicName -e rtps.param.typeName \
+# RTPS has no port of its own in tshark: it is found by a heuristic, which by default runs only
+# when no dissector is registered for the UDP port. Some domains' ports are registered to other
+# protocols (domain 82: 27910 is Quake II, the first participant's discovery port; domain 26:
+# 13910), and then that participant's discovery is not decoded, its topics stay unknown and the
+# check fails. So the heuristics run first.
+rtps=(-o udp.try_heuristic_first:TRUE)
+tshark -r "$dir/cap.pcapng" "${rtps[@]}" -Y rtps -T fields -e rtps.param.topicName -e rtps.param.typeName \
   2>/dev/null | tr ',\t' '\n\n' | grep -v '^$' | sort -u > "$dir/names.txt"
 echo "names on the wire:"; cat "$dir/names.txt"
 status=0
@@ -40,7 +47,7 @@ for want in \
 done
 [ $status = 0 ] && echo "wire check passed: ROS 2 topic and type names"
 # Payloads of the standard types, decoded by an independent CDR decoder from the ROS definitions.
-tshark -r "$dir/cap.pcapng" -Y "rtps.sm.id == 0x15" -T fields -e rtps.param.topicName \
+tshark -r "$dir/cap.pcapng" "${rtps[@]}" -Y "rtps.sm.id == 0x15" -T fields -e rtps.param.topicName \
   -e rtps.param.serialize.encap_kind -e rtps.issueData 2>/dev/null > "$dir/data.txt"
 python3 "$(dirname "$0")/decode_ros_cdr.py" "$dir/data.txt" || status=1
 exit $status
