@@ -4,6 +4,9 @@
 // --bridge-gap lost samples) is bridged with interpolated samples (no observer reset); a
 // longer one resets the observer; when behind, it answers only the newest sample and drops a
 // stale backlog (--max-backlog); a resent sample is answered again with the same estimate.
+// Runs with SCHED_FIFO priority --rt-priority (20; 0 = off) where the system allows it, as an
+// estimator on a robot does, so its latency does not depend on the other load of the machine;
+// where it is not allowed (not root, no CAP_SYS_NICE) it says so once and runs normally.
 // SIGINT/SIGTERM: clean shutdown, counters printed.
 //
 //   estimator_service --robot config/robot.yaml --config config/estimator.yaml
@@ -22,6 +25,7 @@
 #include "legwheel/transport/estimator_link.hpp"
 #include "legwheel/transport/gap_bridge.hpp"
 #include "legwheel/transport/heap_settings.hpp"
+#include "legwheel/transport/realtime_priority.hpp"
 
 namespace {
 
@@ -40,6 +44,7 @@ int main(int argc, char** argv) {
   std::string log_level = "info";
   double stats_period_s = 10.0;
   legwheel::transport::EstimatorLinkOptions link_options;
+  int rt_priority = 20;
   app.add_option("--robot", robot_path, "robot description YAML")->capture_default_str();
   app.add_option("--config", config_path, "estimator config YAML")->capture_default_str();
   app.add_option("--domain", options.domain_id, "DDS domain id (default: ROS_DOMAIN_ID or 0)")
@@ -68,6 +73,11 @@ int main(int argc, char** argv) {
                  "log a silence of the simulator longer than this, s")
       ->capture_default_str()
       ->check(legwheel::cli::FiniteRange(0.001, 60.0));
+  app.add_option("--rt-priority", rt_priority,
+                 "SCHED_FIFO priority of the estimator and its DDS threads (0: normal "
+                 "scheduling); falls back to normal scheduling, with a warning, where not allowed")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 99));
   CLI11_PARSE(app, argc, argv);
 
   auto log = legwheel::GetLogger("estimator_service");
@@ -76,6 +86,20 @@ int main(int argc, char** argv) {
     const legwheel::RobotDescription robot = legwheel::LoadRobotDescription(robot_path);
     const legwheel::EstimatorConfig config = legwheel::LoadEstimatorConfig(config_path);
     legwheel::Estimator estimator(robot, config);
+    // Before the DDS participant: its receive and delivery threads inherit the priority.
+    if (rt_priority > 0) {
+      const legwheel::transport::PriorityResult rt =
+          legwheel::transport::SetThreadRealtimePriority(rt_priority);
+      if (rt.applied) {
+        log->info("realtime priority: SCHED_FIFO {}", rt_priority);
+      } else {
+        log->warn(
+            "realtime priority: SCHED_FIFO {} not applied ({}); running with normal "
+            "scheduling, so the estimates' latency depends on this machine's other load "
+            "(--rt-priority 0 silences this)",
+            rt_priority, rt.reason);
+      }
+    }
     // The estimator's own sample limits, so that both reject the same samples.
     legwheel::transport::EstimatorLink link(options, estimator.sample_limits(), link_options);
 

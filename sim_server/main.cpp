@@ -26,6 +26,7 @@
 #include "legwheel/sim/simulation.hpp"
 #ifdef LEGWHEEL_WITH_DDS
 #include "legwheel/transport/heap_settings.hpp"
+#include "legwheel/transport/realtime_priority.hpp"
 #include "legwheel/transport/sim_loop.hpp"
 #endif
 
@@ -175,8 +176,13 @@ int main(int argc, char** argv) {
                  "lockstep: longest wait for estimator_service at start, s")
       ->check(cli::FinitePositive(3600.0));
   app.add_flag("--no-clock", no_clock, "do not publish rosgraph_msgs/Clock on rt/clock");
+  // As on a robot: the realtime clock and the DDS threads do not wait behind other work.
+  loop_options.realtime_priority = 20;
   app.add_option("--rt-priority", loop_options.realtime_priority,
-                 "realtime: SCHED_FIFO priority of the simulation thread (0 = off)")
+                 "realtime mode: SCHED_FIFO priority of the simulation and its DDS threads (0: "
+                 "normal scheduling); falls back to normal scheduling, with a warning, where "
+                 "not allowed")
+      ->capture_default_str()
       ->check(CLI::Range(0, 99));
   bool no_handshake = false;
   app.add_flag("--no-start-handshake", no_handshake,
@@ -264,6 +270,23 @@ int main(int argc, char** argv) {
       loop_options.mode = transport::ParseClockMode(mode);
       dds.publish_clock = !no_clock;
       loop_options.start_handshake = !no_handshake;
+      if (loop_options.mode == transport::ClockMode::kRealtime &&
+          loop_options.realtime_priority > 0) {
+        // Before the DDS participant: its receive threads (which stamp the estimates'
+        // arrival) inherit the priority.
+        const transport::PriorityResult rt =
+            transport::SetThreadRealtimePriority(loop_options.realtime_priority);
+        if (rt.applied) {
+          log->info("realtime priority: SCHED_FIFO {}", loop_options.realtime_priority);
+        } else {
+          log->warn(
+              "realtime priority: SCHED_FIFO {} not applied ({}); running with normal "
+              "scheduling, so deadline misses and late estimates depend on this machine's "
+              "other load (--rt-priority 0 silences this)",
+              loop_options.realtime_priority, rt.reason);
+          loop_options.realtime_priority = 0;
+        }
+      }
       loop = std::make_unique<transport::SimLoop>(dds, loop_options);
     }
     constexpr int kMaxEstimatesPerTick = 64;

@@ -15,6 +15,7 @@ add_library(legwheel_transport
   src/heap_settings.cpp
   src/latency_stats.cpp
   src/participant.cpp
+  src/realtime_priority.cpp
   src/sample_validation.cpp
   src/sim_bridge.cpp
   src/sim_loop.cpp

@@ -13,9 +13,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Samples taken from DDS, not yet handed on; larger than the reader's history.
+// Samples taken from DDS, not yet handed on; larger than the reader's history
+// (qos::SensorSampleReader(backlog_max_samples), at most kMaxBacklog + 1).
 constexpr size_t kQueue = 128;
-static_assert(kQueue > static_cast<size_t>(qos::kSensorSampleReader.depth), "queue too small");
+constexpr int kMaxBacklog = 100;
+static_assert(kQueue > static_cast<size_t>(qos::SensorSampleReader(kMaxBacklog).depth),
+              "queue too small");
 // A seq at most this far behind is a late copy of a resent sample; further back (or seq 0 / 1)
 // the simulator restarted.
 constexpr uint64_t kLateDuplicateWindow = 1000;
@@ -37,16 +40,18 @@ struct EstimatorLink::Impl {
       : participant(options),
         limits(lim),
         link(lo),
-        samples(participant, participant.TopicName(topic::kSensorSample), qos::kSensorSampleReader),
+        samples(participant, participant.TopicName(topic::kSensorSample),
+                qos::SensorSampleReader(std::clamp(lo.backlog_max_samples, 1, kMaxBacklog))),
         estimates(participant, participant.TopicName(topic::kContactEstimate),
                   qos::kContactEstimateWriter),
         log(GetLogger("transport")) {
-    if (link.bridge_max_samples < 0 || link.backlog_max_samples < 1 || !(link.outage_log_s > 0.0)) {
+    if (link.bridge_max_samples < 0 || link.backlog_max_samples < 1 ||
+        link.backlog_max_samples > kMaxBacklog || !(link.outage_log_s > 0.0)) {
       throw TransportError("EstimatorLinkOptions: bridge_max_samples must be >= 0 (got " +
                            std::to_string(link.bridge_max_samples) +
-                           "), backlog_max_samples >= 1 (got " +
-                           std::to_string(link.backlog_max_samples) + "), outage_log_s > 0 (got " +
-                           std::to_string(link.outage_log_s) + ")");
+                           "), backlog_max_samples in [1, " + std::to_string(kMaxBacklog) +
+                           "] (got " + std::to_string(link.backlog_max_samples) +
+                           "), outage_log_s > 0 (got " + std::to_string(link.outage_log_s) + ")");
     }
   }
 

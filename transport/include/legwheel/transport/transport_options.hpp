@@ -73,9 +73,15 @@ struct QosProfile {
 namespace qos {
 /// sensor_sample writer (sim).
 constexpr QosProfile kSensorSample{false, 10};
-/// sensor_sample reader (estimator): 100 samples (100 ms at 1 kHz) of history; a reader further
-/// behind loses the oldest (EstimatorLink drops a backlog beyond its limit anyway).
-constexpr QosProfile kSensorSampleReader{false, 100};
+/// sensor_sample reader (estimator): needs backlog_max_samples >= 1 (EstimatorLinkOptions);
+/// returns a history of backlog_max_samples + 1 samples. A longer backlog is stale and dropped
+/// but for its newest sample anyway, so a deeper history would only hold samples to be
+/// dropped; and what the history holds while the estimator is stopped sits in Cyclone's receive
+/// thread's malloc arena, whose resident size keeps the largest backlog ever held (measured: a
+/// 0.3 s SIGSTOP with a 100-sample history added 100 kB to the estimator for good).
+constexpr QosProfile SensorSampleReader(int backlog_max_samples) {
+  return QosProfile{false, backlog_max_samples + 1};
+}
 /// ground_truth: evaluation consumers only; same as the ROS default profile.
 constexpr QosProfile kGroundTruth{true, 10};
 /// contact_estimate writer (estimator).
