@@ -6,6 +6,7 @@ impaired link, for every case x clock mode, and a table of what the controller w
                      [--duration 10] [--out DIR] [--build-dir build] [--check-replay]
                      [--cyclone-base docker/cyclonedds.xml] [--max-wall-ratio R]
                      [--max-recovery-ms M] [--max-recovery-share S] [--rt-priority P]
+                     [--rt-roles sim,est,link]
 
 Cases: veth (plain veth pair); the others run through link_emulator (TUN, no netem): delay1
 (1 ms each way), delay5 (5 +- 1 ms), loss1 / loss10 (1 % / 10 % of packets each way), outage2
@@ -18,9 +19,13 @@ round trip (transit, the estimator's work, and any stall of a process). --check-
 lockstep run must answer every sample and equal the offline replay (by seq). --max-wall-ratio:
 lockstep runs of a loss case must finish within R x the veth run's loop wall time;
 --max-recovery-ms: no lockstep sample's loss recovery may exceed M ms (a stall of a process on
-this shared machine is not loss recovery and is reported apart); --rt-priority P runs both
-processes and the link emulator with SCHED_FIFO priority P (chrt), as a robot would, so that
-the other load of this shared machine does not decide the realtime figures; --max-recovery-share: the loss
+this shared machine is not loss recovery and is reported apart); --rt-priority P (default 20;
+0: normal scheduling) runs sim_server and estimator_service with SCHED_FIFO priority P (their
+own --rt-priority, which their DDS threads inherit) and the link emulator under chrt -f P, as
+on a robot, where the estimator and the clock do not wait behind other work; where SCHED_FIFO
+is not allowed (not root, no CAP_SYS_NICE) it says so and runs with normal scheduling.
+--rt-roles picks which of sim, est, link get the priority (to find out whose wake-ups make
+the latency); --max-recovery-share: the loss
 recovery of a lockstep loss run may add up to at most S x the veth run's loop wall time (the
 wall-time target without the machine's stalls: S = 1 is "at most 2 x"). Exit 77 when namespaces are
 not available here (the reason is printed), 1 when a check fails.
@@ -125,14 +130,19 @@ def run_one(args, bins, case, mode, work):
     xml = netlab.cyclone_xml(args.cyclone_base, os.path.join(rec, "cyclonedds.xml"))
     env = dict(os.environ, CYCLONEDDS_URI="file://" + xml)
     row = {"case": case, "mode": mode}
+    prio = {role: (args.rt_priority if role in args.rt_roles else 0)
+            for role in ("sim", "est", "link")}
+    row["rt_priority"] = prio
     with netlab.NetLab(tag, emulator=bins["link_emulator"] if emulated else None,
-                       log_dir=rec, rt_priority=args.rt_priority, **params) as lab:
+                       log_dir=rec, rt_priority=prio["link"], rt_children=False, **params) as lab:
         est = lab.popen("est", [bins["estimator_service"], "--domain", str(DOMAIN), "--namespace",
                                 NS, "--robot", args.robot, "--config", args.estimator_config,
-                                "--stats-period", "0"], os.path.join(rec, "estimator.log"), env)
+                                "--stats-period", "0", "--rt-priority", str(prio["est"])],
+                        os.path.join(rec, "estimator.log"), env)
         sim_cmd = [bins["sim_server"], "--scenario", "trot", "--duration", str(args.duration),
                    "--mode", mode, "--domain", str(DOMAIN), "--namespace", NS, "--record", rec,
-                   "--connect-timeout", "30", "--estimate-timeout", "10"]
+                   "--connect-timeout", "30", "--estimate-timeout", "10",
+                   "--rt-priority", str(prio["sim"])]
         t0 = time.time()
         sim = lab.popen("sim", sim_cmd, os.path.join(rec, "sim_server.log"), env)
         if outage_at is not None:
@@ -151,7 +161,18 @@ def run_one(args, bins, case, mode, work):
             est.kill()
     row["sim_exit"] = rc
     with open(os.path.join(rec, "estimator.log")) as f:
-        row["estimator"] = estimator_counters(f.read())
+        est_log = f.read()
+    row["estimator"] = estimator_counters(est_log)
+    m = re.search(r"taken here p50 ([\d.]+) us, p99 ([\d.]+) us, max ([\d.]+) us", est_log)
+    if m:  # sample written by the simulator -> taken by the estimator (link + wake-up)
+        row["sample_transit_us"] = {"p50": float(m.group(1)), "p99": float(m.group(2)),
+                                    "max": float(m.group(3))}
+    if emulated and os.path.exists(lab.emu_log):
+        late = re.findall(r"(a->b|b->a) .*released late by p50 ([\d.]+) ms, p99 ([\d.]+) ms, "
+                          r"max ([\d.]+) ms", open(lab.emu_log).read())
+        # a->b: sim -> estimator; b->a: estimator -> sim. The emulator's own wake-up delay.
+        row["emulator_late_ms"] = {d: {"p50": float(a), "p99": float(b), "max": float(c)}
+                                   for d, a, b, c in late}
     if rc != 0:
         with open(os.path.join(rec, "sim_server.log")) as f:
             row["error"] = f.read()[-600:]
@@ -164,6 +185,7 @@ def run_one(args, bins, case, mode, work):
     row["e2e_latency_us"] = summ["e2e_latency_us"]
     row["compute_us"] = summ["estimator_compute_us"]
     row["max_estimate_age_s"] = dds.get("max_estimate_age_s")
+    row["sim_priority_applied"] = dds.get("realtime_priority_applied")
     for k in ("deadline_misses", "estimates_received", "estimates_stale", "outages",
               "outage_max_s", "resyncs", "wall_lost_s", "samples_resent", "handshake_s"):
         row[k] = dds.get(k)
@@ -208,12 +230,13 @@ def markdown(rows, duration):
          "| link | mode | loop wall s | e2e p50 / p99 / max ms | deadline misses | lost samples | "
          "observer resets | stale | outages (max s) | controller view single-leg / overall "
          "(coverage) | answered single-leg / overall (coverage) | lockstep loss recovery p99 / "
-         "max / total | slowest answered round trip ms |",
-         "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+         "max / total | slowest answered round trip ms | sample transit p50 / p99 ms | "
+         "emulator late p99 sim->est / est->sim ms |",
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         if r.get("sim_exit") != 0:
             L.append(f"| {r['case']} | {r['mode']} | failed (exit {r.get('sim_exit')}) |"
-                     + " |" * 10)
+                     + " |" * 12)
             continue
         e = r["e2e_latency_us"]
         cv, an = r.get("controller_view", {}), r.get("answered", {})
@@ -221,6 +244,11 @@ def markdown(rows, duration):
         rec = (f"{ls['loss_recovery_us']['p99'] / 1e3:.1f} / {ls['loss_recovery_us']['max'] / 1e3:.1f}"
                f" ms / {ls['loss_recovery_total_s']:.2f} s" if ls else "n/a")
         rtt = f"{r['answered_round_trip_us']['max'] / 1e3:.1f}" if ls else "n/a"
+        st = r.get("sample_transit_us")
+        transit = f"{st['p50'] / 1e3:.2f} / {st['p99'] / 1e3:.2f}" if st else "n/a"
+        el = r.get("emulator_late_ms", {})
+        emu = (f"{el['a->b']['p99']:.1f} / {el['b->a']['p99']:.1f}"
+               if "a->b" in el and "b->a" in el else "n/a")
         L.append(
             f"| {r['case']} | {r['mode']} | {fmt(r['loop_wall_s'], '.1f')} | "
             f"{e['p50'] / 1e3:.2f} / {e['p99'] / 1e3:.2f} / {e['max'] / 1e3:.1f} | "
@@ -231,14 +259,17 @@ def markdown(rows, duration):
             f"{100 * cv.get('overall_accuracy', 0):.2f} % ({100 * cv.get('coverage', 0):.1f} %) | "
             f"{100 * an.get('single_leg_accuracy', 0):.2f} / "
             f"{100 * an.get('overall_accuracy', 0):.2f} % ({100 * an.get('coverage', 0):.1f} %) | "
-            f"{rec} | {rtt} |")
+            f"{rec} | {rtt} | {transit} | {emu} |")
     L.append("\nloop wall: sim_server's DDS loop (handshake to last tick); e2e: sample published "
              "to its estimate received (p99 is capped at 50 ms by the histogram, max is exact); "
              "lost: samples never answered; controller view: every sample scored against the "
              "newest estimate received before it (estimate_score), warm-up included; loss "
              "recovery: per lockstep sample, first write to the write of the copy that was "
              "answered, less the simulator's own delays; the slowest answered round trip is "
-             "transit + estimator work + any stall of a process (machine load, not loss).")
+             "transit + estimator work + any stall of a process (machine load, not loss); sample "
+             "transit: written by the simulator -> taken by the estimator (link + the estimator's "
+             "wake-up); emulator late: how far behind its release time link_emulator sent a "
+             "packet (its own wake-up delay, added to the emulated delay).")
     return "\n".join(L) + "\n"
 
 
@@ -256,8 +287,12 @@ def main():
     ap.add_argument("--max-wall-ratio", type=float, default=0.0)
     ap.add_argument("--max-recovery-ms", type=float, default=0.0)
     ap.add_argument("--max-recovery-share", type=float, default=0.0)
-    ap.add_argument("--rt-priority", type=int, default=0)
+    ap.add_argument("--rt-priority", type=int, default=20)
+    ap.add_argument("--rt-roles", default="sim,est,link")
     args = ap.parse_args()
+    args.rt_roles = [r for r in args.rt_roles.split(",") if r]
+    if not 0 <= args.rt_priority <= 99 or set(args.rt_roles) - {"sim", "est", "link"}:
+        ap.error("--rt-priority in [0, 99]; --rt-roles a subset of sim,est,link")
     cases = [c for c in args.cases.split(",") if c]
     modes = [m for m in args.modes.split(",") if m]
     bad = [c for c in cases if c not in CASES] + [m for m in modes if m not in ("lockstep",
@@ -269,6 +304,19 @@ def main():
     if why:
         print(f"SKIP: {why}")
         return 77
+    if args.rt_priority > 0:
+        probe = subprocess.run(["chrt", "-f", str(args.rt_priority), "true"], capture_output=True,
+                               text=True)
+        if probe.returncode != 0:
+            print(f"[impair] realtime priority {args.rt_priority} not allowed here "
+                  f"({probe.stderr.strip() or 'chrt failed'}; needs root or CAP_SYS_NICE): "
+                  "running with normal scheduling, so the realtime figures depend on this "
+                  "machine's other load", flush=True)
+            args.rt_priority = 0
+        else:
+            print(f"[impair] SCHED_FIFO priority {args.rt_priority} for "
+                  f"{', '.join(args.rt_roles) or 'none'} (--rt-priority 0: normal scheduling)",
+                  flush=True)
     b = args.build_dir
     bins = {"sim_server": f"{b}/sim_server/sim_server",
             "estimator_service": f"{b}/estimator_service/estimator_service",
@@ -326,9 +374,14 @@ def main():
     tg = targets(rows)
     with open(os.path.join(out, "matrix.json"), "w") as f:
         json.dump({"duration_s": args.duration, "cyclone_base": args.cyclone_base,
+                   "rt_priority": args.rt_priority, "rt_roles": args.rt_roles,
+                   "load_average": os.getloadavg(),
                    "rows": rows, "targets": tg}, f, indent=2)
     with open(os.path.join(out, "matrix.md"), "w") as f:
         f.write(markdown(rows, args.duration))
+        la = os.getloadavg()
+        f.write(f"\nscheduling: {'SCHED_FIFO ' + str(args.rt_priority) + ' for ' + ','.join(args.rt_roles) if args.rt_priority > 0 else 'normal (no realtime priority)'}; "
+                f"load average at the end {la[0]:.1f} / {la[1]:.1f} / {la[2]:.1f}\n")
         for name, t in tg.items():
             f.write(f"\n{name}: {json.dumps(t)}\n")
     print(open(os.path.join(out, "matrix.md")).read())

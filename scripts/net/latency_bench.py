@@ -109,7 +109,10 @@ def measure(args, link, out, rep=0):
                               str(args.duration), "--mode", "lockstep", "--domain", str(domain),
                               "--namespace", "lat", "--record", rec],
                       [f"{b}/estimator_service/estimator_service", "--domain", str(domain),
-                       "--namespace", "lat", "--stats-period", "0"],
+                       "--namespace", "lat", "--stats-period", "0",
+                       # as ddsperf: SCHED_FIFO only with --rt-priority (the service's own
+                       # default is 20)
+                       "--rt-priority", str(args.rt_priority)],
                       [os.path.join(d, "sim_server.log"), os.path.join(d, "estimator.log")],
                       60 * args.duration + 60)
         if rc != 0:

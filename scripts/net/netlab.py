@@ -63,16 +63,17 @@ class NetLab:
     """Context manager: creates the namespaces and the link, deletes them on exit (always)."""
 
     def __init__(self, tag, emulator=None, delay_ms=0.0, jitter_ms=0.0, loss=0.0, outage_s=2.0,
-                 log_dir="/tmp", rt_priority=0):
+                 log_dir="/tmp", rt_priority=0, rt_children=True):
         self.tag = re.sub(r"[^a-z0-9]", "", tag.lower())[:8]
         self.ns = {"sim": f"lw_{self.tag}_sim", "est": f"lw_{self.tag}_est"}
         self.emulator = emulator
         self.emu_args = ["--delay-ms", str(delay_ms), "--jitter-ms", str(jitter_ms), "--loss",
                          str(loss), "--outage", str(outage_s)]
         self.emu = None
-        # SCHED_FIFO priority for the emulator and the processes started here (0: none): the
-        # emulated link and a robot's processes are not starved by unrelated load.
+        # SCHED_FIFO priority for the emulator and (rt_children) the processes started here
+        # (0: none): the emulated link and a robot's processes are not starved by unrelated load.
         self.chrt = ["chrt", "-f", str(rt_priority)] if rt_priority > 0 else []
+        self.child_chrt = self.chrt if rt_children else []
         self.emu_log = os.path.join(log_dir, f"link_emulator_{self.tag}.log")
         self.children = []
 
@@ -118,7 +119,7 @@ class NetLab:
 
     def popen(self, side, argv, log_path, env=None):
         """Starts argv inside the namespace of `side` ("sim" or "est"); output to log_path."""
-        p = subprocess.Popen(["ip", "netns", "exec", self.ns[side], *self.chrt, *argv],
+        p = subprocess.Popen(["ip", "netns", "exec", self.ns[side], *self.child_chrt, *argv],
                              stdout=open(log_path, "w"), stderr=subprocess.STDOUT, env=env)
         self.children.append(p)
         return p

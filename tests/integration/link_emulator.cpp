@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -61,6 +62,25 @@ struct Direction {
   std::deque<Packet> queue;
   Clock::time_point last_release{};
   unsigned long forwarded = 0, lost = 0, dropped_down = 0;
+  // How late packets left, behind their release time (the emulator's own wake-up delay,
+  // which adds to the emulated delay): 0.1 ms bins up to 200 ms, the last one open.
+  std::vector<unsigned long> late_bins = std::vector<unsigned long>(2001, 0);
+  double late_max_ms = 0.0;
+
+  void AddLateness(double ms) {
+    late_bins[std::min<size_t>(late_bins.size() - 1, static_cast<size_t>(ms / 0.1))] += 1;
+    late_max_ms = std::max(late_max_ms, ms);
+  }
+  // Upper edge of the bin holding quantile q, ms.
+  double LatenessQuantileMs(double q) const {
+    unsigned long total = 0, cum = 0;
+    for (unsigned long n : late_bins) total += n;
+    for (size_t i = 0; i < late_bins.size(); ++i) {
+      cum += late_bins[i];
+      if (total > 0 && cum >= q * total) return std::min(late_max_ms, 0.1 * (i + 1));
+    }
+    return late_max_ms;
+  }
 };
 
 }  // namespace
@@ -146,13 +166,17 @@ int main(int argc, char** argv) {
         while (!d.queue.empty() && d.queue.front().release <= now) {
           const Packet& p = d.queue.front();
           if (write(d.out_fd, p.bytes.data(), p.bytes.size()) > 0) ++d.forwarded;
+          d.AddLateness(std::chrono::duration<double, std::milli>(now - p.release).count());
           d.queue.pop_front();
         }
       }
     }
     for (const Direction& d : dirs) {
-      std::printf("link_emulator: %s forwarded %lu, lost %lu, dropped while down %lu\n", d.name,
-                  d.forwarded, d.lost, d.dropped_down);
+      std::printf(
+          "link_emulator: %s forwarded %lu, lost %lu, dropped while down %lu; released late "
+          "by p50 %.1f ms, p99 %.1f ms, max %.1f ms\n",
+          d.name, d.forwarded, d.lost, d.dropped_down, d.LatenessQuantileMs(0.5),
+          d.LatenessQuantileMs(0.99), d.late_max_ms);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "link_emulator: %s\n", e.what());
