@@ -74,7 +74,7 @@ if(HAVE_DDS)
   # Skipped (exit 77) when tshark is missing or cannot capture.
   add_test(NAME dds_wire_names_tshark
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wire_check.sh $<TARGET_FILE:dds_peer> ${LEGWHEEL_LOOPBACK_XML})
-  set_tests_properties(dds_wire_names_tshark PROPERTIES LABELS dds SKIP_RETURN_CODE 77 TIMEOUT 60)
+  set_tests_properties(dds_wire_names_tshark PROPERTIES LABELS dds SKIP_RETURN_CODE 77 TIMEOUT 120)
 
   # Interop with a second DDS implementation (Fast DDS from Debian, ROS 2's default middleware):
   # a Fast DDS subscriber of rt/<ns>/imu must match our Cyclone writer and decode the samples.

@@ -17,8 +17,14 @@ export CYCLONEDDS_URI="file://$xml"
 lo=$(( 7400 + 250 * domain )); hi=$(( lo + 249 ))
 tshark -i lo -q -w "$dir/cap.pcapng" -f "udp portrange $lo-$hi" 2>"$dir/tshark.err" &
 cap_pid=$!
-for _ in $(seq 50); do grep -q "Capturing on" "$dir/tshark.err" && break; sleep 0.1; done
-grep -q "Capturing on" "$dir/tshark.err" || { cat "$dir/tshark.err"; echo "cannot capture on lo: skipped"; exit 77; }
+# tshark's start (loading its dissectors) takes 3.5-6 s on this 2-core machine at load 12:
+# wait for the capture to run, up to 30 s, unless tshark gives up before.
+for _ in $(seq 300); do
+  grep -q "Capturing on" "$dir/tshark.err" && break
+  kill -0 $cap_pid 2>/dev/null || break
+  sleep 0.1
+done
+grep -q "Capturing on" "$dir/tshark.err" || { cat "$dir/tshark.err"; echo "cannot capture on lo (tshark exited or did not start within 30 s): skipped"; exit 77; }
 "$peer" --role echo --domain $domain --namespace $ns >"$dir/echo.log" 2>&1 &
 echo_pid=$!
 "$peer" --role sim --domain $domain --namespace $ns --seconds 1 >"$dir/sim.log" 2>&1

@@ -2,8 +2,10 @@
 #include "legwheel/transport/sim_loop.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <chrono>
+#include <cstdio>
 #include <string>
 
 #include "dds_test_env.hpp"
@@ -11,6 +13,13 @@
 
 namespace legwheel::transport {
 namespace {
+
+// Voluntary context switches of the calling thread so far (sleeps and blocking waits).
+long VoluntarySwitches() {
+  rusage ru{};
+  getrusage(RUSAGE_THREAD, &ru);
+  return ru.ru_nvcsw;
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -127,10 +136,15 @@ TEST_F(SimLoopTest, FastDoesNotSleep) {
   loop.Start();
   ContactEstimate e[64];
   int received = 0;
-  const auto t0 = Clock::now();
+  // Not timed (a loaded machine can make 500 ticks take any time): a paced loop sleeps once
+  // per tick, a voluntary context switch each; fast mode may only block now and then on the
+  // lock it shares with the estimates' listener thread.
+  const long switches0 = VoluntarySwitches();
   for (uint64_t k = 0; k < 500; ++k)
     received += loop.Tick(test::MakeSample(k), test::MakeTruth(k), e, 64);
-  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 0.45);
+  const long switches = VoluntarySwitches() - switches0;
+  std::printf("fast: %ld voluntary context switches in 500 ticks\n", switches);
+  EXPECT_LT(switches, 250);
   received += loop.Finish(0.5, e, 64);
   // The estimator's reader keeps 100 samples: a burst faster than it can answer may lose some.
   EXPECT_GT(received, 0);
