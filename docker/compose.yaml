@@ -14,6 +14,12 @@ services:
     command: >
       estimator_service --domain ${ROS_DOMAIN_ID:-0} --namespace corgi --robot-id 0
       --stats-period 5
+    # SCHED_FIFO 20 (estimator_service's default --rt-priority), as on a robot: the estimator
+    # does not wait behind other work for a CPU. Needs CAP_SYS_NICE; where the kernel also
+    # limits realtime time per cgroup (CONFIG_RT_GROUP_SCHED) the engine must grant some
+    # (docker run --cpu-rt-runtime), otherwise the service logs one warning and runs with
+    # normal scheduling.
+    cap_add: [SYS_NICE]
     networks: [dds]
     stop_signal: SIGTERM    # clean shutdown: the service prints its counters
 

@@ -11,7 +11,8 @@ command -v tshark >/dev/null || { echo "tshark not installed: skipped"; exit 77;
 domain=${WIRE_CHECK_DOMAIN:-$(( 10 + ($$ * 13) % 220 ))}
 ns="wire_check"
 dir=$(mktemp -d)
-trap 'kill $cap_pid $echo_pid 2>/dev/null; rm -rf "$dir"' EXIT
+# WIRE_CHECK_KEEP=1 keeps the capture and logs of a failed run (the folder is printed).
+trap 'kill $cap_pid $echo_pid 2>/dev/null; if [ "${status:-0}" != 0 ] && [ "${WIRE_CHECK_KEEP:-0}" = 1 ]; then echo "kept: $dir"; else rm -rf "$dir"; fi' EXIT
 export CYCLONEDDS_URI="file://$xml"
 # RTPS ports of this domain: 7400 + 250 * domain + [0, 250).
 lo=$(( 7400 + 250 * domain )); hi=$(( lo + 249 ))
@@ -56,4 +57,11 @@ done
 tshark -r "$dir/cap.pcapng" "${rtps[@]}" -Y "rtps.sm.id == 0x15" -T fields -e rtps.param.topicName \
   -e rtps.param.serialize.encap_kind -e rtps.issueData 2>/dev/null > "$dir/data.txt"
 python3 "$(dirname "$0")/decode_ros_cdr.py" "$dir/data.txt" || status=1
+if [ $status != 0 ]; then  # what the capture holds, to tell a capture problem from a DDS one
+  echo "tshark:"; grep -v "^Running as" "$dir/tshark.err"
+  echo "echo: $(cat "$dir/echo.log")"
+  echo "packets by protocol and RTPS submessages:"
+  tshark -r "$dir/cap.pcapng" "${rtps[@]}" -T fields -e _ws.col.Protocol -e _ws.col.Info \
+    2>/dev/null | sort | uniq -c | sort -rn | head -20
+fi
 exit $status
