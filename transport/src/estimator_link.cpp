@@ -119,15 +119,22 @@ struct EstimatorLink::Impl {
     const size_t dropped = count - 1;
     const SensorSample& oldest = queue[head];
     const SensorSample& newest = queue[(head + count - 1) % kQueue];
+    // The reader keeps backlog_max_samples + 1: the older samples of a longer backlog were
+    // overwritten there before they could be taken. They belong to the backlog dropped.
+    const uint64_t overwritten =
+        have_seq && oldest.seq > expected_seq && oldest.seq - expected_seq <= kLateDuplicateWindow
+            ? oldest.seq - expected_seq
+            : 0;
     ++counters.backlog_drops;
-    counters.samples_dropped += dropped;
+    counters.samples_dropped += dropped + overwritten;
     uint64_t suppressed = 0;
     if (backlog_log.Allow(now, &suppressed)) {
       log->warn(
-          "estimator behind: {} samples queued (seq {}..{}, {:.3f} s of sensor time); dropped "
-          "{} stale ones, continuing with the newest ({} more backlog drops since the last "
-          "report)",
-          count, oldest.seq, newest.seq, newest.stamp_s - oldest.stamp_s, dropped, suppressed);
+          "estimator behind: {} samples queued (seq {}..{}, {:.3f} s of sensor time) and {} "
+          "older ones overwritten in the reader; dropped {} stale ones, continuing with the "
+          "newest ({} more backlog drops since the last report)",
+          count, oldest.seq, newest.seq, newest.stamp_s - oldest.stamp_s, overwritten,
+          dropped + overwritten, suppressed);
     }
     head = (head + dropped) % kQueue;
     count = 1;

@@ -59,8 +59,8 @@ TEST_F(DegradationTest, StaleBacklogIsDroppedAndTheNewestHandedOnWithReset) {
   EXPECT_EQ(info.missing, 59u);
   EXPECT_FALSE(info.superseded);
   EXPECT_EQ(link_->counters().backlog_drops, 1u);
-  // The reader holds the newest 21 (backlog limit + 1): 20 dropped here, 39 overwritten in DDS.
-  EXPECT_EQ(link_->counters().samples_dropped, 20u);
+  // The reader held only the newest 21 (backlog limit + 1); the 39 it overwrote are dropped too.
+  EXPECT_EQ(link_->counters().samples_dropped, 59u);
   EXPECT_EQ(link_->NextSample(0.05, &s, &info), SampleEvent::kTimeout);
 }
 
