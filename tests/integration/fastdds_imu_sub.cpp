@@ -126,7 +126,10 @@ int main(int argc, char** argv) {
   long count = 0;
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::milliseconds(static_cast<long>(seconds * 1000));
-  while (std::chrono::steady_clock::now() < deadline) {
+  // Until kEnough samples came (a few ms of the 1 kHz stream once matched) or the deadline: on a
+  // loaded machine discovery takes what it takes, so the wait is for the samples, not a time.
+  constexpr long kEnough = 50;
+  while (count < kEnough && std::chrono::steady_clock::now() < deadline) {
     while (reader->take_next_sample(&m, &info) ==
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;

@@ -18,14 +18,18 @@ export CYCLONEDDS_URI="file://$xml"
 lo=$(( 7400 + 250 * domain )); hi=$(( lo + 249 ))
 tshark -i lo -q -w "$dir/cap.pcapng" -f "udp portrange $lo-$hi" 2>"$dir/tshark.err" &
 cap_pid=$!
-# tshark's start (loading its dissectors) takes 3.5-6 s on this 2-core machine at load 12:
-# wait for the capture to run, up to 30 s, unless tshark gives up before.
+# Wait until the capture runs: tshark logs "Capture started." when its capture child (dumpcap)
+# has opened lo with the filter. Its "Capturing on 'Loopback: lo'" comes before dumpcap is even
+# started, and waiting for that one lost the discovery of a run whenever dumpcap was slow to
+# start (on a loaded machine: the check then failed, the sensor_sample and ground_truth
+# announcements missing). tshark takes 3.5-6 s to get there on this 2-core machine at load 12:
+# up to 30 s, unless it gives up before.
 for _ in $(seq 300); do
-  grep -q "Capturing on" "$dir/tshark.err" && break
+  grep -q "Capture started" "$dir/tshark.err" && break
   kill -0 $cap_pid 2>/dev/null || break
   sleep 0.1
 done
-grep -q "Capturing on" "$dir/tshark.err" || { cat "$dir/tshark.err"; echo "cannot capture on lo (tshark exited or did not start within 30 s): skipped"; exit 77; }
+grep -q "Capture started" "$dir/tshark.err" || { cat "$dir/tshark.err"; echo "cannot capture on lo (tshark exited or did not start within 30 s): skipped"; exit 77; }
 "$peer" --role echo --domain $domain --namespace $ns >"$dir/echo.log" 2>&1 &
 echo_pid=$!
 "$peer" --role sim --domain $domain --namespace $ns --seconds 1 >"$dir/sim.log" 2>&1
