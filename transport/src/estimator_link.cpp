@@ -119,7 +119,7 @@ struct EstimatorLink::Impl {
     const size_t dropped = count - 1;
     const SensorSample& oldest = queue[head];
     const SensorSample& newest = queue[(head + count - 1) % kQueue];
-    // The reader keeps backlog_max_samples + 1: the older samples of a longer backlog were
+    // The reader keeps max(backlog_max_samples + 1, 64): the older samples of a longer backlog were
     // overwritten there before they could be taken. They belong to the backlog dropped.
     const uint64_t overwritten =
         have_seq && oldest.seq > expected_seq && oldest.seq - expected_seq <= kLateDuplicateWindow

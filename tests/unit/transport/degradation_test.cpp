@@ -59,7 +59,7 @@ TEST_F(DegradationTest, StaleBacklogIsDroppedAndTheNewestHandedOnWithReset) {
   EXPECT_EQ(info.missing, 59u);
   EXPECT_FALSE(info.superseded);
   EXPECT_EQ(link_->counters().backlog_drops, 1u);
-  // The reader held only the newest 21 (backlog limit + 1); the 39 it overwrote are dropped too.
+  // 60 queued, 59 dropped (were the reader to keep fewer, the ones it overwrote count too).
   EXPECT_EQ(link_->counters().samples_dropped, 59u);
   EXPECT_EQ(link_->NextSample(0.05, &s, &info), SampleEvent::kTimeout);
 }

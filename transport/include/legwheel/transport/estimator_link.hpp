@@ -55,8 +55,8 @@ struct SampleInfo {
 struct EstimatorLinkOptions {
   int bridge_max_samples = 5;  ///< a seq gap of at most this many samples is kSample (bridged)
   /// A longer queue of unhandled samples is stale: dropped, [1, 100]. The DDS reader keeps
-  /// this + 1 samples, so of a longer backlog the oldest are overwritten before they are
-  /// taken: they are counted with the dropped ones.
+  /// max(this + 1, 64) samples, so of a longer backlog the oldest are overwritten before they
+  /// are taken: they are counted with the dropped ones.
   int backlog_max_samples = 20;
   double outage_log_s = 0.1;  ///< no sample for longer than this is logged as an outage, s
 };

@@ -74,13 +74,15 @@ namespace qos {
 /// sensor_sample writer (sim).
 constexpr QosProfile kSensorSample{false, 10};
 /// sensor_sample reader (estimator): needs backlog_max_samples >= 1 (EstimatorLinkOptions);
-/// returns a history of backlog_max_samples + 1 samples. A longer backlog is stale and dropped
-/// but for its newest sample anyway, so a deeper history would only hold samples to be
-/// dropped; and what the history holds while the estimator is stopped sits in Cyclone's receive
-/// thread's malloc arena, whose resident size keeps the largest backlog ever held (measured: a
-/// 0.3 s SIGSTOP with a 100-sample history added 100 kB to the estimator for good).
+/// returns a history of max(backlog_max_samples + 1, 64) samples. A longer backlog is stale
+/// and dropped but for its newest sample anyway, and what the history holds while the
+/// estimator is stopped sits in Cyclone's receive thread's malloc arena, whose resident size
+/// keeps the largest backlog ever held (measured: a 0.3 s SIGSTOP with a 100-sample history
+/// added 100 kB to the estimator for good); 64 still holds the copies a lockstep simulator
+/// resends (about 4 ms apart) while the estimator stalls for up to ~200 ms, so the first copy
+/// is the one answered and the stall counts as round trip, not loss recovery.
 constexpr QosProfile SensorSampleReader(int backlog_max_samples) {
-  return QosProfile{false, backlog_max_samples + 1};
+  return QosProfile{false, backlog_max_samples + 1 > 64 ? backlog_max_samples + 1 : 64};
 }
 /// ground_truth: evaluation consumers only; same as the ROS default profile.
 constexpr QosProfile kGroundTruth{true, 10};
