@@ -35,16 +35,19 @@ detector:
   # Final detector only: wheel-mode fallback for legs at the theta0 stop (their motor torques
   # carry almost no load). Stance when w_body F_z > fraction * m g, theta <= theta0 + tol, the
   # leg's share of the body wrench exceeds stop_min_force_n and its lowest tyre point is within
-  # the band of the lowest of all legs. 0 = off. A leg above theta0 + stop_on_tol_deg is held
-  # off the stop by its motors: where its lowest tyre point's |dz/dtheta| >= stop_theta_row_min_m
-  # the theta row sees the load and the torque detector decides alone. Tuned on the
-  # wheel_obstacles recording of seed 11 (estimator_service/README.md).
+  # the band of the lowest of all legs. The share is a least-squares split of the body wrench
+  # with each leg's beta row and, for a leg held off the stop by its motors (theta above
+  # theta0 + stop_on_tol_deg), its theta row, weighted stop_theta_row_weight (on the stop the
+  # theta row is a bound: the load at least the motors' torque). stop_theta_row_min_m: where a
+  # held-off leg's |dz/dtheta| is at least this the torque detector decides alone (1 = never).
+  # Tuned on the wheel_obstacles recordings of seeds 11 and 12 (estimator_service/README.md).
   stop_weight_fraction: 0.5
   stop_theta_tol_deg: 1.0
-  stop_height_band_m: 0.05
-  stop_min_force_n: 15.0
+  stop_height_band_m: 0.08
+  stop_min_force_n: 35.0
   stop_on_tol_deg: 0.15
-  stop_theta_row_min_m: 0.03
+  stop_theta_row_min_m: 1.0
+  stop_theta_row_weight: 30.0
 adaptation:                    # online noise and payload estimates (final detector only;
                                # estimator_service/README.md)
   enabled: true
@@ -57,6 +60,7 @@ adaptation:                    # online noise and payload estimates (final detec
   mass_min_time_s: 2.0         # stance time before the estimate is used
   mass_dead_band_kg: 0.5       # |payload| below this is zero (and this much is taken off)
   mass_max_kg: 20.0            # |payload| clamp
+  payload_inertia_fraction: 0.0 # payload roll/pitch inertia: x (dm / m_body) I_body; 0 = point mass
 localisation:
   enabled: true
   search: fast                 # fast | brute
@@ -66,7 +70,10 @@ localisation:
   pitch_torque_weight: 9.0      # the roll row is the noisier one here (replays: README.md)
   min_jacobian_cond: 0.001
   tangential_force_weight: 0.01 # + kappa F_t^2 per leg (prior: force along the normal); 0 = paper
-  height_weight: 20000.0        # + kappa_h max(0, z - z_lowest)^2, N^2/m^2; 0 = off (paper)
+  height_weight: 2.0e7          # + kappa_h min(max(0, z - z_lowest), cap)^2, N^2/m^2; 0 = off (paper)
+  height_cap_m: 0.005           # heights above this cost the same as this, m
+  ground_time_constant_s: 0.5   # ground plane through the loaded legs' tyre points: "lowest"
+                                # along its normal (height prior, payload); 0 = flat ground
   continuity_weight: 1000000.0 # + kappa_p min(|p - p_prev|, cap)^2, N^2/m^2; 0 = off (paper)
   continuity_cap_m: 0.02
   friction_cone_mu: 1.5         # unilateral contact + friction cone on candidates; 0 = off (paper)

@@ -91,6 +91,10 @@ void VisitEstimatorConfig(ConfigVisitor& v, EstimatorConfig& c) {
             "wheel-mode fallback: off the stop, the torque detector decides where the lowest "
             "tyre point's |dz/dtheta| is at least this"},
            d.stop_theta_row_min_m, 0.0, 1.0);
+  v.Number({"detector.stop_theta_row_weight", "",
+            "wheel-mode fallback: weight of the theta rows of legs held off the stop in the "
+            "split of the body wrench, relative to the beta rows; 0 = left out"},
+           d.stop_theta_row_weight, 0.0, 100.0);
   LocalisationConfig& l = c.localisation;
   v.Bool({"localisation.enabled", "", "contact point localisation (eqs. 13-18) on or off"},
          l.enabled);
@@ -112,8 +116,14 @@ void VisitEstimatorConfig(ConfigVisitor& v, EstimatorConfig& c) {
             "+ kappa F_t^2 per stance leg (force along the surface); 0 = the paper's cost"},
            l.tangential_force_weight, 0.0, 100.0);
   v.Number({"localisation.height_weight", "N^2/m^2",
-            "+ kappa_h max(0, z - z_lowest)^2 per leg; 0 = off (paper)"},
+            "+ kappa_h min(max(0, z - z_lowest), cap)^2 per leg, z along the ground normal; "
+            "0 = off (paper)"},
            l.height_weight, 0.0, 1e9);
+  v.Number({"localisation.height_cap_m", "m", "heights above this cost the same as this"},
+           l.height_cap_m, 1e-4, 1.0);
+  v.Number({"localisation.ground_time_constant_s", "s",
+            "forgetting of the ground plane through the loaded legs' tyre points; 0 = flat"},
+           l.ground_time_constant_s, 0.0, 100.0);
   v.Number({"localisation.continuity_weight", "N^2/m^2",
             "+ kappa_p min(|p - p_prev|, cap)^2 per leg; 0 = off (paper)"},
            l.continuity_weight, 0.0, 1e9);
@@ -162,6 +172,9 @@ void VisitEstimatorConfig(ConfigVisitor& v, EstimatorConfig& c) {
             "|payload| below this is zero (and this much is taken off above it)"},
            a.mass_dead_band_kg, 0.0, 100.0);
   v.Number({"adaptation.mass_max_kg", "kg", "|payload| clamp"}, a.mass_max_kg, 0.0, 100.0);
+  v.Number({"adaptation.payload_inertia_fraction", "",
+            "payload roll/pitch inertia as a fraction of dm / m_body I_body (0: point mass)"},
+           a.payload_inertia_fraction, 0.0, 2.0);
 }
 
 namespace {

@@ -83,15 +83,18 @@ struct DetectorConfig {
   /// all legs. stop_weight_fraction = 0 turns the fallback off.
   double stop_weight_fraction = 0.5;
   double stop_theta_tol_rad = DegToRad(1.0);
-  double stop_height_band_m = 0.05;
+  double stop_height_band_m = 0.08;
   /// Wheel-mode fallback: a leg at the stop is in stance only while its share of the body
   /// wrench (least-squares split over the legs at the stop) exceeds this vertical force, N.
-  double stop_min_force_n = 15.0;
+  double stop_min_force_n = 35.0;
   /// Wheel-mode fallback: a leg with theta above theta0 + this is held off the stop by its
   /// motors (not resting on it); there, where |dz_W/dtheta| of its lowest tyre point >=
   /// stop_theta_row_min_m (m/rad), the theta row sees the load and the torque detector decides.
   double stop_on_tol_rad = DegToRad(0.15);
-  double stop_theta_row_min_m = 0.03;
+  double stop_theta_row_min_m = 1.0;
+  /// Weight of the theta rows of legs held off the stop in the fallback's split of the body
+  /// wrench (StopLegVerticalForces), relative to the beta rows; 0 = left out.
+  double stop_theta_row_weight = 30.0;
 };
 
 /// Contact point localisation (paper eqs. 13-18).
@@ -113,7 +116,15 @@ struct LocalisationConfig {
   /// surface), 1/N^2 scale as the wrench rows; 0 = the paper's cost.
   double tangential_force_weight = 0.01;
   /// Prior on the candidate's height above the leg's lowest grid point, N^2/m^2; 0 = off.
-  double height_weight = 20000.0;
+  /// Height along the estimated ground normal (ground_time_constant_s).
+  double height_weight = 2.0e7;
+  /// Heights above this cost the same as this (truncated quadratic), m.
+  double height_cap_m = 0.005;
+  /// Forgetting time of the ground plane fitted through the stance legs' tyre points
+  /// (ground_plane.hpp), s; 0 = flat ground assumed (the normal is the world vertical). The
+  /// normal sets "lowest" for the height prior, the search's seed and the payload estimate's
+  /// tyre points.
+  double ground_time_constant_s = 0.5;
   /// Prior on the jump from the previous sample's contact point of the leg, N^2/m^2; 0 = off.
   double continuity_weight = 1e6;
   /// Jumps longer than this cost the same as this (truncated quadratic), m.
