@@ -85,6 +85,7 @@ struct Estimator::Impl {
     warmup_samples =
         static_cast<long>(std::ceil(c.observer.warmup_time_constants / lambda / c.sample_period_s));
     stop_tol_rad = c.detector.stop_theta_tol_rad;
+    stop_activity_zero = JointRowActivity(c.detector.stop_activity_cutoff_hz, c.sample_period_s);
     // Online adaptation (adaptation.hpp): the final detector's pipeline only.
     const AdaptationConfig& a = c.adaptation;
     adapt = a.enabled && c.detector.mode == DetectorMode::kFinal;
@@ -108,6 +109,7 @@ struct Estimator::Impl {
     noise_est.Reset();
     payload_est.Reset();
     ground.Reset();
+    stop_activity = stop_activity_zero;
     ground_tick = 0;
     ground_leg = 0;
     for (auto& p : ground_p_W) p.setZero();
@@ -256,8 +258,9 @@ struct Estimator::Impl {
     FindStopLegs(robot.linkage, model, q, stop_tol_rad, config.detector.stop_on_tol_rad, &stop);
     const double thr_scale =
         noise_s > 1.0 ? std::pow(noise_s, config.adaptation.threshold_exponent) : 1.0;
+    stop_activity.Update(tau_det);
     const std::array<bool, kNumLegs> stop_stance =
-        StopStance(config.detector, model, stop, tau_det, q[kIdxRoll], q[kIdxPitch]);
+        StopStance(config.detector, model, stop, tau_det, q[kIdxRoll], q[kIdxPitch], stop_activity);
     for (int leg = 0; leg < kNumLegs; ++leg) {
       LegEstimate& le = out->legs[leg];
       le.tau_beta_nm = tau_hat[BetaIndex(leg)];
@@ -453,6 +456,7 @@ struct Estimator::Impl {
   VecQ p, h;                                              // stage 5
   long samples = 0;                                       // stage 5: since the last reset
   StopLegs stop;                                          // stage 6
+  JointRowActivity stop_activity, stop_activity_zero;     // stage 6 (and its reset state)
   std::array<double, kNumLegs> paper_score{};             // stage 6
   std::array<LegContactDetector, kNumLegs> detectors;     // stage 6
   Localiser localiser;                                    // stage 7: the loaded legs

@@ -95,6 +95,20 @@ void VisitEstimatorConfig(ConfigVisitor& v, EstimatorConfig& c) {
             "wheel-mode fallback: weight of the theta rows of legs held off the stop in the "
             "split of the body wrench, relative to the beta rows; 0 = left out"},
            d.stop_theta_row_weight, 0.0, 100.0);
+  v.Number({"detector.stop_activity_min_nm", "N m",
+            "wheel-mode fallback: a leg off the stop needs this joint-row activity (filtered "
+            "|(tau_theta, tau_beta)|) to be held in stance by its share; 0 = no condition"},
+           d.stop_activity_min_nm, 0.0, 100.0);
+  v.Number({"detector.stop_activity_cutoff_hz", "Hz",
+            "wheel-mode fallback: cut-off of the joint-row activity's low-pass"},
+           d.stop_activity_cutoff_hz, 0.1, 500.0);
+  v.Number({"detector.stop_low_band_m", "m",
+            "wheel-mode fallback: a leg with a positive share whose lowest tyre point is within "
+            "this of the lowest of all legs is in stance (lightly loaded); 0 = off"},
+           d.stop_low_band_m, 0.0, 0.2);
+  v.Number({"detector.stop_low_activity_min_nm", "N m",
+            "wheel-mode fallback: joint-row activity a lightly loaded leg off the stop needs"},
+           d.stop_low_activity_min_nm, 0.0, 100.0);
   LocalisationConfig& l = c.localisation;
   v.Bool({"localisation.enabled", "", "contact point localisation (eqs. 13-18) on or off"},
          l.enabled);

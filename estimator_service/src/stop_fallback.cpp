@@ -6,26 +6,26 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ground_plane.hpp"
+
 namespace legwheel {
 
 TyrePoint LowestTyrePoint(const LinkageGeometry& linkage, const Eigen::Vector3d& p_BoH_B,
                           double theta, double beta, double r, double p) {
+  // World up (0, 0, 1) in {B} is the third row of R_W'B: (-sp, cp sr, cp cr).
   const double sr = std::sin(r), cr = std::cos(r), sp = std::sin(p), cp = std::cos(p);
-  // World down (0, 0, -1) in {B} is -(third row of R_W'B) = (sp, -cp sr, -cp cr); the hip
-  // frame's (x, z) are the body's x and z.
-  Vec2 down(sp, -cp * cr);
-  const double n = down.norm();
-  down = n > 1e-9 ? Vec2(down / n) : Vec2(0.0, -1.0);
-  const RimGeometry geom = ComputeRimGeometry(linkage, theta);
-  const RimProjection pr = ProjectOntoRim(geom, beta, Vec2(10.0 * down));
-  TyrePoint tp;
-  tp.segment = pr.segment;
-  tp.alpha_rad = pr.alpha_rad;
-  tp.rp = EvaluateRimPoint(geom, pr.segment, pr.alpha_rad, beta);
-  const Eigen::Vector3d& h = p_BoH_B;
-  const double cx = h.x() + tp.rp.p_H.x(), cy = h.y(), cz = h.z() + tp.rp.p_H.y();
-  tp.z_W = -sp * cx + cp * (sr * cy + cr * cz);
-  return tp;
+  return TyrePointAlongNormal(linkage, p_BoH_B, theta, beta,
+                              Eigen::Vector3d(-sp, cp * sr, cp * cr));
+}
+
+JointRowActivity::JointRowActivity(double cutoff_hz, double sample_period_s)
+    : alpha_(1.0 - std::exp(-2.0 * M_PI * cutoff_hz * sample_period_s)) {}
+
+void JointRowActivity::Update(const VecQ& tau_hat) {
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double a = std::hypot(tau_hat[ThetaIndex(leg)], tau_hat[BetaIndex(leg)]);
+    nm_[leg] += alpha_ * (a - nm_[leg]);
+  }
 }
 
 void FindStopLegs(const LinkageGeometry& linkage, const DynamicsModel& model, const VecQ& q,
@@ -161,7 +161,7 @@ std::array<double, kNumLegs> StopLegVerticalForces(const DynamicsModel& model, c
 
 std::array<bool, kNumLegs> StopStance(const DetectorConfig& config, const DynamicsModel& model,
                                       const StopLegs& stop, const VecQ& tau_hat, double roll_rad,
-                                      double pitch_rad) {
+                                      double pitch_rad, const JointRowActivity& activity) {
   std::array<bool, kNumLegs> stance{};
   if (stop.any && config.mode == DetectorMode::kFinal && config.stop_weight_fraction > 0.0 &&
       tau_hat[kIdxZ] > config.stop_weight_fraction * model.m_total * model.gravity) {
@@ -178,8 +178,19 @@ std::array<bool, kNumLegs> StopStance(const DetectorConfig& config, const Dynami
       const double dz_dtheta_W = -sp * dp_dtheta_H.x() + cp * cr * dp_dtheta_H.y();
       const bool torque_sees =
           !stop.on_stop[leg] && std::abs(dz_dtheta_W) >= config.stop_theta_row_min_m;
-      stance[leg] = stop.at_stop[leg] && !torque_sees && fz[leg] > config.stop_min_force_n &&
-                    stop.lowest[leg].z_W - z_min <= config.stop_height_band_m;
+      // Rolling on the ground couples the wheel to it (traction, the PD loops' reaction), a
+      // wheel in the air turns freely: its joint rows carry only the observer's noise. Resting
+      // on the stop, the load itself pressed the leg there.
+      const double dz = stop.lowest[leg].z_W - z_min;
+      const double act = activity.nm(leg);
+      const bool loaded = fz[leg] > config.stop_min_force_n && dz <= config.stop_height_band_m &&
+                          (stop.on_stop[leg] || act >= config.stop_activity_min_nm);
+      // Lightly loaded (the third wheel of a tripod, a few N): at the lowest level, with some
+      // share and moving joint rows. A wheel hanging beside a bump is as high as the bump.
+      const bool light = config.stop_low_band_m > 0.0 && fz[leg] > 0.0 &&
+                         dz <= config.stop_low_band_m &&
+                         (stop.on_stop[leg] || act >= config.stop_low_activity_min_nm);
+      stance[leg] = stop.at_stop[leg] && !torque_sees && (loaded || light);
     }
   }
   return stance;

@@ -18,7 +18,8 @@
 namespace legwheel {
 
 /// A leg's tyre point lowest in {W'} (world-aligned, from the estimated roll/pitch): the rim
-/// point nearest a far point straight below the hip (ProjectOntoRim).
+/// point nearest a far point straight below the hip (ProjectOntoRim; TyrePointAlongNormal of
+/// ground_plane.hpp with the world's up direction).
 struct TyrePoint {
   RimSegment segment = RimSegment::kNone;
   double alpha_rad = 0.0;
@@ -30,6 +31,25 @@ struct TyrePoint {
 /// (roll r, pitch p), rad. No allocation.
 TyrePoint LowestTyrePoint(const LinkageGeometry& linkage, const Eigen::Vector3d& p_BoH_B,
                           double theta, double beta, double r, double p);
+
+/// Joint-row activity of every leg: a first-order low-pass (cut-off cutoff_hz) of the norm of
+/// its (theta, beta) rows of the detector channel's tau_hat, N m. A wheel in the air turns
+/// freely and its rows carry only the observer's noise; on the ground, even under a few
+/// newtons, rolling couples it to the ground (traction, the PD loops' reaction).
+class JointRowActivity {
+ public:
+  JointRowActivity() = default;
+  /// Needs cutoff_hz > 0 and sample_period_s > 0 (s). Starts at 0 for every leg.
+  JointRowActivity(double cutoff_hz, double sample_period_s);
+  /// Reads the theta and beta rows of tau_hat (N m), one sample. No allocation.
+  void Update(const VecQ& tau_hat);
+  /// Returns the filtered activity of `leg` (0-3), N m.
+  double nm(int leg) const { return nm_[leg]; }
+
+ private:
+  double alpha_ = 1.0;
+  std::array<double, kNumLegs> nm_{};
+};
 
 /// Which legs sit at the theta0 stop, and (only when any does) every leg's lowest tyre point.
 struct StopLegs {
@@ -69,14 +89,18 @@ std::array<double, kNumLegs> StopLegVerticalForces(const DynamicsModel& model, c
 /// Wheel-mode fallback of the final detector: per leg, true when the leg is at the stop (but
 /// not held just off it by its motors, above stop_on_tol_rad, where the theta row sees the
 /// vertical force at the lowest tyre point, |dz_W/dtheta| >= stop_theta_row_min_m: there the
-/// torque detector decides alone), the
-/// body rows' vertical force tau_hat[kIdxZ] (N) exceeds stop_weight_fraction * m_total g, its
-/// share of the body wrench (StopLegVerticalForces) exceeds stop_min_force_n and its lowest
-/// tyre point is within stop_height_band_m of the lowest of all legs. All false when the
-/// fallback is off (paper detector, stop_weight_fraction = 0) or no leg is at the stop.
+/// torque detector decides alone), the body rows' vertical force tau_hat[kIdxZ] (N) exceeds
+/// stop_weight_fraction * m_total g, and either
+///  - loaded: its share of the body wrench (StopLegVerticalForces) exceeds stop_min_force_n
+///    and its lowest tyre point is within stop_height_band_m of the lowest of all legs, or
+///  - lightly loaded (stop_low_band_m > 0): its share is positive and its lowest tyre point is
+///    within stop_low_band_m of the lowest of all legs,
+/// in both cases with the leg resting on the stop or its joint-row activity (N m) at least
+/// stop_activity_min_nm (loaded) or stop_low_activity_min_nm (lightly loaded). All false when
+/// the fallback is off (paper detector, stop_weight_fraction = 0) or no leg is at the stop.
 std::array<bool, kNumLegs> StopStance(const DetectorConfig& config, const DynamicsModel& model,
                                       const StopLegs& stop, const VecQ& tau_hat, double roll_rad,
-                                      double pitch_rad);
+                                      double pitch_rad, const JointRowActivity& activity);
 
 /// Contacts of the stance legs at the stop (stop_point_from_geometry): point = the lowest
 /// tyre point; forces = least squares of the body rows w_body (4: F_x, F_z N, roll, pitch N m)
