@@ -1,9 +1,10 @@
-// The wheel-mode fallback's share of the body wrench per leg at the theta0 stop
-// (StopLegVerticalForces, stop_fallback.hpp).
+// The wheel-mode fallback at the theta0 stop (stop_fallback.hpp): the share of the body wrench
+// per leg (StopLegVerticalForces), the joint-row activity and the stance decision (StopStance).
 #include "stop_fallback.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "test_common.hpp"
@@ -91,6 +92,79 @@ TEST(StopLegVerticalForces, ThetaRowsSeeTheDiagonalInTheAir) {
   EXPECT_NEAR(with_rows[kRH], 0.5 * w, 0.05 * w);
   EXPECT_NEAR(with_rows[kRF], 0.0, 0.05 * w);
   EXPECT_NEAR(with_rows[kLH], 0.0, 0.05 * w);
+}
+
+TEST(JointRowActivity, SettlesAtTheNormOfTheLegsJointRows) {
+  JointRowActivity activity(35.0, 0.001);
+  VecQ tau = VecQ::Zero();
+  tau[ThetaIndex(kRF)] = 0.3;
+  tau[BetaIndex(kRF)] = -0.4;
+  for (int i = 0; i < 1000; ++i) activity.Update(tau);
+  EXPECT_NEAR(activity.nm(kRF), 0.5, 1e-9);
+  EXPECT_EQ(activity.nm(kLF), 0.0);
+  EXPECT_EQ(activity.nm(kRH), 0.0);
+  EXPECT_EQ(activity.nm(kLH), 0.0);
+}
+
+// Four wheels held 0.3 deg off the stop by their motors, the robot level at roll_rad, the body
+// rows those of four equal loads.
+struct HeldOffTheStop {
+  RobotDescription robot = test::TestRobot();
+  DynamicsModel model = MakeDynamicsModel(robot);
+  StopLegs stop;
+  VecQ tau;
+  explicit HeldOffTheStop(double roll_rad) {
+    VecQ q = VecQ::Zero();
+    for (int leg = 0; leg < kNumLegs; ++leg) q[ThetaIndex(leg)] = model.theta0 + DegToRad(0.3);
+    q[kIdxRoll] = roll_rad;
+    FindStopLegs(robot.linkage, model, q, DegToRad(1.0), DegToRad(0.15), &stop);
+    tau = BodyWrenchCarriedBy(model, {true, true, true, true});
+  }
+};
+
+// A wheel in the air turns freely: with a share of the body wrench (the diagonal mode hides
+// which wheels carry) but quiet joint rows, a leg held off the stop is not held in stance.
+TEST(StopStance, WheelsWithQuietJointRowsAreNotHeldByTheirShare) {
+  HeldOffTheStop s(0.0);
+  ASSERT_TRUE(s.stop.any);
+  for (int leg = 0; leg < kNumLegs; ++leg) ASSERT_FALSE(s.stop.on_stop[leg]);
+  const DetectorConfig config;
+  JointRowActivity quiet(config.stop_activity_cutoff_hz, 0.001);
+  std::array<bool, kNumLegs> stance = StopStance(config, s.model, s.stop, s.tau, 0, 0, quiet);
+  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_FALSE(stance[leg]) << leg;
+  // The same shares with moving joint rows: stance.
+  JointRowActivity moving(config.stop_activity_cutoff_hz, 0.001);
+  VecQ rows = VecQ::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) rows[BetaIndex(leg)] = 1.0;
+  for (int i = 0; i < 200; ++i) moving.Update(rows);
+  stance = StopStance(config, s.model, s.stop, s.tau, 0, 0, moving);
+  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_TRUE(stance[leg]) << leg;
+}
+
+// Lightly loaded legs (shares below stop_min_force_n) are in stance only at the lowest level:
+// rolled 1 deg, the higher side's tyre points are 6 mm above the other side's.
+TEST(StopStance, LightlyLoadedLegsOnlyAtTheLowestLevel) {
+  const double roll = DegToRad(1.0);
+  HeldOffTheStop s(roll);
+  DetectorConfig config;
+  config.stop_min_force_n = 1000.0;  // no leg passes as loaded: the light rule decides alone
+  JointRowActivity moving(config.stop_activity_cutoff_hz, 0.001);
+  VecQ rows = VecQ::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) rows[BetaIndex(leg)] = 1.0;
+  for (int i = 0; i < 200; ++i) moving.Update(rows);
+  const std::array<bool, kNumLegs> stance =
+      StopStance(config, s.model, s.stop, s.tau, roll, 0, moving);
+  double z_min = 1e9;
+  for (int leg = 0; leg < kNumLegs; ++leg) z_min = std::min(z_min, s.stop.lowest[leg].z_W);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double dz = s.stop.lowest[leg].z_W - z_min;
+    ASSERT_TRUE(dz < 1e-4 || dz > 0.005) << leg << " " << dz;
+    EXPECT_EQ(stance[leg], dz < 1e-4) << leg;
+  }
+  config.stop_low_band_m = 0.0;  // off
+  const std::array<bool, kNumLegs> off =
+      StopStance(config, s.model, s.stop, s.tau, roll, 0, moving);
+  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_FALSE(off[leg]) << leg;
 }
 
 }  // namespace
