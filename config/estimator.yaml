@@ -48,10 +48,10 @@ detector:
   stop_on_tol_deg: 0.15
   stop_theta_row_min_m: 1.0
   stop_theta_row_weight: 30.0
-  # A leg off the stop is held by its share only while its joint rows move (a wheel in the air
-  # turns freely: activity = low-pass of |(tau_theta, tau_beta)|); a lightly loaded leg (the
-  # third wheel of a tripod) with a positive share at the lowest level (within stop_low_band_m)
-  # is in stance too. Tuned on wheel_obstacles seeds 11 and 12 (estimator_service/README.md).
+  # A leg off the stop and above the lowest level (stop_low_band_m) is held by its share only
+  # while its joint rows move (a wheel in the air turns freely: activity = low-pass of
+  # |(tau_theta, tau_beta)|); a lightly loaded leg (the third wheel of a tripod) with a positive
+  # share at the lowest level is in stance too (off the stop: activity >= the low minimum). Tuned on wheel_obstacles seeds 11 and 12 (estimator_service/README.md).
   stop_activity_min_nm: 0.5
   stop_activity_cutoff_hz: 35.0
   stop_low_band_m: 0.002

@@ -181,15 +181,17 @@ std::array<bool, kNumLegs> StopStance(const DetectorConfig& config, const Dynami
       // Rolling on the ground couples the wheel to it (traction, the PD loops' reaction), a
       // wheel in the air turns freely: its joint rows carry only the observer's noise. Resting
       // on the stop, the load itself pressed the leg there.
+      // Above the lowest level (a wheel on a bump, or hanging beside one, as high as the
+      // bump) a share alone does not tell which diagonal carries.
       const double dz = stop.lowest[leg].z_W - z_min;
       const double act = activity.nm(leg);
+      const bool lowest = config.stop_low_band_m > 0.0 && dz <= config.stop_low_band_m;
       const bool loaded = fz[leg] > config.stop_min_force_n && dz <= config.stop_height_band_m &&
-                          (stop.on_stop[leg] || act >= config.stop_activity_min_nm);
+                          (lowest || stop.on_stop[leg] || act >= config.stop_activity_min_nm);
       // Lightly loaded (the third wheel of a tripod, a few N): at the lowest level, with some
-      // share and moving joint rows. A wheel hanging beside a bump is as high as the bump.
-      const bool light = config.stop_low_band_m > 0.0 && fz[leg] > 0.0 &&
-                         dz <= config.stop_low_band_m &&
-                         (stop.on_stop[leg] || act >= config.stop_low_activity_min_nm);
+      // share and moving joint rows.
+      const bool light =
+          lowest && fz[leg] > 0.0 && (stop.on_stop[leg] || act >= config.stop_low_activity_min_nm);
       stance[leg] = stop.at_stop[leg] && !torque_sees && (loaded || light);
     }
   }

@@ -91,13 +91,14 @@ std::array<double, kNumLegs> StopLegVerticalForces(const DynamicsModel& model, c
 /// vertical force at the lowest tyre point, |dz_W/dtheta| >= stop_theta_row_min_m: there the
 /// torque detector decides alone), the body rows' vertical force tau_hat[kIdxZ] (N) exceeds
 /// stop_weight_fraction * m_total g, and either
-///  - loaded: its share of the body wrench (StopLegVerticalForces) exceeds stop_min_force_n
-///    and its lowest tyre point is within stop_height_band_m of the lowest of all legs, or
-///  - lightly loaded (stop_low_band_m > 0): its share is positive and its lowest tyre point is
-///    within stop_low_band_m of the lowest of all legs,
-/// in both cases with the leg resting on the stop or its joint-row activity (N m) at least
-/// stop_activity_min_nm (loaded) or stop_low_activity_min_nm (lightly loaded). All false when
-/// the fallback is off (paper detector, stop_weight_fraction = 0) or no leg is at the stop.
+///  - loaded: its share of the body wrench (StopLegVerticalForces) exceeds stop_min_force_n,
+///    its lowest tyre point is within stop_height_band_m of the lowest of all legs and, unless
+///    that point is at the lowest level (within stop_low_band_m > 0 of it), the leg rests on
+///    the stop or its joint-row activity (N m) is at least stop_activity_min_nm; or
+///  - lightly loaded: its share is positive, its lowest tyre point at the lowest level and the
+///    leg rests on the stop or its activity is at least stop_low_activity_min_nm.
+/// All false when the fallback is off (paper detector, stop_weight_fraction = 0) or no leg is
+/// at the stop.
 std::array<bool, kNumLegs> StopStance(const DetectorConfig& config, const DynamicsModel& model,
                                       const StopLegs& stop, const VecQ& tau_hat, double roll_rad,
                                       double pitch_rad, const JointRowActivity& activity);

@@ -106,7 +106,7 @@ TEST(JointRowActivity, SettlesAtTheNormOfTheLegsJointRows) {
   EXPECT_EQ(activity.nm(kLH), 0.0);
 }
 
-// Four wheels held 0.3 deg off the stop by their motors, the robot level at roll_rad, the body
+// Four wheels held 0.3 deg off the stop by their motors, the robot rolled by roll_rad, the body
 // rows those of four equal loads.
 struct HeldOffTheStop {
   RobotDescription robot = test::TestRobot();
@@ -119,25 +119,40 @@ struct HeldOffTheStop {
     q[kIdxRoll] = roll_rad;
     FindStopLegs(robot.linkage, model, q, DegToRad(1.0), DegToRad(0.15), &stop);
     tau = BodyWrenchCarriedBy(model, {true, true, true, true});
+    // Each leg's own rows see its quarter of the weight (vertical at its lowest tyre point).
+    const double f = 0.25 * model.m_total * model.gravity;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const RimPoint& rp = stop.lowest[leg].rp;
+      tau[ThetaIndex(leg)] = rp.J_eta(1, 0) * f;
+      tau[BetaIndex(leg)] = rp.p_H.x() * f;
+    }
   }
 };
 
-// A wheel in the air turns freely: with a share of the body wrench (the diagonal mode hides
-// which wheels carry) but quiet joint rows, a leg held off the stop is not held in stance.
-TEST(StopStance, WheelsWithQuietJointRowsAreNotHeldByTheirShare) {
-  HeldOffTheStop s(0.0);
+// A wheel in the air turns freely: above the lowest level (rolled 1 deg, the higher side's
+// tyre points 6 mm up, as beside a bump) a share of the body wrench (the diagonal mode hides
+// which wheels carry) with quiet joint rows does not hold a leg off the stop in stance; at the
+// lowest level it does, and moving joint rows hold every leg.
+TEST(StopStance, WheelsAboveTheLowestLevelNeedMovingJointRows) {
+  const double roll = DegToRad(1.0);
+  HeldOffTheStop s(roll);
   ASSERT_TRUE(s.stop.any);
   for (int leg = 0; leg < kNumLegs; ++leg) ASSERT_FALSE(s.stop.on_stop[leg]);
   const DetectorConfig config;
+  double z_min = 1e9;
+  for (int leg = 0; leg < kNumLegs; ++leg) z_min = std::min(z_min, s.stop.lowest[leg].z_W);
   JointRowActivity quiet(config.stop_activity_cutoff_hz, 0.001);
-  std::array<bool, kNumLegs> stance = StopStance(config, s.model, s.stop, s.tau, 0, 0, quiet);
-  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_FALSE(stance[leg]) << leg;
-  // The same shares with moving joint rows: stance.
+  std::array<bool, kNumLegs> stance = StopStance(config, s.model, s.stop, s.tau, roll, 0, quiet);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double dz = s.stop.lowest[leg].z_W - z_min;
+    ASSERT_TRUE(dz < 1e-4 || dz > 0.005) << leg << " " << dz;
+    EXPECT_EQ(stance[leg], dz < 1e-4) << leg;
+  }
   JointRowActivity moving(config.stop_activity_cutoff_hz, 0.001);
   VecQ rows = VecQ::Zero();
   for (int leg = 0; leg < kNumLegs; ++leg) rows[BetaIndex(leg)] = 1.0;
   for (int i = 0; i < 200; ++i) moving.Update(rows);
-  stance = StopStance(config, s.model, s.stop, s.tau, 0, 0, moving);
+  stance = StopStance(config, s.model, s.stop, s.tau, roll, 0, moving);
   for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_TRUE(stance[leg]) << leg;
 }
 

@@ -95,10 +95,11 @@ struct DetectorConfig {
   /// Weight of the theta rows of legs held off the stop in the fallback's split of the body
   /// wrench (StopLegVerticalForces), relative to the beta rows; 0 = left out.
   double stop_theta_row_weight = 30.0;
-  /// Wheel-mode fallback, a leg off the stop (theta above theta0 + stop_on_tol_rad) needs its
-  /// joint-row activity (JointRowActivity: low-pass of |(tau_theta, tau_beta)|, cut-off
-  /// stop_activity_cutoff_hz) to be at least stop_activity_min_nm (N m) to be held in stance
-  /// by its share; 0 = no such condition.
+  /// Wheel-mode fallback, a leg off the stop (theta above theta0 + stop_on_tol_rad) whose
+  /// lowest tyre point is above the lowest level (stop_low_band_m) needs its joint-row activity
+  /// (JointRowActivity: low-pass of |(tau_theta, tau_beta)|, cut-off stop_activity_cutoff_hz)
+  /// to be at least stop_activity_min_nm (N m) to be held in stance by its share; 0 = no such
+  /// condition.
   double stop_activity_min_nm = 0.5;
   double stop_activity_cutoff_hz = 35.0;
   /// Wheel-mode fallback for lightly loaded legs: a positive share and the lowest tyre point
