@@ -95,11 +95,12 @@ void VisitEstimatorConfig(ConfigVisitor& v, EstimatorConfig& c) {
             "wheel-mode fallback: weight of the theta rows of legs held off the stop in the "
             "split of the body wrench, relative to the beta rows; 0 = left out"},
            d.stop_theta_row_weight, 0.0, 100.0);
-  v.Number({"detector.stop_activity_min_nm", "N m",
-            "wheel-mode fallback: a leg off the stop and above the lowest level needs this "
-            "joint-row activity (filtered |(tau_theta, tau_beta)|) to be held in stance by its "
-            "share; 0 = no condition"},
-           d.stop_activity_min_nm, 0.0, 100.0);
+  v.Number(
+      {"detector.stop_activity_min_nm", "N m",
+       "wheel-mode fallback: a leg off the stop and above the lowest level needs this "
+       "joint-row activity (filtered norm of (tau_theta, tau_beta)) to be held in stance by its "
+       "share; 0 = no condition"},
+      d.stop_activity_min_nm, 0.0, 100.0);
   v.Number({"detector.stop_activity_cutoff_hz", "Hz",
             "wheel-mode fallback: cut-off of the joint-row activity's low-pass"},
            d.stop_activity_cutoff_hz, 0.1, 500.0);
