@@ -30,3 +30,7 @@ feedback:                   # IMU pitch only (attitude_feedback.hpp; the terrain
   filter_s: 1.0             # support follows the COM's line of gravity. Uphill 8 deg (seed 11):
   max_shift_m: 0.04         # trot 0.23 -> 0.37 m/s, hybrid 0.086 -> 0.124 m/s; gain 1.0 gave
                             # 0.34 m/s for the trot. Level ground stays inside the dead band.
+  min_rim_clearance_m: 0.010 # a leg's shift is reduced so that its upper rim stays 1 cm above
+                            # its lower rim: opened further (front legs uphill, hind legs
+                            # downhill) the rim rocks between both rims, ~0.1 m apart (docs/gaits.md;
+                            # chosen on slope +-6 deg, seeds 11 / 12: 5 / 7.5 / 10 / 15 mm)

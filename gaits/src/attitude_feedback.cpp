@@ -5,6 +5,7 @@
 
 #include "legwheel/gaits/gait_plan.hpp"
 #include "legwheel/leg_ik.hpp"
+#include "legwheel/rim.hpp"
 
 namespace legwheel::gaits {
 
@@ -41,17 +42,13 @@ void AttitudeFeedbackLoop::Update(double t_s, const SensorSample& sample) {
                           -fb_.max_shift_m, fb_.max_shift_m);
 }
 
-LegAngles AttitudeFeedbackLoop::Adjust(int leg, const LegAngles& planned) const {
-  if (!active_ || shift_x_m_ == 0.0) return planned;
-  const Vec2 shift(shift_x_m_, 0.0);
-  if (segment_[leg] == RimSegment::kToe) {
-    const Vec2 g = ComputeSegmentPose(robot_, RimSegment::kToe, planned).p_HoC_H;
-    const IkResult ik = SolveToeIk(robot_, g + shift);
-    return ik.ok() ? ik.angles : planned;
-  }
-  // A lower rim: its centre moved by the shift, Newton from the planned angles.
-  const Vec2 target = ComputeSegmentPose(robot_, segment_[leg], planned).p_HoC_H + shift;
+LegAngles AttitudeFeedbackLoop::MoveRimCentre(int leg, const LegAngles& planned, double shift_x_m,
+                                              bool* ok) const {
+  // The lower rim's centre moved by the shift, Newton from the planned angles.
+  const Vec2 target =
+      ComputeSegmentPose(robot_, segment_[leg], planned).p_HoC_H + Vec2(shift_x_m, 0.0);
   LegAngles a = planned;
+  *ok = false;
   for (int it = 0; it < 8; ++it) {
     const SegmentPose s = ComputeSegmentPose(robot_, segment_[leg], a);
     const Vec2 f = s.p_HoC_H - target;
@@ -66,7 +63,53 @@ LegAngles AttitudeFeedbackLoop::Adjust(int leg, const LegAngles& planned) const 
       a.theta_rad > robot_.theta_max) {
     return planned;
   }
+  *ok = true;
   return a;
+}
+
+LegAngles AttitudeFeedbackLoop::Adjust(int leg, const LegAngles& planned) const {
+  if (!active_ || shift_x_m_ == 0.0) return planned;
+  if (segment_[leg] == RimSegment::kToe) {
+    const Vec2 g = ComputeSegmentPose(robot_, RimSegment::kToe, planned).p_HoC_H;
+    const IkResult ik = SolveToeIk(robot_, g + Vec2(shift_x_m_, 0.0));
+    return ik.ok() ? ik.angles : planned;
+  }
+  bool ok = false;
+  const LegAngles full = MoveRimCentre(leg, planned, shift_x_m_, &ok);
+  if (!ok || fb_.min_rim_clearance_m <= 0.0) return full;
+  // Opening the leg far enough brings the upper rim of the same side down to the ground: the
+  // rim then rocks between two points ~0.1 m apart. Keep its clearance (or the plan's own,
+  // where that is less) by reducing this leg's shift (bisection on the shift's fraction).
+  const double need =
+      std::min(fb_.min_rim_clearance_m, UpperRimClearanceM(robot_, segment_[leg], planned));
+  if (UpperRimClearanceM(robot_, segment_[leg], full) >= need) return full;
+  double lo = 0.0, hi = 1.0;
+  LegAngles best = planned;
+  for (int it = 0; it < 6; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    const LegAngles a = MoveRimCentre(leg, planned, mid * shift_x_m_, &ok);
+    if (ok && UpperRimClearanceM(robot_, segment_[leg], a) >= need) {
+      lo = mid;
+      best = a;
+    } else {
+      hi = mid;
+    }
+  }
+  return best;
+}
+
+double UpperRimClearanceM(const RobotDescription& robot, RimSegment lower_rim,
+                          const LegAngles& angles) {
+  const RimSegment upper =
+      lower_rim == RimSegment::kLowerL ? RimSegment::kUpperL : RimSegment::kUpperR;
+  const RimGeometry g = ComputeRimGeometry(
+      robot.linkage, std::clamp(angles.theta_rad, robot.linkage.theta0, robot.theta_max));
+  // Lowest points along the body's vertical: the points nearest a far point below the hip.
+  const Vec2 far_below(0.0, -100.0);
+  const RimProjection pl = ProjectOntoSegment(g, lower_rim, angles.beta_rad, far_below);
+  const RimProjection pu = ProjectOntoSegment(g, upper, angles.beta_rad, far_below);
+  return EvaluateRimPoint(g, upper, pu.alpha_rad, angles.beta_rad).p_H.y() -
+         EvaluateRimPoint(g, lower_rim, pl.alpha_rad, angles.beta_rad).p_H.y();
 }
 
 }  // namespace legwheel::gaits

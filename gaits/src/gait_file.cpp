@@ -51,6 +51,10 @@ void VisitFeedback(ConfigVisitor& v, Gait& g) {
   v.Number({"feedback.filter_s", "s", "time constant of the attitude low-pass"}, f.filter_s, 0.05,
            10.0);
   v.Number({"feedback.max_shift_m", "m", "bound of the fore-aft shift"}, f.max_shift_m, 0.0, 0.08);
+  v.Number({"feedback.min_rim_clearance_m", "m",
+            "lower-rim legs: the shift is reduced so that the upper rim stays this far above the "
+            "lower rim's lowest point (or the plan's clearance); 0 = off"},
+           f.min_rim_clearance_m, 0.0, 0.05);
 }
 
 void VisitClimb(ConfigVisitor& v, Gait& g) {

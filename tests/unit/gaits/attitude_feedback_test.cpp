@@ -111,5 +111,55 @@ TEST(AttitudeFeedback, LowerRimCentreFollowsTheShift) {
   EXPECT_NEAR(d.y(), 0.0, 1e-6);
 }
 
+// The hybrid with the full uphill shift (8 deg nose up), min_rim_clearance_m as given.
+Gait HybridUphill(double min_clearance_m) {
+  Gait g = LoadGait(GaitFilePath("hybrid"));
+  g.feedback.foothold_pitch_gain = 1.5;
+  g.feedback.pitch_deadband_rad = 0.0;
+  g.feedback.filter_s = 0.1;
+  g.feedback.max_shift_m = 0.04;
+  g.feedback.min_rim_clearance_m = min_clearance_m;
+  return g;
+}
+
+// Smallest over one period of (adjusted clearance - min(c, planned clearance)) for `leg`.
+double WorstClearanceMargin(const Gait& g, int leg, double c) {
+  const GaitPlan plan = MakeGaitPlan(Robot(), g);
+  AttitudeFeedbackLoop loop(Robot(), g);
+  Hold(&loop, Tilted(-8.0 * M_PI / 180.0, 0, 1, 0));
+  const RimSegment seg = StanceSegment(g, leg);
+  double worst = 1.0;
+  for (int k = 0; k < 400; ++k) {
+    const double t = 2.0 + k * g.period_s / 400.0;
+    const LegAngles planned = PlannedLegAngles(plan, leg, t);
+    const double need = std::min(c, UpperRimClearanceM(Robot(), seg, planned));
+    worst = std::min(worst, UpperRimClearanceM(Robot(), seg, loop.Adjust(leg, planned)) - need);
+  }
+  return worst;
+}
+
+TEST(AttitudeFeedback, UphillShiftWithoutTheClearanceBoundBringsTheFrontUpperRimDown) {
+  EXPECT_LT(WorstClearanceMargin(HybridUphill(0.0), kLF, 0.01), -0.002);
+}
+
+TEST(AttitudeFeedback, ClearanceBoundKeepsTheUpperRimAboveTheLowerRim) {
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    EXPECT_GE(WorstClearanceMargin(HybridUphill(0.01), leg, 0.01), 0.0) << kLegNames[leg];
+}
+
+TEST(AttitudeFeedback, ClearanceBoundKeepsTheFullShiftWhereTheRimIsClear) {
+  // Hind legs uphill: moving their rim centres back closes them, the upper rim stays clear.
+  const Gait g = HybridUphill(0.01);
+  const GaitPlan plan = MakeGaitPlan(Robot(), g);
+  AttitudeFeedbackLoop loop(Robot(), g);
+  Hold(&loop, Tilted(-8.0 * M_PI / 180.0, 0, 1, 0));
+  const RimSegment seg = StanceSegment(g, kLH);
+  const LegAngles planned = plan.neutral[kLH];
+  ASSERT_GT(UpperRimClearanceM(Robot(), seg, planned), 0.01);
+  const Vec2 d = ComputeSegmentPose(Robot(), seg, loop.Adjust(kLH, planned)).p_HoC_H -
+                 ComputeSegmentPose(Robot(), seg, planned).p_HoC_H;
+  EXPECT_NEAR(d.x(), loop.ToeShiftXM(), 1e-6);
+}
+
 }  // namespace
 }  // namespace legwheel::gaits

@@ -15,6 +15,13 @@ namespace legwheel::gaits {
 /// nose down, roll > 0 left side up.
 void RollPitchOf(const std::array<double, 4>& q_WB, double* roll_rad, double* pitch_rad);
 
+/// Height of the upper rim of lower_rim's side (upper L for lower L, upper R for lower R) above
+/// the lower rim, each at its lowest point along the body's vertical (hip frame -z), m, at
+/// (theta, beta). Near 0 or below, the leg stands on both rims (two contacts ~0.1 m apart).
+/// lower_rim: kLowerL or kLowerR. No allocation.
+double UpperRimClearanceM(const RobotDescription& robot, RimSegment lower_rim,
+                          const LegAngles& angles);
+
 /// The feedback's state: the low-passed pitch, updated once per control tick. Does not allocate.
 class AttitudeFeedbackLoop {
  public:
@@ -25,6 +32,9 @@ class AttitudeFeedbackLoop {
   /// The planned (theta, beta) of `leg` with its stance segment's centre (toe G, or the lower
   /// rim's centre) moved fore-aft by ToeShiftXM() in the hip frame, through the toe IK or Newton
   /// on the rim centre. Returns `planned` when inactive or the moved target is out of reach.
+  /// Lower-rim legs with feedback.min_rim_clearance_m > 0: the leg's shift is reduced (bisection
+  /// on its fraction, 6 steps) until UpperRimClearanceM is at least that, or the plan's own
+  /// clearance where that is less.
   LegAngles Adjust(int leg, const LegAngles& planned) const;
   /// Fore-aft shift of the stance points now (hip frame x, m; < 0: backward).
   double ToeShiftXM() const { return shift_x_m_; }
@@ -34,6 +44,10 @@ class AttitudeFeedbackLoop {
   AttitudeFeedback fb_;
   double stand_height_m_;
   std::array<RimSegment, kNumLegs> segment_{};
+  /// `planned` with the lower rim's centre of `leg` moved fore-aft by shift_x_m (Newton);
+  /// *ok = false (and `planned` returned) when it does not converge or leaves the theta range.
+  LegAngles MoveRimCentre(int leg, const LegAngles& planned, double shift_x_m, bool* ok) const;
+
   bool active_ = false;
   bool started_ = false;
   double t_last_s_ = 0.0;

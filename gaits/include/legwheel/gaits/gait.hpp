@@ -132,6 +132,10 @@ struct AttitudeFeedback {
   double pitch_deadband_rad = 0.0;
   double filter_s = 1.0;      ///< time constant of the attitude low-pass, s
   double max_shift_m = 0.04;  ///< bound of the shift, m
+  /// A leg standing on a lower rim keeps the upper rim of the same side at least this far above
+  /// the lower rim's lowest point (along the body's vertical, m; or the plan's own clearance
+  /// where that is less): its shift is reduced until it does. 0 = off.
+  double min_rim_clearance_m = 0.0;
 };
 
 /// Height of the toe target of `leg` above the stance level at stance fraction u in [0, 1] (soft
