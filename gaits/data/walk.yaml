@@ -12,7 +12,13 @@ motion:
   speed_mps: 0.1
   stand_height_m: 0.25      # hip above the ground
   swing_height_m: 0.04      # toe clearance in swing
-  body_sway_m: 0.04         # fore-aft sway: COM away from the support-triangle diagonal
+  body_sway_m: 0.05         # fore-aft sway: COM away from the support-triangle diagonal. With
+                            # 0.04 the front toe diagonal to a hind leg that lifts off dropped to
+                            # 5-10 N for ~40 ms (the body tips onto the other diagonal), below what
+                            # the torques resolve; downhill -8 deg it lost contact (2.4-2.9
+                            # touch-downs per cycle). 0.05 (tuning seeds 11, 12): slope -6 deg
+                            # 95.7 -> 97.7 % overall, nominal 97.5 -> 98.7 %; 0.045: 97.2 %;
+                            # 0.06: RMS 2.7 mm, rough 1.5 cm worse. Works 0.04-0.06.
 stance:
   segment: toe              # toe tyre about G rolls on the ground
   foot_x_m: 0.0             # toe below the hip at mid-stance
