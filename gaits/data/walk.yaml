@@ -31,7 +31,7 @@ swing:                      # toe swing shape (fractions of the swing), see ToeS
   match_ground_speed: true  # toe keeps the stance's ground speed at lift-off / touch-down
   touchdown_height_m: 0.005 # soft loading: in the simulator the hip of a landing leg is ~5.5 mm
   load_fraction: 0.1        # low (3-leg sag); planned 5 mm high, lowered over 10 % of stance
-limits:                     # measured (sim_server, 12 s, seed 1): speed within 6 %, stance as planned
+limits:                     # measured (sim_server, 12 s, seed 1, sway 0.05): speed within 6 %, stance as planned
   stand_height_m: [0.20, 0.30]
   swing_height_m: [0.02, 0.08]
 feedback:                   # IMU pitch only (attitude_feedback.hpp; the terrain is never read)
