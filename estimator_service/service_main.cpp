@@ -25,6 +25,7 @@
 #include "legwheel/transport/estimator_link.hpp"
 #include "legwheel/transport/gap_bridge.hpp"
 #include "legwheel/transport/heap_settings.hpp"
+#include "legwheel/transport/memory_lock.hpp"
 #include "legwheel/transport/realtime_priority.hpp"
 
 namespace {
@@ -78,11 +79,30 @@ int main(int argc, char** argv) {
                  "scheduling); falls back to normal scheduling, with a warning, where not allowed")
       ->capture_default_str()
       ->check(CLI::Range(0, 99));
+  bool lock_memory = true;
+  app.add_option("--lock-memory", lock_memory,
+                 "lock all memory in RAM (mlockall), as a realtime process on a robot: no page "
+                 "faults on the sample path, a resident size that does not creep; falls back, "
+                 "with a warning, where not allowed")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   auto log = legwheel::GetLogger("estimator_service");
   try {
     legwheel::SetLogLevel(log_level);
+    // Before any thread exists: Cyclone's threads get the locked-memory stack size.
+    if (lock_memory) {
+      const legwheel::transport::MemoryLockResult locked =
+          legwheel::transport::LockProcessMemory();
+      if (locked.applied) {
+        log->info("memory locked in RAM (thread stacks {} KiB)",
+                  legwheel::transport::kLockedThreadStackBytes / 1024);
+      } else {
+        log->warn("memory not locked ({}); pages may fault on the sample path "
+                  "(--lock-memory false silences this)",
+                  locked.reason);
+      }
+    }
     const legwheel::RobotDescription robot = legwheel::LoadRobotDescription(robot_path);
     const legwheel::EstimatorConfig config = legwheel::LoadEstimatorConfig(config_path);
     legwheel::Estimator estimator(robot, config);

@@ -7,9 +7,11 @@ target_link_libraries(legwheel_evaluation PUBLIC legwheel_common)
 set_target_properties(legwheel_evaluation PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # estimate_score: scores the estimates a simulator received over DDS (answered samples, and the
-# controller's view of every sample), with coverage.
-if(TARGET CLI11::CLI11)
+# controller's view of every sample), with coverage; reads the run's summary.json (nlohmann-json).
+find_package(nlohmann_json 3 QUIET)
+if(TARGET CLI11::CLI11 AND nlohmann_json_FOUND)
   add_executable(estimate_score src/score_main.cpp)
-  target_link_libraries(estimate_score PRIVATE legwheel_evaluation CLI11::CLI11)
+  target_link_libraries(estimate_score PRIVATE legwheel_evaluation CLI11::CLI11
+    nlohmann_json::nlohmann_json)
   install(TARGETS estimate_score RUNTIME DESTINATION bin)
 endif()

@@ -14,6 +14,7 @@ add_library(legwheel_transport
   src/gap_bridge.cpp
   src/heap_settings.cpp
   src/latency_stats.cpp
+  src/memory_lock.cpp
   src/participant.cpp
   src/realtime_priority.cpp
   src/sample_validation.cpp

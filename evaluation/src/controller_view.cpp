@@ -45,12 +45,17 @@ std::vector<ContactEstimate> AnsweredBySeq(const std::vector<ContactEstimate>& r
 
 std::vector<ContactEstimate> ControllerView(const std::vector<GroundTruth>& truth,
                                             const std::vector<ContactEstimate>& received,
-                                            const std::vector<EstimateArrival>& arrivals) {
+                                            const std::vector<EstimateArrival>& arrivals,
+                                            double max_age_s, ControllerViewGaps* gaps) {
   if (!arrivals.empty() && arrivals.size() != received.size()) {
     throw std::invalid_argument("ControllerView: " + std::to_string(arrivals.size()) +
                                 " arrivals for " + std::to_string(received.size()) +
                                 " estimates (estimate_arrivals.csv and estimates.csv differ)");
   }
+  if (!(max_age_s >= 0.0)) {
+    throw std::invalid_argument("ControllerView: max_age_s must be >= 0 (0: no limit)");
+  }
+  ControllerViewGaps counted;
   // Estimates in the order they became available to the controller.
   std::vector<size_t> order(received.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -65,14 +70,23 @@ std::vector<ContactEstimate> ControllerView(const std::vector<GroundTruth>& trut
   for (const GroundTruth& t : truth) {
     for (; next < order.size() && at(order[next]) <= t.seq; ++next) {
       const ContactEstimate& e = received[order[next]];
-      if (newest == nullptr || e.seq > newest->seq) newest = &e;
+      if ((e.status & kEstimateStale) != 0) {
+        ++counted.estimates_stale_skipped;
+      } else if (newest == nullptr || e.seq > newest->seq) {
+        newest = &e;
+      }
     }
     if (newest == nullptr) continue;
+    if (max_age_s > 0.0 && t.stamp_s - newest->stamp_s > max_age_s + 1e-9) {  // stamps round
+      ++counted.samples_too_old;
+      continue;
+    }
     ContactEstimate e = *newest;
     e.seq = t.seq;
     e.stamp_s = t.stamp_s;
     view.push_back(e);
   }
+  if (gaps != nullptr) *gaps = counted;
   return view;
 }
 

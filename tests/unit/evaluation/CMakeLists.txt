@@ -1,3 +1,3 @@
-add_executable(evaluation_tests metrics_test.cpp)
+add_executable(evaluation_tests metrics_test.cpp controller_view_test.cpp)
 target_link_libraries(evaluation_tests PRIVATE legwheel_evaluation GTest::gtest_main)
 gtest_discover_tests(evaluation_tests DISCOVERY_TIMEOUT 60)
