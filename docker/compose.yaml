@@ -18,8 +18,9 @@ services:
     # does not wait behind other work for a CPU. Needs CAP_SYS_NICE; where the kernel also
     # limits realtime time per cgroup (CONFIG_RT_GROUP_SCHED) the engine must grant some
     # (docker run --cpu-rt-runtime), otherwise the service logs one warning and runs with
-    # normal scheduling.
-    cap_add: [SYS_NICE]
+    # normal scheduling. IPC_LOCK: the service locks its memory in RAM (--lock-memory, on by
+    # default; without it, one warning and it runs unlocked).
+    cap_add: [SYS_NICE, IPC_LOCK]
     networks: [dds]
     stop_signal: SIGTERM    # clean shutdown: the service prints its counters
 
