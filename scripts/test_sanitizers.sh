@@ -28,11 +28,11 @@ WHICH=("$@")
 elapsed() { echo "$(($(date +%s) - $1)) s"; }
 
 # Tests with a wall-clock budget (the sanitizers' 2-5x slowdown breaks the budget, not the code;
-# they run in the normal build): 500 fast-mode ticks in < 0.45 s; no realtime tick blocked > 1 ms;
+# they run in the normal build): no realtime tick blocked > 1 ms;
 # a 16 MB config read in < 60 s (70 s under ASan on this loaded machine, 12 s of it CPU); realtime
 # runs that must keep the 1 kHz wall clock without a dropped sample (under ASan on the loaded
 # machine the loop fell 0.47 s behind, the estimator 21 samples).
-TIMED_TESTS='SimLoopTest.FastDoesNotSleep|ConfigReader.SixteenMegabyteConfigLoadsWithinSixtySeconds|SimLoopTest.RealtimeKeepsTheWallClockAndNeverWaits|DegradationTest.StartHandshakeLosesNoSampleWhenTheEstimatorComesLate|ServiceTest.EstimatorKilledAndRestartedDuringRealtimeRun|SimServerDdsTest.RealtimeSurvivesEstimatorRestartWithoutBlocking'
+TIMED_TESTS='ConfigReader.SixteenMegabyteConfigLoadsWithinSixtySeconds|SimLoopTest.RealtimeKeepsTheWallClockAndNeverWaits|DegradationTest.StartHandshakeLosesNoSampleWhenTheEstimatorComesLate|ServiceTest.EstimatorKilledAndRestartedDuringRealtimeRun|SimServerDdsTest.RealtimeSurvivesEstimatorRestartWithoutBlocking'
 # The scripted end-to-end tests, normal build only (see above).
 SCRIPTED_TESTS='^evaluate_short_trot$|^robustness_tiny_matrix$|^netns_|^web_|^install_uses_installed_data$|^wheel_replay_|^config_docs_up_to_date$'
 

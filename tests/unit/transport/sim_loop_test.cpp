@@ -146,7 +146,7 @@ TEST_F(SimLoopTest, FastDoesNotSleep) {
   std::printf("fast: %ld voluntary context switches in 500 ticks\n", switches);
   EXPECT_LT(switches, 250);
   received += loop.Finish(0.5, e, 64);
-  // The estimator's reader keeps 100 samples: a burst faster than it can answer may lose some.
+  // The estimator's reader keeps 64 samples: a burst faster than it can answer may lose some.
   EXPECT_GT(received, 0);
 }
 
