@@ -92,15 +92,15 @@ int main(int argc, char** argv) {
     legwheel::SetLogLevel(log_level);
     // Before any thread exists: Cyclone's threads get the locked-memory stack size.
     if (lock_memory) {
-      const legwheel::transport::MemoryLockResult locked =
-          legwheel::transport::LockProcessMemory();
+      const legwheel::transport::MemoryLockResult locked = legwheel::transport::LockProcessMemory();
       if (locked.applied) {
         log->info("memory locked in RAM (thread stacks {} KiB)",
                   legwheel::transport::kLockedThreadStackBytes / 1024);
       } else {
-        log->warn("memory not locked ({}); pages may fault on the sample path "
-                  "(--lock-memory false silences this)",
-                  locked.reason);
+        log->warn(
+            "memory not locked ({}); pages may fault on the sample path "
+            "(--lock-memory false silences this)",
+            locked.reason);
       }
     }
     const legwheel::RobotDescription robot = legwheel::LoadRobotDescription(robot_path);

@@ -54,8 +54,7 @@ TEST(ControllerView, AnOlderEstimateArrivingLateDoesNotReplaceANewerOne) {
 
 TEST(ControllerView, EstimatesMarkedStaleAreNeverUsed) {
   const auto truth = Truth(6);
-  const std::vector<ContactEstimate> received = {Answer(1, 1.0),
-                                                 Answer(2, 2.0, kEstimateStale)};
+  const std::vector<ContactEstimate> received = {Answer(1, 1.0), Answer(2, 2.0, kEstimateStale)};
   const std::vector<EstimateArrival> arrivals = {{1, 1}, {2, 3}};
   ControllerViewGaps gaps;
   const auto view = ControllerView(truth, received, arrivals, 0.0, &gaps);
@@ -82,8 +81,7 @@ TEST(ControllerView, NegativeAgeLimitIsRefused) {
 }
 
 TEST(AnsweredBySeq, KeepsTheFirstAnswerOfEachSeqSortedBySeq) {
-  const std::vector<ContactEstimate> received = {Answer(5, 1.0), Answer(3, 2.0),
-                                                 Answer(5, 3.0)};
+  const std::vector<ContactEstimate> received = {Answer(5, 1.0), Answer(3, 2.0), Answer(5, 3.0)};
   const auto answered = AnsweredBySeq(received);
   ASSERT_EQ(answered.size(), 2u);
   EXPECT_EQ(answered[0].seq, 3u);

@@ -33,7 +33,7 @@ std::vector<ContactEstimate> AnsweredBySeq(const std::vector<ContactEstimate>& r
 /// What the controller's view left uncovered, beyond the samples before the first estimate.
 struct ControllerViewGaps {
   uint64_t estimates_stale_skipped = 0;  ///< estimates the simulator marked kEstimateStale
-  uint64_t samples_too_old = 0;  ///< samples whose newest estimate was older than the limit
+  uint64_t samples_too_old = 0;          ///< samples whose newest estimate was older than the limit
 };
 
 /// The controller's view: one estimate per truth sample, relabelled with that sample's seq and
