@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -28,6 +29,7 @@ Result RunProgram(std::vector<std::string> args) {
   Result r;
   r.status = p.Wait(120.0);
   r.log = p.Log();
+  std::remove(log.c_str());  // kept in r.log, which every failure message prints
   return r;
 }
 
@@ -167,6 +169,7 @@ TEST(SimServerCli, ConditionFlagsReachSummaryJson) {
         "\"viscous_nms\": 0.02", "\"rate_amplitude\": 0.05"}) {
     EXPECT_NE(json.find(member), std::string::npos) << member << " not in\n" << json;
   }
+  std::filesystem::remove_all(dir);
 }
 
 // --- estimator_service ---------------------------------------------------------------------
@@ -195,6 +198,7 @@ TEST(EstimatorReplayCli, UnwritableJsonFailsBeforeTheRun) {
   EXPECT_NE(r.log.find("--json /nonexistent/x.json"), std::string::npos) << r.log;
   EXPECT_EQ(r.log.find("samples from"), std::string::npos) << "ran before failing: " << r.log;
   EXPECT_EQ(r.log.find("metrics written"), std::string::npos) << r.log;
+  std::filesystem::remove_all(dir);
 }
 
 // --- model_info ----------------------------------------------------------------------------

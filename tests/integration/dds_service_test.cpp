@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <string>
 #include <thread>
@@ -107,8 +108,12 @@ std::string RecordTrotWithSimServer() {
 // sim_server's trot when sim_server is built (or LEGWHEEL_TEST_RECORDING), else synthetic.
 TEST_F(ServiceTest, LockstepTrotEverySampleAnsweredAndEqualsOfflineReplay) {
   std::string source;
-  const std::vector<SensorSample> samples =
-      test::TrotSamplesOrRecording(5000, &source, RecordTrotWithSimServer());
+  const std::string recorded = RecordTrotWithSimServer();
+  const std::vector<SensorSample> samples = test::TrotSamplesOrRecording(5000, &source, recorded);
+  if (!recorded.empty()) {  // read into memory: the recording is not needed any more
+    std::filesystem::remove_all(recorded);
+    std::filesystem::remove(recorded + ".log");
+  }
   ASSERT_EQ(samples.size(), 5000u) << source;
   auto service = StartService(options_.ns, 0);
   transport::SimBridge bridge(options_);
