@@ -85,7 +85,7 @@ struct Estimator::Impl {
     warmup_samples =
         static_cast<long>(std::ceil(c.observer.warmup_time_constants / lambda / c.sample_period_s));
     stop_tol_rad = c.detector.stop_theta_tol_rad;
-    stop_activity_zero = JointRowActivity(c.detector.stop_activity_cutoff_hz, c.sample_period_s);
+    stop_activity = JointRowActivity(c.detector.stop_activity_cutoff_hz, c.sample_period_s);
     // Online adaptation (adaptation.hpp): the final detector's pipeline only.
     const AdaptationConfig& a = c.adaptation;
     adapt = a.enabled && c.detector.mode == DetectorMode::kFinal;
@@ -109,7 +109,7 @@ struct Estimator::Impl {
     noise_est.Reset();
     payload_est.Reset();
     ground.Reset();
-    stop_activity = stop_activity_zero;
+    stop_activity.Reset();
     ground_tick = 0;
     ground_leg = 0;
     for (auto& p : ground_p_W) p.setZero();
@@ -456,7 +456,7 @@ struct Estimator::Impl {
   VecQ p, h;                                              // stage 5
   long samples = 0;                                       // stage 5: since the last reset
   StopLegs stop;                                          // stage 6
-  JointRowActivity stop_activity, stop_activity_zero;     // stage 6 (and its reset state)
+  JointRowActivity stop_activity;                         // stage 6
   std::array<double, kNumLegs> paper_score{};             // stage 6
   std::array<LegContactDetector, kNumLegs> detectors;     // stage 6
   Localiser localiser;                                    // stage 7: the loaded legs

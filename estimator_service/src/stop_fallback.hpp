@@ -41,6 +41,8 @@ class JointRowActivity {
   JointRowActivity() = default;
   /// Needs cutoff_hz > 0 and sample_period_s > 0 (s). Starts at 0 for every leg.
   JointRowActivity(double cutoff_hz, double sample_period_s);
+  /// Back to 0 for every leg.
+  void Reset() { nm_.fill(0.0); }
   /// Reads the theta and beta rows of tau_hat (N m), one sample. No allocation.
   void Update(const VecQ& tau_hat);
   /// Returns the filtered activity of `leg` (0-3), N m.

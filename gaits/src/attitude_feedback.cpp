@@ -3,17 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "legwheel/attitude.hpp"
 #include "legwheel/gaits/gait_plan.hpp"
 #include "legwheel/leg_ik.hpp"
 #include "legwheel/rim.hpp"
 
 namespace legwheel::gaits {
-
-void RollPitchOf(const std::array<double, 4>& q, double* roll_rad, double* pitch_rad) {
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  *roll_rad = std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
-  *pitch_rad = std::asin(std::clamp(2.0 * (w * y - z * x), -1.0, 1.0));
-}
 
 AttitudeFeedbackLoop::AttitudeFeedbackLoop(const RobotDescription& robot, const Gait& gait)
     : robot_(robot), fb_(gait.feedback), stand_height_m_(gait.stand_height_m) {

@@ -8,13 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace legwheel::sim {
+#include "legwheel/attitude.hpp"
 
-void RollPitch(const std::array<double, 4>& q, double* roll, double* pitch) {
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  *roll = std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
-  *pitch = std::asin(std::clamp(2.0 * (w * y - z * x), -1.0, 1.0));
-}
+namespace legwheel::sim {
 
 RunSummary::RunSummary(const SimConfig& config, double total_weight_n, double commanded_speed_mps)
     : config_(config),
@@ -81,7 +77,7 @@ void RunSummary::Add(const TickOutput& tick, double closure_error_m) {
   max_closure_m_ = std::max(max_closure_m_, closure_error_m);
   sum_closure_m_ += closure_error_m;
   double roll, pitch;
-  RollPitch(t.q_WB, &roll, &pitch);
+  RollPitchOf(t.q_WB, &roll, &pitch);
   max_roll_ = std::max(max_roll_, std::abs(roll));
   max_pitch_ = std::max(max_pitch_, std::abs(pitch));
   // Height of the terrain under the body COM.

@@ -9,10 +9,13 @@
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <initializer_list>
 #include <vector>
 
 #include "legwheel/sim/obstacle_layout.hpp"
+#include "legwheel/units.hpp"
 
 namespace legwheel::sim {
 namespace {
@@ -100,25 +103,29 @@ void AddBlock(const TerrainConfig& t, double x0, double x1, double h, double e, 
   AddTerrainPiece(t, std::move(box), X, w);
 }
 
-// A bump on the ground across y0..y1: a ramp up from x0 (slope o.ramp_slope_deg: a wheel in
-// wheel mode cannot climb a sharp 4 cm edge with the tyre's friction), a flat top h high up to
-// x0 + o.bump_length_m, and a sharp drop there, off which the wheels fall.
-void AddBump(const TerrainConfig& t, const ObstaclesConfig& o, double x0, double h, double y0,
-             double y1, BulletWorld* w) {
-  const double x_top = x0 + h / std::tan(o.ramp_slope_deg * M_PI / 180.0);
-  const double x1 = x0 + o.bump_length_m;
+// A prism fixed to the ground across y0..y1 whose cross-section is the convex polygon `xz`
+// ((x, z) points, m), without collision margin (its faces are where the contacts are).
+void AddPrism(const TerrainConfig& t, std::initializer_list<std::array<double, 2>> xz, double y0,
+              double y1, BulletWorld* w) {
   auto hull = std::make_unique<btConvexHullShape>();
   for (double y : {y0, y1}) {
-    hull->addPoint(btVector3(x0, y, 0.0), false);
-    hull->addPoint(btVector3(x_top, y, h), false);
-    hull->addPoint(btVector3(x1, y, h), false);
-    hull->addPoint(btVector3(x1, y, 0.0), false);
+    for (const auto& p : xz) hull->addPoint(btVector3(p[0], y, p[1]), false);
   }
   hull->recalcLocalAabb();
   hull->setMargin(0.0);
   btTransform X;
   X.setIdentity();
   AddTerrainPiece(t, std::move(hull), X, w);
+}
+
+// A bump on the ground across y0..y1: a ramp up from x0 (slope o.ramp_slope_deg: a wheel in
+// wheel mode cannot climb a sharp 4 cm edge with the tyre's friction), a flat top h high up to
+// x0 + o.bump_length_m, and a sharp drop there, off which the wheels fall.
+void AddBump(const TerrainConfig& t, const ObstaclesConfig& o, double x0, double h, double y0,
+             double y1, BulletWorld* w) {
+  const double x_top = x0 + h / std::tan(DegToRad(o.ramp_slope_deg));
+  const double x1 = x0 + o.bump_length_m;
+  AddPrism(t, {{x0, 0.0}, {x_top, h}, {x1, h}, {x1, 0.0}}, y0, y1, w);
 }
 
 // The wheel-mode obstacle course o: bumps (full width or one track), then two platforms with a
@@ -138,18 +145,8 @@ void AddObstacles(const TerrainConfig& t, const ObstaclesConfig& o, BulletWorld*
   const double x1 = x0 + o.bump_length_m + o.gap_m;
   const double x2 = x1 + o.platform_length_m;
   AddBlock(t, x1, x2, o.platform_height_m, o.edge_radius_m, w);
-  const double x3 = x2 + o.platform_height_m / std::tan(o.ramp_slope_deg * M_PI / 180.0);
-  auto ramp = std::make_unique<btConvexHullShape>();
-  for (double y : {-kHalfWidth, kHalfWidth}) {
-    ramp->addPoint(btVector3(x2, y, 0.0), false);
-    ramp->addPoint(btVector3(x2, y, o.platform_height_m), false);
-    ramp->addPoint(btVector3(x3, y, 0.0), false);
-  }
-  ramp->recalcLocalAabb();
-  ramp->setMargin(0.0);
-  btTransform X;
-  X.setIdentity();
-  AddTerrainPiece(t, std::move(ramp), X, w);
+  const double x3 = x2 + o.platform_height_m / std::tan(DegToRad(o.ramp_slope_deg));
+  AddPrism(t, {{x2, 0.0}, {x2, o.platform_height_m}, {x3, 0.0}}, -kHalfWidth, kHalfWidth, w);
 }
 
 }  // namespace

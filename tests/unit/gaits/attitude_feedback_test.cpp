@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "gait_test_util.hpp"
+#include "legwheel/attitude.hpp"
 #include "legwheel/gaits/gait_plan.hpp"
 
 namespace legwheel::gaits {

@@ -11,10 +11,6 @@
 
 namespace legwheel::gaits {
 
-/// Roll and pitch (rad) of an attitude quaternion (w, x, y, z), Z-Y-X Euler angles: pitch > 0
-/// nose down, roll > 0 left side up.
-void RollPitchOf(const std::array<double, 4>& q_WB, double* roll_rad, double* pitch_rad);
-
 /// Height of the upper rim of lower_rim's side (upper L for lower L, upper R for lower R) above
 /// the lower rim, each at its lowest point along the body's vertical (hip frame -z), m, at
 /// (theta, beta). Near 0 or below, the leg stands on both rims (two contacts ~0.1 m apart).

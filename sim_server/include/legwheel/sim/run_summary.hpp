@@ -87,7 +87,4 @@ class RunSummary {
   std::vector<gaits::PhaseWindow> windows_;
 };
 
-/// Roll and pitch (ZYX Euler) of a (w, x, y, z) quaternion, rad.
-void RollPitch(const std::array<double, 4>& q_WB, double* roll, double* pitch);
-
 }  // namespace legwheel::sim
