@@ -19,7 +19,7 @@ timing:
   duty_factor: 0.8
   phase_offset: [0.75, 0.25, 0.5, 0.0]
 motion:
-  speed_mps: 0.06
+  speed_mps: 0.10
   stand_height_m: 0.27
   swing_height_m: 0.03      # toe clearance above the higher of the two treads
 stance:
@@ -37,13 +37,16 @@ climb:
   end_x_m: 0                # 0: stop with the rear hips 0.15 m past the last nosing
   pitch_gain: 1.0
   keep_com_inside: true     # shift the body fore-aft so the COM stays com_margin_m inside the
-  com_margin_m: 0.0         #   support polygon of the planned footholds (more needs more reach)
+  com_margin_m: 0.04        #   support polygon of the planned footholds (more needs more reach)
   stance_press_m: 0.0       # toe targets this far below the tread in stance (keeps legs loaded)
   foothold_tilt: 0.0        # 0: footholds below the hips in the world, 1: along body -z
   rim_on_edge: true         # a leg whose touch-down hip is within [-edge_before_m, edge_after_m]
-  edge_before_m: 0.25       #   of a riser it has not climbed rests an upper rim on its nosing
+  edge_before_m: 0.06       #   of a riser it has not climbed rests an upper rim on its nosing
   edge_after_m: 0.10
   edge_radius_m: 0.01       # nosing rounding (sim.yaml terrain.stairs.edge_radius)
+  stride_m: 0.12
+  swing_time_s: 1.0
+  edge_normal_deg: 25
   closed_loop: false        # true: re-anchor stances on leg odometry, wait for touch-downs (measured worse)
 start:
   delay_s: 0.2

@@ -495,8 +495,8 @@ class ClimbPlanner {
 void PlanClimb(const RobotDescription& robot, GaitPlan* plan) {
   plan->rho_m = robot.linkage.r;
   const Gait asked = plan->gait;
-  if (asked.climb.rim_on_edge) {  // the rim-on-edge climb plans the file's values only
-    ClimbPlanner(robot, plan).Run();
+  if (asked.climb.rim_on_edge) {  // the paper's climb: its own stop-and-shift sequence
+    PlanRimClimb(robot, plan);
     return;
   }
   // Stairs steeper than kMaxPitchRad: the body pitches less than the stair (the plan pitches

@@ -20,6 +20,10 @@ inline double SmoothStep(double u) {
 /// Plans the stair climb into plan->timeline (see climb_plan.cpp).
 void PlanClimb(const RobotDescription& robot, GaitPlan* plan);
 
+/// Plans the rim-on-edge stair climb (climb.rim_on_edge) into plan->timeline: the
+/// stop-and-shift sequence of rim_climb_plan.cpp.
+void PlanRimClimb(const RobotDescription& robot, GaitPlan* plan);
+
 /// Newton in (theta, beta) from *angles so that tyre point (segment, alpha) lies at p_target_H
 /// (hip frame, m). Writes the solution and returns true when it converged within the linkage's
 /// range (rim_on_edge.cpp).

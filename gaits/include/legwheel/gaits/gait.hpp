@@ -55,6 +55,12 @@ struct ClimbParams {
   double edge_before_m = 0.13;  ///< window of touch-down hip x behind the riser face, m
   double edge_after_m = 0.06;   ///< ... and in front of it, m
   double edge_radius_m = 0.01;  ///< rounding radius of the simulated nosings, m
+  /// Rim on the edge: the stop-and-shift sequence (rim_climb_plan.cpp). Each swing moves a
+  /// foothold about stride_m ahead, takes swing_time_s, and a rim stays on a nosing only while
+  /// its contact normal is within edge_normal_rad of the vertical.
+  double stride_m = 0.12;
+  double swing_time_s = 1.0;
+  double edge_normal_rad = 25.0 * M_PI / 180.0;
   /// Run the plan closed-loop on proprioception (climb_feedback.hpp): stances re-anchored
   /// where the legs touched down, swings aimed from the estimated body, the plan's clock slowed
   /// while the body lags or a leg waits for its touch-down.
