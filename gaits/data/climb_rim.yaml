@@ -52,5 +52,5 @@ start:
   delay_s: 0.2
   ramp_s: 1.0
 limits:                     # the stairs it plans on (it climbs none yet); others are refused
-  stair_rise_m: [0.12, 0.16]  # below 0.12 no upper rim rests on a nosing or the toes go out
+  stair_rise_m: [0.10, 0.12]  # below 0.12 no upper rim rests on a nosing or the toes go out
   stair_run_m: [0.30, 0.30]   #   of reach; 0.28 and 0.32 fail at some rise in that range

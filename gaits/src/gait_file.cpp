@@ -92,10 +92,11 @@ void VisitClimb(ConfigVisitor& v, Gait& g) {
            c.edge_radius_m, 0.0, 0.03);
   v.Number({"climb.stride_m", "m", "rim on edge: how far a swing moves a foothold ahead"},
            c.stride_m, 0.04, 0.3);
-  v.Number({"climb.swing_time_s", "s", "rim on edge: duration of one leg's swing"},
-           c.swing_time_s, 0.2, 5.0);
-  v.Angle({"climb.edge_normal_deg", "deg", "rim on edge: largest nosing normal angle from vertical"},
-          c.edge_normal_rad, 0.0, 60.0);
+  v.Number({"climb.swing_time_s", "s", "rim on edge: duration of one leg's swing"}, c.swing_time_s,
+           0.2, 5.0);
+  v.Angle(
+      {"climb.edge_normal_deg", "deg", "rim on edge: largest nosing normal angle from vertical"},
+      c.edge_normal_rad, 0.0, 60.0);
   v.Bool({"climb.closed_loop", "", "re-anchor footholds on leg odometry, wait for touch-downs"},
          c.closed_loop);
 }

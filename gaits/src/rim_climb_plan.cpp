@@ -30,8 +30,8 @@ constexpr double kThetaMargin = 3.0 * M_PI / 180.0;  // stance theta kept off th
 constexpr double kMinClearance = 0.003;              // rest of a stance leg off the stair, m
 constexpr double kMaxEdgeThetaRad = 135.0 * M_PI / 180.0;  // a rim laid on a nosing: not wider
 constexpr double kPivotStepRad = 0.2;  // a rim met in stance closes its last mm in one step
-constexpr double kPivotMinUp = 0.5;  // a rim met in stance: normal within 60 deg of vertical
-constexpr int kMaxSwings = 400;                      // a sequence that long does not progress
+constexpr double kPivotMinUp = 0.5;    // a rim met in stance: normal within 60 deg of vertical
+constexpr int kMaxSwings = 400;        // a sequence that long does not progress
 
 // One stance of a leg: a toe on a tread (p_W: toe centre G) or a rim point on a nosing (p_W:
 // the rounding's centre; the tyre touches it at edge_radius_m from there).
@@ -193,8 +193,7 @@ class RimClimbPlanner {
       if (!ik.ok()) return false;
       a = ik.angles;
       // The rest of the leg off the stair (a risers' face or nosing ahead of the toe).
-      if (LegStairClearance(robot_, s_, a, HipW(leg, b), b.pitch, h->p_W, 0.035) <
-          kMinClearance) {
+      if (LegStairClearance(robot_, s_, a, HipW(leg, b), b.pitch, h->p_W, 0.035) < kMinClearance) {
         return false;
       }
     } else {
@@ -342,8 +341,8 @@ class RimClimbPlanner {
             return up;
           }
         }
-        return toe(std::max(holds_[leg].edge ? -1e9 : holds_[leg].p_W.x(),
-                            riser - c_.edge_margin_m));
+        return toe(
+            std::max(holds_[leg].edge ? -1e9 : holds_[leg].p_W.x(), riser - c_.edge_margin_m));
       }
     }
     // A tread: clear of the nosing behind and of the riser ahead, and within reach (pulled back
@@ -497,8 +496,8 @@ class RimClimbPlanner {
           out.contact_segment = h.segment;
           if (h.edge) {
             out.contact_alpha_rad = h.alpha_rad;
-            const RimPoint p =
-                ComputeRimPoint(robot_.linkage, h.segment, h.alpha_rad, h.a.theta_rad, h.a.beta_rad);
+            const RimPoint p = ComputeRimPoint(robot_.linkage, h.segment, h.alpha_rad,
+                                               h.a.theta_rad, h.a.beta_rad);
             out.p_HoC_H = p.p_H;
             ++upper_samples_;
           } else {
@@ -527,21 +526,39 @@ class RimClimbPlanner {
   const Gait g_;
   const StairGeometry s_;
   const ClimbParams c_;
-  double x_ = 0.0;                  // body COM x now, m
-  std::array<Hold, kNumLegs> holds_;  // each leg's current (or last) stance
+  double x_ = 0.0;                       // body COM x now, m
+  std::array<Hold, kNumLegs> holds_;     // each leg's current (or last) stance
   std::array<int, kNumLegs> climbed_{};  // risers each leg has climbed
-  long upper_samples_ = 0;          // planned stance samples on an upper rim
-  double margin_ = 0.0;             // COM margin of the current swing, m
-  double d_lo_ = 0.0, d_hi_ = 0.0;  // toe distances from the hip the swings keep within, m
+  long upper_samples_ = 0;               // planned stance samples on an upper rim
+  double margin_ = 0.0;                  // COM margin of the current swing, m
+  double d_lo_ = 0.0, d_hi_ = 0.0;       // toe distances from the hip the swings keep within, m
 };
 
 }  // namespace
 
 void PlanRimClimb(const RobotDescription& robot, GaitPlan* plan) {
   plan->rho_m = robot.linkage.r;
-  for (auto& tl : plan->timeline) tl.clear();
-  plan->body_timeline.clear();
-  RimClimbPlanner(robot, plan).Run();
+  const Gait asked = plan->gait;
+  // A stair the file's values stall on: the toes wait closer to the risers (a lower rise lets the
+  // leg come nearer before its rim meets the nosing). The first that plans wins.
+  std::string first_error;
+  for (double closer_m : {0.0, 0.02}) {
+    plan->gait = asked;
+    plan->gait.climb.edge_margin_m = asked.climb.edge_margin_m - closer_m;
+    for (auto& tl : plan->timeline) tl.clear();
+    plan->body_timeline.clear();
+    try {
+      RimClimbPlanner(robot, plan).Run();
+      return;
+    } catch (const ConfigError& e) {
+      if (first_error.empty()) first_error = e.what();
+    }
+  }
+  plan->gait = asked;
+  throw ConfigError(first_error +
+                    " (also with the toes waiting 0.02 m closer to the risers; the stairs this "
+                    "climb plans are limits.stair_rise_m / stair_run_m in " +
+                    asked.source + ")");
 }
 
 }  // namespace legwheel::gaits

@@ -16,7 +16,9 @@ namespace {
 
 using test::Robot;
 
-GaitPlan RimPlan() { return MakeGaitPlan(Robot(), LoadGait(GaitFilePath("climb_rim"))); }
+// The toe climb's plan (the rim climb's rims meet their nosings in stance, which the
+// controller's re-anchoring does not follow).
+GaitPlan ClimbPlan() { return MakeGaitPlan(Robot(), LoadGait(GaitFilePath("climb"))); }
 
 // The sensor sample of a robot exactly on the plan at plan time t: encoders at the planned
 // angles, IMU pitch of the planned body, each stance leg carrying `load_n` vertically at its
@@ -57,7 +59,7 @@ LegAngles Commanded(const std::array<double, kNumMotors>& m, int leg) {
 // Fed the sensors of a robot on the plan, the controller commands the plan (RMS under 1 deg)
 // and its clock keeps the plan's time, over the whole climb.
 TEST(ClimbFeedback, RobotOnThePlanGetsThePlanBack) {
-  const GaitPlan plan = RimPlan();
+  const GaitPlan plan = ClimbPlan();
   ClimbFeedback fb(Robot(), plan);
   std::array<double, kNumMotors> cmd{};
   double worst = 0.0, worst_t = 0.0, sum_sq = 0.0;
@@ -84,7 +86,7 @@ TEST(ClimbFeedback, RobotOnThePlanGetsThePlanBack) {
 // When the robot stays where it was at t = 5 s while the plan moves on, the estimated body
 // lags and the plan's clock slows to a fifth.
 TEST(ClimbFeedback, LaggingBodySlowsThePlan) {
-  const GaitPlan plan = RimPlan();
+  const GaitPlan plan = ClimbPlan();
   ClimbFeedback fb(Robot(), plan);
   std::array<double, kNumMotors> cmd{};
   for (double t = 0.0; t < 5.0; t += 1e-3) fb.Command(t, OnPlan(plan, t, 60.0), &cmd);
@@ -98,7 +100,7 @@ TEST(ClimbFeedback, LaggingBodySlowsThePlan) {
 // A leg the plan puts in stance that carries no load stops the plan's clock (after a short
 // grace) while it descends.
 TEST(ClimbFeedback, LegWithoutTouchDownStopsTheClock) {
-  const GaitPlan plan = RimPlan();
+  const GaitPlan plan = ClimbPlan();
   // First touch-down of LH after the start.
   const auto& tl = plan.timeline[kLH];
   size_t k = 1;

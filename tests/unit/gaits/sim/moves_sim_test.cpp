@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "legwheel/gaits/command_source.hpp"
 #include "legwheel/sim/obstacle_layout.hpp"
@@ -100,6 +101,36 @@ TEST(ClimbSim, ClimbsThreeStepsOfTheHighestMeasuredRise) {
   const RunSummary s = RunScenario("climb", cfg, {}, 40.0);
   EXPECT_FALSE(s.Fell());
   EXPECT_EQ(s.StepsClimbed(), 3);
+}
+
+// The rim-on-edge climb on the default stair (3 x 0.12 m, run 0.30 m), run once for the tests
+// below (about 110 s simulated).
+const RunSummary& RimClimbOnTheDefaultStair() {
+  static const RunSummary s = [] {
+    SimConfig cfg = LoadSimConfig(DefaultConfigPath("sim.yaml"));
+    cfg.terrain.type = TerrainType::kStairs;
+    cfg.terrain.stairs.height_m = 0.12;
+    cfg.terrain.stairs.depth_m = 0.30;
+    return RunScenario("climb_rim", cfg, {}, 150.0);
+  }();
+  return s;
+}
+
+// The rim-on-edge climb gets all four legs onto the top tread without a fall.
+TEST(ClimbRimSim, ClimbsThreeStepsOfTheDefaultStair) {
+  const RunSummary& s = RimClimbOnTheDefaultStair();
+  EXPECT_FALSE(s.Fell());
+  EXPECT_EQ(s.StepsClimbed(), 3);
+}
+
+// Upper rims carry a share of the climb's stance samples (the rims on the nosings; measured
+// 10.7 %, the toe climb has 6.9 % on upper_L only).
+TEST(ClimbRimSim, UpperRimsCarryATenthOfTheStanceOnTheDefaultStair) {
+  const RunSummary& s = RimClimbOnTheDefaultStair();
+  const double upper =
+      s.SegmentFraction(RimSegment::kUpperL) + s.SegmentFraction(RimSegment::kUpperR);
+  std::printf("[ info ] climb_rim: upper-rim share of stance samples %.3f\n", upper);
+  EXPECT_GT(upper, 0.09);
 }
 
 // A run far slower than commanded, or with a leg in stance far longer than planned, is named.
