@@ -1,25 +1,24 @@
 # Stair climb with the rim on the edge, as the paper's climb (Sec. IV: "the robot utilizes its
-# upper rim for contact"): the static walk of climb.yaml, but at every riser each leg lays its
-# front upper rim on the nosing for one stance and pivots over it (climb.rim_on_edge); the other
-# footholds are toes on the treads. Planned on the default 3 x 0.12 m stair (all twelve rim
-# stances, 19 % of the planned stance samples on an upper rim); in the simulator it does NOT
-# climb: seeds 1-3 (open loop, so alike), no fall, steps_climbed 0, 13.3 % upper-rim stance; the
-# front legs get over the first riser, then the body slides back at the second. Measured in
-# truth.csv: the robot stands on a diagonal pair half the time on the flat (the three-leg COM
-# sits on the support triangle's diagonal, com_margin_m 0; 0.03-0.05 does not plan), and the
-# pivoting rims push back on the nosings (mean (-40, 65) N in x, z; backward 89 % of the time).
-# climb.closed_loop (leg odometry, re-anchored stances, waits for touch-downs) falls on seeds
-# 1-3, so it is off. Details: docs/gaits.md, "The climbs".
+# upper rim for contact"), planned as a stop-and-shift sequence after the robot group's
+# StairClimb (gaits/src/rim_climb_plan.cpp): one leg swings at a time while the body stands;
+# before each swing the body shifts on all four legs until the COM is com_margin_m inside the
+# other three's triangle. At every riser a leg lays an upper rim on the nosing from above (the
+# contact normal within edge_normal_deg of the vertical) or, where its waiting toe's rim runs
+# into the nosing, takes the nosing on that rim in stance and turns over it; toes on the treads
+# in between. Measured (seeds 1-3, 11, 12; open loop, so the seeds change only the noise): the
+# default 3 x 0.12 m stair climbed, steps_climbed 3, no fall, 109.5 s; 10.7 % of the stance
+# samples on an upper rim; final detector 97.9 / 92.0 %, contact RMS 27-28 mm. Rise 0.10 m climbs
+# too (seed 1). Details and what does not plan: docs/gaits.md, "The climbs".
 # The stair must match the simulator's (config/sim.yaml terrain.stairs); the body COM
 # starts at x = 0.
 name: climb_rim
 kind: climb
 timing:
-  period_s: 2.0             # short strides: a rim pinned on a nosing pivots over ~0.1 m of hip travel
+  period_s: 2.0             # unused by the sequence (timing: climb.swing_time_s, speed_mps)
   duty_factor: 0.8
   phase_offset: [0.75, 0.25, 0.5, 0.0]
 motion:
-  speed_mps: 0.10
+  speed_mps: 0.10           # body speed in the shifts (the plan's mean, 0.015, is reported)
   stand_height_m: 0.27
   swing_height_m: 0.03      # toe clearance above the higher of the two treads
 stance:
@@ -32,25 +31,26 @@ stairs:
   start_x_m: 0.6            # x of the first riser in the world
   top_depth_m: 1.5
 climb:
-  edge_margin_m: 0.13       # toe centre at least this far in front of a riser face
+  edge_margin_m: 0.13       # a waiting toe's centre this far in front of a riser face
   nosing_margin_m: 0.04     # and this far behind a tread's front edge
   end_x_m: 0                # 0: stop with the rear hips 0.15 m past the last nosing
   pitch_gain: 1.0
-  keep_com_inside: true     # shift the body fore-aft so the COM stays com_margin_m inside the
-  com_margin_m: 0.04        #   support polygon of the planned footholds (more needs more reach)
+  keep_com_inside: true     # (the sequence always does)
+  com_margin_m: 0.04        # COM this far inside the three stance legs' triangle at every swing
   stance_press_m: 0.0       # toe targets this far below the tread in stance (keeps legs loaded)
   foothold_tilt: 0.0        # 0: footholds below the hips in the world, 1: along body -z
-  rim_on_edge: true         # a leg whose touch-down hip is within [-edge_before_m, edge_after_m]
-  edge_before_m: 0.06       #   of a riser it has not climbed rests an upper rim on its nosing
-  edge_after_m: 0.10
+  rim_on_edge: true         # the stop-and-shift sequence with rims on the nosings
+  edge_before_m: 0.06       # a rim is laid on a nosing from above once the hip is within
+  edge_after_m: 0.10        #   [-edge_before_m, +edge_after_m] of the riser
   edge_radius_m: 0.01       # nosing rounding (sim.yaml terrain.stairs.edge_radius)
-  stride_m: 0.12
+  stride_m: 0.12            # a new foothold lies stride_m / 2 ahead of the hip
   swing_time_s: 1.0
-  edge_normal_deg: 25
-  closed_loop: false        # true: re-anchor stances on leg odometry, wait for touch-downs (measured worse)
+  edge_normal_deg: 25       # rim laid from above: nosing normal within this of the vertical
+  closed_loop: false        # the closed loop does not follow a rim met in stance: keep off
 start:
   delay_s: 0.2
   ramp_s: 1.0
-limits:                     # the stairs it plans on (it climbs none yet); others are refused
-  stair_rise_m: [0.10, 0.12]  # below 0.12 no upper rim rests on a nosing or the toes go out
-  stair_run_m: [0.30, 0.30]   #   of reach; 0.28 and 0.32 fail at some rise in that range
+limits:                     # measured (seed 1, 3 steps, no fall); others are refused
+  stair_rise_m: [0.10, 0.12]  # 0.14, 0.16 at run 0.30 do not plan (the sequence stalls); 0.08
+                              #   plans and falls after 2 steps
+  stair_run_m: [0.30, 0.30]   # 0.35, 0.40 do not plan; 0.25 plans and falls after 1 step

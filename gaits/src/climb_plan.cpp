@@ -1,11 +1,8 @@
 // Stair climb: an open-loop static walk (lateral sequence) while the body follows the stair:
 // hip heights keep stand_height_m above the line through the tread centres and the body
 // pitches with it. Toe footholds are planned in the world on the step treads, clear of the
-// nosings and risers. With climb.rim_on_edge (the paper's climb) a leg whose stance comes near a
-// riser it has not climbed instead lays an upper rim on that riser's nosing: one material tyre
-// point (the alpha chosen below, fixed for the stance) stays on the edge while the hip moves on,
-// so the leg turns over the nosing like a wheel and lifts the body; its next foothold is on the
-// tread above. Everything is planned once on a 5 ms grid; the 1 kHz path interpolates. The
+// nosings and risers (climb.rim_on_edge, the paper's climb, is planned by rim_climb_plan.cpp).
+// Everything is planned once on a 5 ms grid; the 1 kHz path interpolates. The
 // body's world position is not measured: the plan trusts that the contacts do not slip
 // (climb.closed_loop runs it on proprioception instead: climb_feedback.hpp).
 #include <algorithm>
@@ -52,12 +49,6 @@ class ClimbPlanner {
     for (int leg = 0; leg < kNumLegs; ++leg) holds_of[leg] = Footholds(leg, t_body_stop, t_end);
     if (g_.climb.keep_com_inside) {
       ComputeShift(holds_of, n);
-      if (g_.climb.rim_on_edge) {
-        // Which stance goes on a nosing depends on where the shifted body puts the hips: plan
-        // the holds again on the shifted body, and the shift for those holds.
-        for (int leg = 0; leg < kNumLegs; ++leg) holds_of[leg] = Footholds(leg, t_body_stop, t_end);
-        ComputeShift(holds_of, n);
-      }
     }
     plan_.body_timeline.assign(n, {0.0, 0.0, 0.0});
     for (int k = 0; k < n; ++k) {
@@ -65,20 +56,6 @@ class ClimbPlanner {
       plan_.body_timeline[k] = {b.x, b.z, b.pitch};
     }
     plan_.body_height_m = Body(0.0).z;
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      for (Foothold& h : holds_of[leg]) {
-        if (h.edge) ChooseEdgePoint(leg, &h);
-      }
-    }
-    if (g_.climb.rim_on_edge) {
-      for (int leg = 0; leg < kNumLegs; ++leg) {
-        for (const Foothold& h : holds_of[leg]) edge_holds_ += h.edge;
-      }
-      if (edge_holds_ == 0) {
-        PlanFail(g_, "stand_height_m / stair geometry",
-                 "no stance of any leg can rest an upper rim on a nosing");
-      }
-    }
     double t_done = 0.0;
     // Toe targets in the hip frames first, so that a plan out of reach is reported as a whole.
     const double d_lo = ToeDistance(robot_.theta_min + 2.0 * M_PI / 180.0);
@@ -87,13 +64,11 @@ class ClimbPlanner {
     std::string where_min, where_max;
     std::array<std::vector<Vec2>, kNumLegs> targets;
     std::array<std::vector<bool>, kNumLegs> stances;
-    std::array<std::vector<const Foothold*>, kNumLegs> on_edge;  // edge stance: its hold
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const std::vector<Foothold>& holds = holds_of[leg];
       t_done = std::max(t_done, holds.back().t_td);
       targets[leg].resize(n);
       stances[leg].resize(n);
-      on_edge[leg].assign(n, nullptr);
       size_t j = 0;
       for (int k = 0; k < n; ++k) {
         const double t = k * kDt;
@@ -103,18 +78,10 @@ class ClimbPlanner {
         if (t >= holds[j].t_lo && j + 1 < holds.size()) {
           stance = false;
           const double s = (t - holds[j].t_lo) / (holds[j + 1].t_td - holds[j].t_lo);
-          p_W = SwingPoint(holds[j].SwingStart(), holds[j + 1].SwingEnd(), s);
+          p_W = SwingPoint(holds[j].p_W, holds[j + 1].p_W, s);
         }
         targets[leg][k] = WorldToHip(leg, Body(t), p_W);
-        if (!stance && g_.climb.rim_on_edge && targets[leg][k].norm() < d_lo + 0.005) {
-          // A swing off a nosing passes close to the hip: keep the toe just outside the fold.
-          targets[leg][k] *= (d_lo + 0.005) / targets[leg][k].norm();
-        }
         stances[leg][k] = stance;
-        if (stance && holds[j].edge) {
-          on_edge[leg][k] = &holds[j];
-          continue;  // a rim point on the nosing, not a toe target
-        }
         const double d = targets[leg][k].norm();
         std::ostringstream os;
         if (d < d_min || d > d_max)
@@ -139,31 +106,17 @@ class ClimbPlanner {
         LegSample& out = tl[k];
         out.stance = stances[leg][k];
         out.p_HoC_H = p_H;
-        if (const Foothold* h = on_edge[leg][k]) {
-          // Rim on the nosing: the hold's tyre point stays on the edge.
-          LegAngles a = (k > 0 && on_edge[leg][k - 1] == h) ? prev : h->a_td;
-          if (!TrackRimPoint(robot_, h->segment, h->alpha_rad, p_H, &a)) {
-            std::ostringstream os;
-            os << kLegNames[leg] << " at t = " << t << " s: the rim point on the nosing at ("
-               << h->p_W.x() << ", " << h->p_W.y() << ") is out of reach";
-            PlanFail(g_, "stand_height_m / stair geometry", os.str());
-          }
-          out.angles = a;
-          out.contact_alpha_rad = h->alpha_rad;
-          out.contact_segment = h->segment;
-        } else {
-          const IkResult ik = SolveToeIk(robot_, p_H);
-          if (!ik.ok()) {
-            std::ostringstream os;
-            os << kLegNames[leg] << " at t = " << t << " s: toe target (" << p_H.x() << ", "
-               << p_H.y() << ") in the hip frame: " << ToString(ik.status);
-            PlanFail(g_, "stand_height_m / stair geometry", os.str());
-          }
-          out.angles = ik.angles;
-          if (out.stance) out.contact_segment = RimSegment::kToe;
-          // Toe normal straight down in the world: beta plus the body pitch.
-          out.contact_alpha_rad = -(ik.angles.beta_rad + Body(t).pitch);
+        const IkResult ik = SolveToeIk(robot_, p_H);
+        if (!ik.ok()) {
+          std::ostringstream os;
+          os << kLegNames[leg] << " at t = " << t << " s: toe target (" << p_H.x() << ", "
+             << p_H.y() << ") in the hip frame: " << ToString(ik.status);
+          PlanFail(g_, "stand_height_m / stair geometry", os.str());
         }
+        out.angles = ik.angles;
+        if (out.stance) out.contact_segment = RimSegment::kToe;
+        // Toe normal straight down in the world: beta plus the body pitch.
+        out.contact_alpha_rad = -(ik.angles.beta_rad + Body(t).pitch);
         if (k > 0 && std::abs(out.angles.theta_rad - prev.theta_rad) > 0.1) {
           std::ostringstream os;
           os << kLegNames[leg] << " at t = " << t << " s: theta jumps from "
@@ -332,139 +285,7 @@ class ClimbPlanner {
       holds.push_back(h);
     }
     holds.back().t_lo = t_end + 1.0;
-    if (g_.climb.rim_on_edge) AssignEdges(leg, &holds);
     return holds;
-  }
-
-  // Rim on the edge: for every riser, the one stance of this leg (after the previous riser's,
-  // touch-down hip within [-edge_before_m, +edge_after_m] of the riser face) in which an
-  // upper rim rests best on the nosing becomes that riser's edge hold; the toe footholds before
-  // it stay in front of the riser, those after it behind the nosing.
-  void AssignEdges(int leg, std::vector<Foothold>* holds) const {
-    std::vector<Foothold>& h = *holds;
-    size_t j0 = 1;
-    for (int k = 1; k <= s_.num_steps; ++k) {
-      const double riser = s_.RiserX(k);
-      double best = -1e9;
-      size_t j_best = 0;
-      Foothold fit;
-      for (size_t j = j0; j + 1 < h.size(); ++j) {
-        const double hip_td = HipW(leg, Body(h[j].t_td)).x();
-        if (hip_td > riser + g_.climb.edge_after_m) break;
-        if (hip_td < riser - g_.climb.edge_before_m) continue;
-        Foothold c = h[j];
-        c.edge = true;
-        c.p_W = NosingPoint(k);
-        const double score = FitEdgePoint(leg, &c, 6.0 * M_PI / 180.0);
-        if (score > best) best = score, j_best = j, fit = c;
-      }
-      if (j_best == 0) continue;  // no stance near this riser (checked when the plan is final)
-      h[j_best] = fit;
-      for (size_t j = j0; j < j_best; ++j) {
-        if (h[j].edge) continue;
-        const double x = std::min(h[j].p_W.x(), riser - g_.climb.edge_margin_m);
-        h[j].p_W = Vec2(x, s_.HeightAt(x) + robot_.linkage.r - g_.climb.stance_press_m);
-      }
-      for (size_t j = j_best + 1; j < h.size(); ++j) {
-        const double x = std::max(h[j].p_W.x(), riser + g_.climb.nosing_margin_m);
-        h[j].p_W = Vec2(x, s_.HeightAt(x) + robot_.linkage.r - g_.climb.stance_press_m);
-      }
-      j0 = j_best + 1;
-    }
-  }
-
-  // The tyre point that rests on the rounded nosing of step k, m in {W}: on the rounding, 45 deg
-  // up and back from its centre (the rim comes from above and behind).
-  Vec2 NosingPoint(int k) const {
-    const double e = g_.climb.edge_radius_m;
-    const Vec2 centre(s_.RiserX(k) + e, k * s_.rise_m - e);
-    return centre + e * Vec2(-M_SQRT1_2, M_SQRT1_2);
-  }
-
-  // Picks the upper-rim point that rests on the hold's nosing for its whole stance: the one
-  // whose tyre normal points most steeply down onto the edge at its worst sample (the edge
-  // carries the leg mostly by normal force), among those that keep theta inside the linkage's
-  // range and the rest of the leg at least 5 mm off the stair (alpha on a grid of alpha_step).
-  // Fills the hold's segment, alpha, touch-down angles and toe positions; returns the score
-  // (the smaller of that normal's downward component and the clearance margin; -1e9: none).
-  double FitEdgePoint(int leg, Foothold* h, double alpha_step) const {
-    constexpr double kMargin = 4.0 * M_PI / 180.0;
-    double best = -1e9;
-    Foothold out = *h;
-    const int samples = std::max(2, static_cast<int>(std::ceil((h->t_lo - h->t_td) / (8 * kDt))));
-    const BodyPose b0 = Body(h->t_td);
-    const Vec2 p0_H = WorldToHip(leg, b0, h->p_W);
-    for (RimSegment seg : {RimSegment::kUpperL, RimSegment::kUpperR}) {
-      const SegmentFrame f = ComputeRimGeometry(robot_.linkage, M_PI / 2)[seg];
-      for (double alpha = f.alpha_min + kMargin; alpha <= f.alpha_max - kMargin;
-           alpha += alpha_step) {
-        const IkResult ik = SolveRimPointIk(robot_, seg, alpha, p0_H, 100.0 * M_PI / 180.0);
-        if (!ik.ok()) continue;
-        LegAngles a = ik.angles;
-        double score = 1e9;
-        for (int i = 0; i <= samples && score > best; ++i) {
-          const double t = h->t_td + (h->t_lo - h->t_td) * i / samples;
-          const BodyPose b = Body(t);
-          if (!TrackRimPoint(robot_, seg, alpha, WorldToHip(leg, b, h->p_W), &a) ||
-              a.theta_rad < robot_.theta_min + kMargin ||
-              a.theta_rad > robot_.theta_max - kMargin) {
-            score = -1e9;
-            break;
-          }
-          const RimPoint p = ComputeRimPoint(robot_.linkage, seg, alpha, a.theta_rad, a.beta_rad);
-          const double down = -(RotBeta(b.pitch) * p.n_H).y();  // tyre faces down on the edge
-          const double clear =
-              LegStairClearance(robot_, s_, a, HipW(leg, b), b.pitch, h->p_W, 0.035);
-          score = std::min({score, down, 0.1 + 20.0 * (clear - 0.005)});
-        }
-        if (score > best) {
-          best = score;
-          out.segment = seg;
-          out.alpha_rad = alpha;
-          out.a_td = ik.angles;
-        }
-      }
-    }
-    *h = out;
-    if (best <= -1e9) return best;
-    h->toe_td_W = ToeW(leg, h->t_td, h->a_td);
-    LegAngles a = h->a_td;
-    const int n = static_cast<int>(std::ceil((h->t_lo - h->t_td) / kDt));
-    for (int i = 1; i <= n; ++i) {
-      const double t = std::min(h->t_lo, h->t_td + i * kDt);
-      TrackRimPoint(robot_, h->segment, h->alpha_rad, WorldToHip(leg, Body(t), h->p_W), &a);
-    }
-    h->toe_lo_W = ToeW(leg, h->t_lo, a);
-    return best;
-  }
-
-  // Final fit of an edge hold on the final body path; fails naming the hold when no rim point
-  // rests on the nosing well enough.
-  // Final fit of an edge hold on the final body path. When no rim point rests on the nosing
-  // well enough there (the final body shift moved the hip), the hold becomes a toe foothold
-  // next to the riser: in front of it while the hip is still behind the riser, else behind
-  // the nosing.
-  void ChooseEdgePoint(int leg, Foothold* h) const {
-    Foothold fit = *h;
-    const double score = FitEdgePoint(leg, &fit, 2.0 * M_PI / 180.0);
-    if (score >= kMinEdgeScore) {
-      *h = fit;
-      return;
-    }
-    const double riser = h->p_W.x();
-    const double hip_mid = HipW(leg, Body(0.5 * (h->t_td + h->t_lo))).x();
-    const double x =
-        hip_mid < riser ? riser - g_.climb.edge_margin_m : riser + g_.climb.nosing_margin_m + 1e-3;
-    h->edge = false;
-    h->p_W = Vec2(x, s_.HeightAt(x) + robot_.linkage.r - g_.climb.stance_press_m);
-  }
-
-  // Toe centre G in the world for leg angles `a` at time t.
-  Vec2 ToeW(int leg, double t, const LegAngles& a) const {
-    const BodyPose b = Body(t);
-    const Vec2 g_H =
-        RotBeta(a.beta_rad) * ComputeLegPoints(robot_.linkage, a.theta_rad, 0.0).side[0].G;
-    return HipW(leg, b) + RotBeta(b.pitch) * g_H;
   }
 
   // Toe path in the world from a to b: straight up to clear every edge in between, across,
@@ -487,7 +308,6 @@ class ClimbPlanner {
   Gait g_;
   StairGeometry s_;
   std::vector<double> shift_;  // fore-aft body shift on the planning grid, m
-  int edge_holds_ = 0;         // rim-on-edge stances in the final plan
 };
 
 }  // namespace

@@ -1,5 +1,5 @@
-// Internal types of the stair-climb planner (climb_plan.cpp): the planning grid, the body
-// pose on it and one foothold of a leg (a toe on a tread, or an upper rim pinned on a nosing).
+// Internal types of the stair-climb planners (climb_plan.cpp, rim_climb_plan.cpp): the planning
+// grid, the body pose on it and one toe foothold of the static walk.
 #pragma once
 
 #include <cmath>
@@ -12,9 +12,6 @@
 namespace legwheel::gaits::climb {
 
 constexpr double kDt = 0.005;  // planning grid, s
-// Least FitEdgePoint score of a rim resting on a nosing: the tyre normal at least ~6 deg below
-// the horizontal (friction takes the rest) and the leg 5 mm off the stair.
-constexpr double kMinEdgeScore = 0.1;
 
 // Largest body pitch the climb plans, rad: on steeper stairs climb.pitch_gain is lowered to it
 // (the default 0.12 m / 0.30 m stair, 21.8 deg, climbs; 0.12 / 0.28, 23.2 deg, tips over 30 deg).
@@ -54,17 +51,7 @@ struct BodyPose {
 struct Foothold {
   double t_td = 0.0;  // touch-down time (0 for the initial stance)
   double t_lo = 0.0;  // lift-off time (end of plan for the last one)
-  Vec2 p_W;           // toe centre G in the world (x, z); edge holds: the tyre point on the nosing
-  // Rim on the edge: which rim point is pinned on the nosing, the leg angles at touch-down and
-  // the toe centre G in the world at touch-down and lift-off (where the swings start and end).
-  bool edge = false;
-  RimSegment segment = RimSegment::kToe;
-  double alpha_rad = 0.0;
-  LegAngles a_td;
-  Vec2 toe_td_W = Vec2::Zero(), toe_lo_W = Vec2::Zero();
-  // Where a swing towards / away from this hold ends / starts (toe centre G in the world).
-  Vec2 SwingEnd() const { return edge ? toe_td_W : p_W; }
-  Vec2 SwingStart() const { return edge ? toe_lo_W : p_W; }
+  Vec2 p_W;           // toe centre G in the world (x, z)
 };
 
 }  // namespace legwheel::gaits::climb

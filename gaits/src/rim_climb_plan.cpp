@@ -68,7 +68,9 @@ class RimClimbPlanner {
       climbed_[leg] = 0;
     }
     Emit(g_.start_delay_s, x_, x_, -1, {});
-    const double x_stop = s_.RiserX(s_.num_steps) + hx + c_.nosing_margin_m + 0.15;
+    // Stop once every leg is up and the rear hips are well over the top tread.
+    const double x_stop =
+        c_.end_x_m > 0.0 ? c_.end_x_m : s_.RiserX(s_.num_steps) + hx + c_.nosing_margin_m + 0.15;
     int swings = 0;
     while (!AllUp() || x_ < x_stop) {
       if (++swings > kMaxSwings) {
