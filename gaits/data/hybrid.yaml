@@ -4,14 +4,17 @@
 name: hybrid
 kind: legged
 timing:
-  period_s: 0.8
+  period_s: 1.1             # 0.8 s (before): true stance 0.4-0.5 of the cycle, 2-3 touch-downs
+                            # per leg per cycle; it stalled at ground friction 0.4 (docs/gaits.md,
+                            # "The hybrid's period and sway")
   duty_factor: 0.75
   phase_offset: [0.75, 0.25, 0.5, 0.0]
 motion:
   speed_mps: 0.12
   stand_height_m: 0.178
   swing_height_m: 0.03      # lift of the rim centre in swing
-  body_sway_m: 0.03         # fore-aft sway: COM away from the support-triangle diagonal
+  body_sway_m: 0.015        # fore-aft sway: COM away from the support-triangle diagonal
+                            # (peak planned body acceleration 0.015 (4 pi / 1.1 s)^2 = 0.2 g)
 stance:
   segment: lower_L          # front legs tilted back: the lower L rim (front side) rolls
   segment_hind: lower_R     # hind legs tilted forward (mirror): contacts symmetric about the COM
@@ -20,16 +23,19 @@ start:
   delay_s: 0.2
   ramp_s: 1.0
   stop_time_s: 0
-limits:                     # measured (sim_server, 12 s, seed 1): speed within 12 % over this
-  stand_height_m: [0.178, 0.20] # range, but the true stance fraction is 0.4-0.6 against the
-  swing_height_m: [0.02, 0.03]  # planned 0.75 at every height (sim_server warns); 0.16 m stand
-                            # and 0.05 m swing do not plan (no fold of the linkage lifts the leg)
+limits:                     # measured (sim_server, 12 s, seed 1, the 1.1 s period): 0.112 /
+  stand_height_m: [0.178, 0.20] # 0.119 m/s at stand 0.178 / 0.20 m, 0.113 m/s at swing 0.02 m;
+  swing_height_m: [0.02, 0.03]  # above 0.178 m the contact moves onto the toe (60 / 88 % of
+                            # the contacts at 0.19 / 0.20 m; 76 % at 0.20 m with the 0.8 s
+                            # period). With the 0.8 s period 0.16 m stand and 0.05 m swing did
+                            # not plan (no fold of the linkage lifts the leg)
 feedback:                   # IMU pitch only (attitude_feedback.hpp; the terrain is never read)
-  foothold_pitch_gain: 1.5  # stance points move fore-aft by 1.5 x stand height x tan(pitch
+  foothold_pitch_gain: 0.5  # stance points move fore-aft by 0.5 x stand height x tan(pitch
   pitch_deadband_deg: 2.0   # beyond 2 deg, low-passed over 1 s), at most 4 cm: on a slope the
-  filter_s: 1.0             # support follows the COM's line of gravity. Uphill 8 deg (seed 11):
-  max_shift_m: 0.04         # trot 0.23 -> 0.37 m/s, hybrid 0.086 -> 0.124 m/s; gain 1.0 gave
-                            # 0.34 m/s for the trot. Level ground stays inside the dead band.
+  filter_s: 1.0             # support follows the COM's line of gravity. Level ground stays
+  max_shift_m: 0.04         # inside the dead band. Gain chosen with the 1.1 s period on slope
+                            # +-6 deg, seed 11 (0 / 0.5 / 1.0 / 1.5: up 0.112 / 0.103 / 0.091 /
+                            # 0.082 m/s, down 0.098 / 0.123 / 0.112 / 0.107 m/s)
   min_rim_clearance_m: 0.010 # a leg's shift is reduced so that its upper rim stays 1 cm above
                             # its lower rim: opened further (front legs uphill, hind legs
                             # downhill) the rim rocks between both rims, ~0.1 m apart (docs/gaits.md;
