@@ -425,7 +425,8 @@ TEST(GaitPlanTest, HybridRollsOnTheLowerRim) {
       // at x1.25 (the sim check asks 80 %): the 1.1 s period's long stride starts on the toe
       // (alpha -1.3 deg at x1.0, -4.2 deg at x1.25, 2.4 / 7 % of the stance). Never past the
       // lower rim's upper-rim end, and at most 2 deg past its toe end up to x1.0.
-      EXPECT_GE(on_lower, (s <= 1.0 ? 0.95 : 0.90) * stance) << "speed x" << s << " " << kLegNames[leg];
+      EXPECT_GE(on_lower, (s <= 1.0 ? 0.95 : 0.90) * stance)
+          << "speed x" << s << " " << kLegNames[leg];
       EXPECT_LE(past_f_end, 0.0) << "speed x" << s << " " << kLegNames[leg];
       if (s <= 1.0) {
         EXPECT_LE(past_toe_end, 2.0 * kDeg) << "speed x" << s << " " << kLegNames[leg];
