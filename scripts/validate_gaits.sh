@@ -19,7 +19,8 @@
 #     the true contacts inside the two transition windows (summary.json "windows") on all five
 #     rim segments;
 #   - every run: sim_server's warnings (summary.json "warnings": mean speed under 80 % of the
-#     command, a leg's stance fraction more than 0.15 off its plan, naming the leg) are printed
+#     command, a leg's stance fraction more than 0.15 outside its planned range, naming the leg;
+#     the range runs from the planned stance without its soft-loading part to the whole of it) are printed
 #     as WARN lines (not misses: the speed check above is the stricter one);
 #   - robustness: every gait with seed 2 and at 0.75x and 1.25x its default speed (gait files
 #     rewritten into a temporary LEGWHEEL_GAIT_DIR; the climb's period scaled by 1/x so its

@@ -398,15 +398,22 @@ int main(int argc, char** argv) {
     }
     summary.SetWallTimeS(wall_s);
     {
-      // The plan the run is checked against: planned stance fraction over the simulated ticks.
-      std::array<double, kNumLegs> planned{};
+      // The plan the run is checked against: planned stance fraction over the simulated ticks,
+      // without (min) and with (max) the soft-loading part of each stance.
+      std::array<double, kNumLegs> planned_min{}, planned_max{};
       const long n = std::max(1L, std::lround(summary.DurationS() * 100.0));
       for (int leg = 0; leg < kNumLegs; ++leg) {
-        long in = 0;
-        for (long i = 0; i < n; ++i) in += runner.source().PlannedStance(leg, (i + 0.5) * 0.01);
-        planned[leg] = static_cast<double>(in) / n;
+        long in = 0, loading = 0;
+        for (long i = 0; i < n; ++i) {
+          const double t_s = (i + 0.5) * 0.01;
+          const bool stance = runner.source().PlannedStance(leg, t_s);
+          in += stance;
+          loading += stance && runner.source().PlannedLoading(leg, t_s);
+        }
+        planned_min[leg] = static_cast<double>(in - loading) / n;
+        planned_max[leg] = static_cast<double>(in) / n;
       }
-      summary.SetPlan(planned, runner.source().Windows());
+      summary.SetPlan(planned_min, planned_max, runner.source().Windows());
       for (const std::string& w : summary.Warnings()) log->warn("{}: {}", scenario, w);
     }
 #ifdef LEGWHEEL_WITH_DDS

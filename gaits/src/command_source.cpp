@@ -67,6 +67,9 @@ class GaitSource final : public CommandSource {
   bool PlannedStance(int leg, double t_s) const override {
     return gaits::PlannedStance(plan_, leg, t_s);
   }
+  bool PlannedLoading(int leg, double t_s) const override {
+    return gaits::PlannedLoading(plan_, leg, t_s);
+  }
 
  private:
   GaitPlan plan_;
@@ -96,6 +99,10 @@ class TransformSource final : public CommandSource {
   bool PlannedStance(int leg, double t_s) const override {
     if (t_s < plan_.t_legged_s || t_s >= plan_.close.t_begin_s) return true;
     return gaits::PlannedStance(plan_.legged, leg, t_s - plan_.t_legged_s);
+  }
+  bool PlannedLoading(int leg, double t_s) const override {
+    if (t_s < plan_.t_legged_s || t_s >= plan_.close.t_begin_s) return false;
+    return gaits::PlannedLoading(plan_.legged, leg, t_s - plan_.t_legged_s);
   }
   std::vector<PhaseWindow> Windows() const override { return plan_.windows; }
 

@@ -428,6 +428,13 @@ bool PlannedStance(const GaitPlan& plan, int leg, double t_s) {
   return ScheduledStance(g, leg, t_s);
 }
 
+bool PlannedLoading(const GaitPlan& plan, int leg, double t_s) {
+  const Gait& g = plan.gait;
+  if (g.kind != GaitKind::kLegged || GaitWeight(g, t_s) <= 0.0) return false;
+  if (!ScheduledStance(g, leg, t_s)) return false;
+  return StanceLoadOffset(g.swing, leg, LegPhase(g, leg, t_s) / g.duty_factor) > 0.0;
+}
+
 void PlannedMotorAngles(const GaitPlan& plan, double t_s,
                         std::array<double, kNumMotors>* motor_angle_rad) {
   for (int i = 0; i < kNumLegs; ++i) {

@@ -17,12 +17,15 @@ RunSummary::RunSummary(const SimConfig& config, double total_weight_n, double co
       ground_(config.terrain, config.noise.seed),
       weight_n_(total_weight_n),
       commanded_speed_(commanded_speed_mps) {
-  planned_stance_.fill(std::numeric_limits<double>::quiet_NaN());
+  planned_stance_min_.fill(std::numeric_limits<double>::quiet_NaN());
+  planned_stance_max_ = planned_stance_min_;
 }
 
-void RunSummary::SetPlan(const std::array<double, kNumLegs>& planned_stance_fraction,
+void RunSummary::SetPlan(const std::array<double, kNumLegs>& planned_stance_min,
+                         const std::array<double, kNumLegs>& planned_stance_max,
                          std::vector<gaits::PhaseWindow> windows) {
-  planned_stance_ = planned_stance_fraction;
+  planned_stance_min_ = planned_stance_min;
+  planned_stance_max_ = planned_stance_max;
   windows_ = std::move(windows);
 }
 
@@ -39,10 +42,13 @@ std::vector<std::string> RunSummary::Warnings() const {
     os.str("");
   }
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const double planned = planned_stance_[leg], got = StanceFraction(leg);
-    if (std::isnan(planned) || std::abs(got - planned) <= 0.15) continue;
-    os << kLegNames[leg] << " was in stance " << std::setprecision(2) << got
-       << " of the run, planned " << planned << " (more than 0.15 off)";
+    const double lo = planned_stance_min_[leg], hi = planned_stance_max_[leg];
+    const double got = StanceFraction(leg);
+    if (std::isnan(lo) || std::isnan(hi) || (got >= lo - 0.15 && got <= hi + 0.15)) continue;
+    os << kLegNames[leg] << " was in stance " << std::setprecision(2) << got << " of the run, planned "
+       << lo;
+    if (hi > lo + 0.005) os << "-" << hi;
+    os << " (more than 0.15 off)";
     out.push_back(os.str());
     os.str("");
   }
@@ -153,10 +159,10 @@ void RunSummary::WriteJson(const std::string& path, const std::string& scenario,
   f << "  \"planned_stance_fraction\": {";
   for (int leg = 0; leg < kNumLegs; ++leg) {
     f << (leg ? ", " : "") << "\"" << kLegNames[leg] << "\": ";
-    if (std::isnan(planned_stance_[leg])) {
+    if (std::isnan(planned_stance_min_[leg]) || std::isnan(planned_stance_max_[leg])) {
       f << "null";
     } else {
-      f << planned_stance_[leg];
+      f << "[" << planned_stance_min_[leg] << ", " << planned_stance_max_[leg] << "]";
     }
   }
   f << "},\n";

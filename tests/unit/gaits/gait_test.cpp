@@ -396,6 +396,24 @@ TEST(GaitSchedule, TrotMovesDiagonalPairsTogether) {
   EXPECT_GT(alternating, 0.7 * samples);
 }
 
+// The trot's soft loading: a planned stance is "loading" exactly while its toe target is still
+// above the stance level, the first load_fraction of the stance.
+TEST(GaitSchedule, TrotLoadingIsTheFirstLoadFractionOfStance) {
+  const GaitPlan plan = Plan("trot");
+  const Gait& g = plan.gait;
+  ASSERT_GT(g.swing.touchdown_height_m, 0.0);
+  long loading = 0, stance = 0;
+  for (double t = RunStart(g) + 1.0; t < RunStart(g) + 1.0 + 4.0 * g.period_s; t += 1e-3) {
+    const bool st = PlannedStance(plan, kLF, t), ld = PlannedLoading(plan, kLF, t);
+    ASSERT_TRUE(st || !ld) << t;
+    ASSERT_EQ(ld, StanceLoadOffset(g.swing, kLF, LegPhase(g, kLF, t) / g.duty_factor) > 0.0 && st)
+        << t;
+    stance += st;
+    loading += ld;
+  }
+  EXPECT_NEAR(static_cast<double>(loading) / stance, g.swing.load_fraction, 0.01);
+}
+
 TEST(GaitPlanTest, HybridRollsOnTheLowerRim) {
   for (double s : {0.75, 1.0, 1.25}) {
     GaitOptions opt;

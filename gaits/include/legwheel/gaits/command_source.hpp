@@ -43,6 +43,9 @@ class CommandSource {
   virtual double CommandedSpeed() const { return 0.0; }
   /// Planned stance of `leg` at t_s (true for static poses and wheel mode).
   virtual bool PlannedStance(int /*leg*/, double /*t_s*/) const { return true; }
+  /// True while `leg` is in planned stance but still being lowered onto the ground (a gait's soft
+  /// loading, ToeSwingProfile::touchdown_height_m): the plan leaves open whether it touches yet.
+  virtual bool PlannedLoading(int /*leg*/, double /*t_s*/) const { return false; }
   /// Time windows the run summary marks (e.g. the transformations); none by default.
   virtual std::vector<PhaseWindow> Windows() const { return {}; }
 };

@@ -59,6 +59,10 @@ LegAngles PlannedLegAngles(const GaitPlan& plan, int leg, double t_s);
 /// Planned stance flag of `leg` at t_s (the schedule; false before the gait has started).
 bool PlannedStance(const GaitPlan& plan, int leg, double t_s);
 
+/// True in the first ToeSwingProfile::load_fraction of a planned stance of a legged gait with a
+/// raised touch-down (soft loading): the toe is still being lowered, so it may not touch yet.
+bool PlannedLoading(const GaitPlan& plan, int leg, double t_s);
+
 /// The eight motor position targets at t_s ([phi_R, phi_L] per leg, rad). Does not allocate.
 void PlannedMotorAngles(const GaitPlan& plan, double t_s,
                         std::array<double, kNumMotors>* motor_angle_rad);

@@ -54,12 +54,16 @@ class RunSummary {
   /// Fraction of ticks with truth contact on leg `leg` (0..3).
   double StanceFraction(int leg) const { return n_ ? double(stance_[leg]) / n_ : 0.0; }
 
-  /// The plan the run is checked against: each leg's planned stance fraction over the run
-  /// (NaN: no plan) and the named time windows to mark (e.g. transformations).
-  void SetPlan(const std::array<double, kNumLegs>& planned_stance_fraction,
+  /// The plan the run is checked against: each leg's planned stance fraction over the run as a
+  /// range, from the planned stance without its soft-loading part (min) to the whole planned
+  /// stance (max; min = max for gaits without soft loading; NaN: no plan), and the named time
+  /// windows to mark (e.g. transformations).
+  void SetPlan(const std::array<double, kNumLegs>& planned_stance_min,
+               const std::array<double, kNumLegs>& planned_stance_max,
                std::vector<gaits::PhaseWindow> windows);
   /// Plain-language warnings about the run: mean forward speed under 80 % of the commanded
-  /// speed, or a leg whose true stance fraction is more than 0.15 off its planned one (named).
+  /// speed, or a leg whose true stance fraction is more than 0.15 outside its planned range
+  /// (named).
   std::vector<std::string> Warnings() const;
 
   /// Writes summary.json; `scenario` and `seed` are echoed. `extra_members` (e.g. the DDS
@@ -83,7 +87,7 @@ class RunSummary {
   std::array<long, kNumSegments> segment_count_{};
   long stance_total_ = 0;
   std::array<double, kNumLegs> max_contact_z_{};
-  std::array<double, kNumLegs> planned_stance_{};
+  std::array<double, kNumLegs> planned_stance_min_{}, planned_stance_max_{};
   std::vector<gaits::PhaseWindow> windows_;
 };
 

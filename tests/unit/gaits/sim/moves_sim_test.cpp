@@ -121,10 +121,33 @@ TEST(RunSummaryWarnings, SlowRunAndOffPlanStanceAreNamed) {
   ASSERT_EQ(s.Warnings().size(), 1u);
   EXPECT_NE(s.Warnings()[0].find("under 80 %"), std::string::npos) << s.Warnings()[0];
   // RH was in stance 0.33 of the run, planned 0.65; the others as planned.
-  s.SetPlan({1.0, 1.0, 0.65, 1.0}, {});
+  s.SetPlan({1.0, 1.0, 0.65, 1.0}, {1.0, 1.0, 0.65, 1.0}, {});
   const std::vector<std::string> w = s.Warnings();
   ASSERT_EQ(w.size(), 2u);
   EXPECT_EQ(w[1].rfind("RH was in stance 0.33", 0), 0u) << w[1];
+}
+
+// A stance fraction inside the planned range (a soft-loading leg may touch anywhere in its
+// loading window) is not named; one below the range's lower end by more than 0.15 is.
+TEST(RunSummaryWarnings, StanceInsideThePlannedRangeIsNotNamed) {
+  SimConfig cfg = LoadSimConfig(DefaultConfigPath("sim.yaml"));
+  RunSummary s(cfg, 200.0, 0.0);
+  for (int k = 1; k <= 1000; ++k) {
+    TickOutput out;
+    out.truth.stamp_s = k * 1e-3;
+    out.truth.p_WB = {0.0, 0.0, 0.3};
+    out.truth.q_WB = {1.0, 0.0, 0.0, 0.0};
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      out.truth.legs[leg].contact = leg != kRH || k % 3 == 0;  // RH in stance a third
+      out.truth.legs[leg].segment = RimSegment::kToe;
+    }
+    s.Add(out, 0.0);
+  }
+  s.SetPlan({1.0, 1.0, 0.45, 1.0}, {1.0, 1.0, 0.65, 1.0}, {});
+  EXPECT_TRUE(s.Warnings().empty());
+  s.SetPlan({1.0, 1.0, 0.50, 1.0}, {1.0, 1.0, 0.65, 1.0}, {});
+  ASSERT_EQ(s.Warnings().size(), 1u);
+  EXPECT_NE(s.Warnings()[0].find("planned 0.50-0.65"), std::string::npos) << s.Warnings()[0];
 }
 
 }  // namespace
