@@ -45,8 +45,8 @@ std::vector<std::string> RunSummary::Warnings() const {
     const double lo = planned_stance_min_[leg], hi = planned_stance_max_[leg];
     const double got = StanceFraction(leg);
     if (std::isnan(lo) || std::isnan(hi) || (got >= lo - 0.15 && got <= hi + 0.15)) continue;
-    os << kLegNames[leg] << " was in stance " << std::setprecision(2) << got << " of the run, planned "
-       << lo;
+    os << kLegNames[leg] << " was in stance " << std::setprecision(2) << got
+       << " of the run, planned " << lo;
     if (hi > lo + 0.005) os << "-" << hi;
     os << " (more than 0.15 off)";
     out.push_back(os.str());
