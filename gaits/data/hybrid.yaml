@@ -30,12 +30,13 @@ limits:                     # measured (sim_server, 12 s, seed 1, the 1.1 s peri
                             # period). With the 0.8 s period 0.16 m stand and 0.05 m swing did
                             # not plan (no fold of the linkage lifts the leg)
 feedback:                   # IMU pitch only (attitude_feedback.hpp; the terrain is never read)
-  foothold_pitch_gain: 0.5  # stance points move fore-aft by 0.5 x stand height x tan(pitch
+  foothold_pitch_gain: 0.35 # stance points move fore-aft by 0.35 x stand height x tan(pitch
   pitch_deadband_deg: 2.0   # beyond 2 deg, low-passed over 1 s), at most 4 cm: on a slope the
   filter_s: 1.0             # support follows the COM's line of gravity. Level ground stays
   max_shift_m: 0.04         # inside the dead band. Gain chosen with the 1.1 s period on slope
-                            # +-6 deg, seed 11 (0 / 0.5 / 1.0 / 1.5: up 0.112 / 0.103 / 0.091 /
-                            # 0.082 m/s, down 0.098 / 0.123 / 0.112 / 0.107 m/s)
+                            # +-6 deg, seed 11 (0 / 0.35 / 0.5 / 1.0 / 1.5: up 0.112 / 0.106 /
+                            # 0.103 / 0.091 / 0.082 m/s, down 0.098 / 0.111 / 0.123 / 0.112 /
+                            # 0.107 m/s; the slowest of the two is fastest at 0.25-0.35)
   min_rim_clearance_m: 0.010 # a leg's shift is reduced so that its upper rim stays 1 cm above
                             # its lower rim: opened further (front legs uphill, hind legs
                             # downhill) the rim rocks between both rims, ~0.1 m apart (docs/gaits.md;
