@@ -48,14 +48,15 @@ detector:
   stop_on_tol_deg: 0.15
   stop_theta_row_min_m: 1.0
   stop_theta_row_weight: 30.0
-  # A leg off the stop and above the lowest level (stop_low_band_m) is held by its share only
-  # while its joint rows move (a wheel in the air turns freely: activity = low-pass of
-  # |(tau_theta, tau_beta)|); a lightly loaded leg (the third wheel of a tripod) with a positive
-  # share at the lowest level is in stance too (off the stop: activity >= the low minimum). Tuned on wheel_obstacles seeds 11 and 12 (estimator_service/README.md).
-  stop_activity_min_nm: 0.5
-  stop_activity_cutoff_hz: 35.0
+  # A leg off the stop is held by its share only while its joint rows move (a wheel in the air
+  # turns freely: activity = |(tau_theta, tau_beta)|, each row averaged with its sign over the
+  # window, so the observer's zero-mean noise averages out); at the lowest level (stop_low_band_m)
+  # a positive share and the low minimum do (a lightly loaded leg: the third wheel of a
+  # tripod). Tuned on wheel_obstacles seeds 11 and 12 (estimator_service/README.md).
+  stop_activity_min_nm: 0.1
+  stop_activity_window_s: 0.025
   stop_low_band_m: 0.002
-  stop_low_activity_min_nm: 0.4
+  stop_low_activity_min_nm: 0.08
 adaptation:                    # online noise and payload estimates (final detector only;
                                # estimator_service/README.md)
   enabled: true

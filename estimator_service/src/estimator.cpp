@@ -85,7 +85,8 @@ struct Estimator::Impl {
     warmup_samples =
         static_cast<long>(std::ceil(c.observer.warmup_time_constants / lambda / c.sample_period_s));
     stop_tol_rad = c.detector.stop_theta_tol_rad;
-    stop_activity = JointRowActivity(c.detector.stop_activity_cutoff_hz, c.sample_period_s);
+    stop_activity = JointRowActivity(static_cast<int>(
+        std::max(1L, std::lround(c.detector.stop_activity_window_s / c.sample_period_s))));
     // Online adaptation (adaptation.hpp): the final detector's pipeline only.
     const AdaptationConfig& a = c.adaptation;
     adapt = a.enabled && c.detector.mode == DetectorMode::kFinal;

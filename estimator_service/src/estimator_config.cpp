@@ -95,21 +95,22 @@ void VisitEstimatorConfig(ConfigVisitor& v, EstimatorConfig& c) {
             "wheel-mode fallback: weight of the theta rows of legs held off the stop in the "
             "split of the body wrench, relative to the beta rows; 0 = left out"},
            d.stop_theta_row_weight, 0.0, 100.0);
-  v.Number(
-      {"detector.stop_activity_min_nm", "N m",
-       "wheel-mode fallback: a leg off the stop and above the lowest level needs this "
-       "joint-row activity (filtered norm of (tau_theta, tau_beta)) to be held in stance by its "
-       "share; 0 = no condition"},
-      d.stop_activity_min_nm, 0.0, 100.0);
-  v.Number({"detector.stop_activity_cutoff_hz", "Hz",
-            "wheel-mode fallback: cut-off of the joint-row activity's low-pass"},
-           d.stop_activity_cutoff_hz, 0.1, 500.0);
+  v.Number({"detector.stop_activity_min_nm", "N m",
+            "wheel-mode fallback: a leg off the stop needs this joint-row activity (norm of "
+            "(tau_theta, tau_beta), each averaged with its sign) to be held in stance by its "
+            "share; 0 = no condition"},
+           d.stop_activity_min_nm, 0.0, 100.0);
+  v.Number({"detector.stop_activity_window_s", "s",
+            "wheel-mode fallback: moving-average window of the joint rows for the activity (at "
+            "most 128 samples)"},
+           d.stop_activity_window_s, 0.001, 0.5);
   v.Number({"detector.stop_low_band_m", "m",
             "wheel-mode fallback: a leg with a positive share whose lowest tyre point is within "
             "this of the lowest of all legs is in stance (lightly loaded); 0 = off"},
            d.stop_low_band_m, 0.0, 0.2);
   v.Number({"detector.stop_low_activity_min_nm", "N m",
-            "wheel-mode fallback: joint-row activity a lightly loaded leg off the stop needs"},
+            "wheel-mode fallback: joint-row activity a leg off the stop at the lowest level "
+            "needs"},
            d.stop_low_activity_min_nm, 0.0, 100.0);
   LocalisationConfig& l = c.localisation;
   v.Bool({"localisation.enabled", "", "contact point localisation (eqs. 13-18) on or off"},
@@ -206,6 +207,11 @@ void CheckCrossFieldRules(const EstimatorConfig& c, const std::string& source) {
           "observer.cutoff_hz too high for sample_period_s (lambda dt must be < 2)");
   Require(2.0 * M_PI * c.observer.detector_cutoff_hz * c.sample_period_s < 2.0, source,
           "observer.detector_cutoff_hz too high for sample_period_s (lambda dt must be < 2)");
+  Require(std::lround(c.detector.stop_activity_window_s / c.sample_period_s) <=
+              kMaxStopActivityWindowSamples,
+          source,
+          "detector.stop_activity_window_s too long for sample_period_s (at most " +
+              std::to_string(kMaxStopActivityWindowSamples) + " samples)");
   Require(c.detector.p_exit < c.detector.p_enter, source,
           "detector.p_exit must be < detector.p_enter");
 }

@@ -18,13 +18,43 @@ TyrePoint LowestTyrePoint(const LinkageGeometry& linkage, const Eigen::Vector3d&
                               Eigen::Vector3d(-sp, cp * sr, cp * cr));
 }
 
-JointRowActivity::JointRowActivity(double cutoff_hz, double sample_period_s)
-    : alpha_(1.0 - std::exp(-2.0 * M_PI * cutoff_hz * sample_period_s)) {}
+JointRowActivity::JointRowActivity(int window_samples)
+    : window_(std::min(std::max(1, window_samples), kMaxStopActivityWindowSamples)) {}
+
+void JointRowActivity::Reset() {
+  next_ = 0;
+  filled_ = 0;
+  sum_theta_.fill(0.0);
+  sum_beta_.fill(0.0);
+}
 
 void JointRowActivity::Update(const VecQ& tau_hat) {
+  const bool full = filled_ == window_;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const double a = std::hypot(tau_hat[ThetaIndex(leg)], tau_hat[BetaIndex(leg)]);
-    nm_[leg] += alpha_ * (a - nm_[leg]);
+    double& th = theta_[next_][leg];
+    double& be = beta_[next_][leg];
+    if (full) {
+      sum_theta_[leg] -= th;
+      sum_beta_[leg] -= be;
+    }
+    th = tau_hat[ThetaIndex(leg)];
+    be = tau_hat[BetaIndex(leg)];
+    sum_theta_[leg] += th;
+    sum_beta_[leg] += be;
+  }
+  if (!full) ++filled_;
+  if (++next_ == window_) {
+    next_ = 0;
+    // Once per window the sums are taken afresh: no rounding drift over long runs.
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      double st = 0.0, sb = 0.0;
+      for (int i = 0; i < filled_; ++i) {
+        st += theta_[i][leg];
+        sb += beta_[i][leg];
+      }
+      sum_theta_[leg] = st;
+      sum_beta_[leg] = sb;
+    }
   }
 }
 
@@ -181,15 +211,16 @@ std::array<bool, kNumLegs> StopStance(const DetectorConfig& config, const Dynami
       // Rolling on the ground couples the wheel to it (traction, the PD loops' reaction), a
       // wheel in the air turns freely: its joint rows carry only the observer's noise. Resting
       // on the stop, the load itself pressed the leg there.
-      // Above the lowest level (a wheel on a bump, or hanging beside one, as high as the
-      // bump) a share alone does not tell which diagonal carries.
+      // A share alone does not tell which diagonal carries (above the lowest level: a wheel on
+      // a bump, or hanging beside one, as high as the bump; at it: the wheel of the other
+      // diagonal just above the ground while the chassis balances on one diagonal).
       const double dz = stop.lowest[leg].z_W - z_min;
       const double act = activity.nm(leg);
       const bool lowest = config.stop_low_band_m > 0.0 && dz <= config.stop_low_band_m;
       const bool loaded = fz[leg] > config.stop_min_force_n && dz <= config.stop_height_band_m &&
-                          (lowest || stop.on_stop[leg] || act >= config.stop_activity_min_nm);
-      // Lightly loaded (the third wheel of a tripod, a few N): at the lowest level, with some
-      // share and moving joint rows.
+                          (stop.on_stop[leg] || act >= config.stop_activity_min_nm);
+      // At the lowest level (loaded, or lightly: the third wheel of a tripod, a few N): some
+      // share and moving joint rows, less of them than above it.
       const bool light =
           lowest && fz[leg] > 0.0 && (stop.on_stop[leg] || act >= config.stop_low_activity_min_nm);
       stance[leg] = stop.at_stop[leg] && !torque_sees && (loaded || light);

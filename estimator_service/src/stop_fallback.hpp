@@ -9,7 +9,9 @@
 //    legs a least-squares split of the body wrench (AssignStopContacts).
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "legwheel/estimator/dynamics.hpp"
 #include "legwheel/estimator/estimator.hpp"
@@ -32,25 +34,35 @@ struct TyrePoint {
 TyrePoint LowestTyrePoint(const LinkageGeometry& linkage, const Eigen::Vector3d& p_BoH_B,
                           double theta, double beta, double r, double p);
 
-/// Joint-row activity of every leg: a first-order low-pass (cut-off cutoff_hz) of the norm of
-/// its (theta, beta) rows of the detector channel's tau_hat, N m. A wheel in the air turns
-/// freely and its rows carry only the observer's noise; on the ground, even under a few
-/// newtons, rolling couples it to the ground (traction, the PD loops' reaction).
+/// Joint-row activity of every leg: the norm of its (theta, beta) rows of the detector
+/// channel's tau_hat, each row first averaged with its sign over the last `window` samples
+/// (a moving average), N m. A wheel in the air turns freely and its rows carry only the
+/// observer's zero-mean noise, which the signed average takes out (a low-pass of the norm
+/// keeps the noise's mean magnitude: 0.3-0.4 N m on wheel_obstacles); on the ground, even
+/// under a few newtons, rolling couples it to the ground with a steady sign (the load pushes
+/// theta towards the stop, traction turns beta). After a lift-off the average is free of the
+/// load after one window (a first-order low-pass of the same noise decays over several).
 class JointRowActivity {
  public:
   JointRowActivity() = default;
-  /// Needs cutoff_hz > 0 and sample_period_s > 0 (s). Starts at 0 for every leg.
-  JointRowActivity(double cutoff_hz, double sample_period_s);
-  /// Back to 0 for every leg.
-  void Reset() { nm_.fill(0.0); }
+  /// Needs 1 <= window_samples <= kMaxStopActivityWindowSamples. Starts at 0 for every leg.
+  explicit JointRowActivity(int window_samples);
+  /// Back to 0 for every leg (an empty window).
+  void Reset();
   /// Reads the theta and beta rows of tau_hat (N m), one sample. No allocation.
   void Update(const VecQ& tau_hat);
-  /// Returns the filtered activity of `leg` (0-3), N m.
-  double nm(int leg) const { return nm_[leg]; }
+  /// Returns the activity of `leg` (0-3): |(average tau_theta, average tau_beta)| over the
+  /// window (over the samples seen, while fewer), N m.
+  double nm(int leg) const {
+    const int n = std::max(1, filled_);
+    return std::hypot(sum_theta_[leg], sum_beta_[leg]) / n;
+  }
 
  private:
-  double alpha_ = 1.0;
-  std::array<double, kNumLegs> nm_{};
+  int window_ = 1, next_ = 0, filled_ = 0;
+  std::array<double, kNumLegs> sum_theta_{}, sum_beta_{};
+  // Ring buffers of the rows: [sample][leg].
+  std::array<std::array<double, kNumLegs>, kMaxStopActivityWindowSamples> theta_{}, beta_{};
 };
 
 /// Which legs sit at the theta0 stop, and (only when any does) every leg's lowest tyre point.
@@ -94,11 +106,11 @@ std::array<double, kNumLegs> StopLegVerticalForces(const DynamicsModel& model, c
 /// torque detector decides alone), the body rows' vertical force tau_hat[kIdxZ] (N) exceeds
 /// stop_weight_fraction * m_total g, and either
 ///  - loaded: its share of the body wrench (StopLegVerticalForces) exceeds stop_min_force_n,
-///    its lowest tyre point is within stop_height_band_m of the lowest of all legs and, unless
-///    that point is at the lowest level (within stop_low_band_m > 0 of it), the leg rests on
-///    the stop or its joint-row activity (N m) is at least stop_activity_min_nm; or
-///  - lightly loaded: its share is positive, its lowest tyre point at the lowest level and the
-///    leg rests on the stop or its activity is at least stop_low_activity_min_nm.
+///    its lowest tyre point is within stop_height_band_m of the lowest of all legs and the leg
+///    rests on the stop or its joint-row activity (N m) is at least stop_activity_min_nm; or
+///  - at the lowest level (lowest tyre point within stop_low_band_m > 0 of the lowest of all
+///    legs): its share is positive and the leg rests on the stop or its activity is at least
+///    stop_low_activity_min_nm.
 /// All false when the fallback is off (paper detector, stop_weight_fraction = 0) or no leg is
 /// at the stop.
 std::array<bool, kNumLegs> StopStance(const DetectorConfig& config, const DynamicsModel& model,

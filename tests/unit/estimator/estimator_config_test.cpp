@@ -50,5 +50,20 @@ TEST(EstimatorConfigSchema, ValidatorRefusesProgrammaticAngleOutsideTheFileRange
   EXPECT_THROW(ValidateEstimatorConfig(c), ConfigError);
 }
 
+// The joint-row activity's window lives in fixed storage of kMaxStopActivityWindowSamples.
+TEST(EstimatorConfigSchema, ActivityWindowLongerThanItsStorageIsRefused) {
+  EstimatorConfig c;
+  c.detector.stop_activity_window_s = 0.2;  // in the file range, but 200 samples at 1 kHz
+  try {
+    ValidateEstimatorConfig(c);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("detector.stop_activity_window_s"), std::string::npos)
+        << e.what();
+  }
+  c.detector.stop_activity_window_s = 0.128;
+  EXPECT_NO_THROW(ValidateEstimatorConfig(c));
+}
+
 }  // namespace
 }  // namespace legwheel

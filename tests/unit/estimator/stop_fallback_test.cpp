@@ -95,7 +95,7 @@ TEST(StopLegVerticalForces, ThetaRowsSeeTheDiagonalInTheAir) {
 }
 
 TEST(JointRowActivity, SettlesAtTheNormOfTheLegsJointRows) {
-  JointRowActivity activity(35.0, 0.001);
+  JointRowActivity activity(25);
   VecQ tau = VecQ::Zero();
   tau[ThetaIndex(kRF)] = 0.3;
   tau[BetaIndex(kRF)] = -0.4;
@@ -104,6 +104,35 @@ TEST(JointRowActivity, SettlesAtTheNormOfTheLegsJointRows) {
   EXPECT_EQ(activity.nm(kLF), 0.0);
   EXPECT_EQ(activity.nm(kRH), 0.0);
   EXPECT_EQ(activity.nm(kLH), 0.0);
+}
+
+// A wheel in the air: its joint rows carry only zero-mean noise (here +-1 N m on both rows,
+// sign flipping every sample). Each row is averaged with its sign, so the noise averages out
+// instead of leaving its mean magnitude (1.4 N m) as activity.
+TEST(JointRowActivity, ZeroMeanNoiseAveragesOut) {
+  JointRowActivity activity(25);
+  VecQ tau = VecQ::Zero();
+  for (int i = 0; i < 1000; ++i) {
+    const double n = i % 2 == 0 ? 1.0 : -1.0;
+    tau[ThetaIndex(kLH)] = n;
+    tau[BetaIndex(kLH)] = -n;
+    activity.Update(tau);
+  }
+  EXPECT_LT(activity.nm(kLH), 0.1);  // at most one unpaired sample in 25: 0.057
+}
+
+// After a lift-off the load leaves the window in one window's length, not exponentially.
+TEST(JointRowActivity, LoadLeavesTheAverageOneWindowAfterTheLiftOff) {
+  JointRowActivity activity(25);
+  VecQ tau = VecQ::Zero();
+  tau[ThetaIndex(kLF)] = -2.0;
+  tau[BetaIndex(kLF)] = 1.0;
+  for (int i = 0; i < 300; ++i) activity.Update(tau);
+  tau.setZero();
+  for (int i = 0; i < 24; ++i) activity.Update(tau);
+  EXPECT_GT(activity.nm(kLF), 0.05);  // one loaded sample left: sqrt(5) / 25
+  activity.Update(tau);
+  EXPECT_NEAR(activity.nm(kLF), 0.0, 1e-12);
 }
 
 // Four wheels held 0.3 deg off the stop by their motors, the robot rolled by roll_rad, the body
@@ -129,31 +158,49 @@ struct HeldOffTheStop {
   }
 };
 
-// A wheel in the air turns freely: above the lowest level (rolled 1 deg, the higher side's
-// tyre points 6 mm up, as beside a bump) a share of the body wrench (the diagonal mode hides
-// which wheels carry) with quiet joint rows does not hold a leg off the stop in stance; at the
-// lowest level it does, and moving joint rows hold every leg.
-TEST(StopStance, WheelsAboveTheLowestLevelNeedMovingJointRows) {
+// A wheel in the air turns freely: a share of the body wrench (the diagonal mode hides which
+// wheels carry) with quiet joint rows holds no leg off the stop in stance, at the lowest level
+// or above it (rolled 1 deg, the higher side's tyre points 6 mm up, as beside a bump); moving
+// joint rows hold every leg.
+TEST(StopStance, WheelsOffTheStopNeedMovingJointRows) {
   const double roll = DegToRad(1.0);
   HeldOffTheStop s(roll);
   ASSERT_TRUE(s.stop.any);
   for (int leg = 0; leg < kNumLegs; ++leg) ASSERT_FALSE(s.stop.on_stop[leg]);
   const DetectorConfig config;
-  double z_min = 1e9;
-  for (int leg = 0; leg < kNumLegs; ++leg) z_min = std::min(z_min, s.stop.lowest[leg].z_W);
-  JointRowActivity quiet(config.stop_activity_cutoff_hz, 0.001);
+  JointRowActivity quiet(25);
   std::array<bool, kNumLegs> stance = StopStance(config, s.model, s.stop, s.tau, roll, 0, quiet);
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const double dz = s.stop.lowest[leg].z_W - z_min;
-    ASSERT_TRUE(dz < 1e-4 || dz > 0.005) << leg << " " << dz;
-    EXPECT_EQ(stance[leg], dz < 1e-4) << leg;
-  }
-  JointRowActivity moving(config.stop_activity_cutoff_hz, 0.001);
+  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_FALSE(stance[leg]) << leg;
+  JointRowActivity moving(25);
   VecQ rows = VecQ::Zero();
   for (int leg = 0; leg < kNumLegs; ++leg) rows[BetaIndex(leg)] = 1.0;
   for (int i = 0; i < 200; ++i) moving.Update(rows);
   stance = StopStance(config, s.model, s.stop, s.tau, roll, 0, moving);
   for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_TRUE(stance[leg]) << leg;
+}
+
+// At the lowest level less joint-row activity holds a leg than above it (rolled 1 deg: the
+// higher side's tyre points 6 mm up): an activity between the two minimums holds only the
+// lower side.
+TEST(StopStance, TheLowestLevelNeedsLessActivity) {
+  const double roll = DegToRad(1.0);
+  HeldOffTheStop s(roll);
+  DetectorConfig config;
+  config.stop_activity_min_nm = 0.5;
+  config.stop_low_activity_min_nm = 0.2;
+  JointRowActivity some(25);
+  VecQ rows = VecQ::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) rows[BetaIndex(leg)] = 0.3;
+  for (int i = 0; i < 200; ++i) some.Update(rows);
+  const std::array<bool, kNumLegs> stance =
+      StopStance(config, s.model, s.stop, s.tau, roll, 0, some);
+  double z_min = 1e9;
+  for (int leg = 0; leg < kNumLegs; ++leg) z_min = std::min(z_min, s.stop.lowest[leg].z_W);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double dz = s.stop.lowest[leg].z_W - z_min;
+    ASSERT_TRUE(dz < 1e-4 || dz > 0.005) << leg << " " << dz;
+    EXPECT_EQ(stance[leg], dz < 1e-4) << leg;
+  }
 }
 
 // Lightly loaded legs (shares below stop_min_force_n) are in stance only at the lowest level:
@@ -163,7 +210,7 @@ TEST(StopStance, LightlyLoadedLegsOnlyAtTheLowestLevel) {
   HeldOffTheStop s(roll);
   DetectorConfig config;
   config.stop_min_force_n = 1000.0;  // no leg passes as loaded: the light rule decides alone
-  JointRowActivity moving(config.stop_activity_cutoff_hz, 0.001);
+  JointRowActivity moving(25);
   VecQ rows = VecQ::Zero();
   for (int leg = 0; leg < kNumLegs; ++leg) rows[BetaIndex(leg)] = 1.0;
   for (int i = 0; i < 200; ++i) moving.Update(rows);

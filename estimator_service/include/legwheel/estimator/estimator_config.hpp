@@ -95,19 +95,22 @@ struct DetectorConfig {
   /// Weight of the theta rows of legs held off the stop in the fallback's split of the body
   /// wrench (StopLegVerticalForces), relative to the beta rows; 0 = left out.
   double stop_theta_row_weight = 30.0;
-  /// Wheel-mode fallback, a leg off the stop (theta above theta0 + stop_on_tol_rad) whose
-  /// lowest tyre point is above the lowest level (stop_low_band_m) needs its joint-row activity
-  /// (JointRowActivity: low-pass of |(tau_theta, tau_beta)|, cut-off stop_activity_cutoff_hz)
-  /// to be at least stop_activity_min_nm (N m) to be held in stance by its share; 0 = no such
-  /// condition.
-  double stop_activity_min_nm = 0.5;
-  double stop_activity_cutoff_hz = 35.0;
-  /// Wheel-mode fallback for lightly loaded legs: a positive share and the lowest tyre point
+  /// Wheel-mode fallback, a leg off the stop (theta above theta0 + stop_on_tol_rad) needs its
+  /// joint-row activity (JointRowActivity: |(tau_theta, tau_beta)|, each row averaged with its
+  /// sign over the last stop_activity_window_s, s) to be at least stop_activity_min_nm (N m)
+  /// to be held in stance by its share; 0 = no such condition.
+  double stop_activity_min_nm = 0.1;
+  double stop_activity_window_s = 0.025;
+  /// Wheel-mode fallback at the lowest level: a positive share and the lowest tyre point
   /// within stop_low_band_m (m) of the lowest of all legs hold the leg in stance (off the stop:
   /// with activity >= stop_low_activity_min_nm, N m); stop_low_band_m = 0 turns this off.
   double stop_low_band_m = 0.002;
-  double stop_low_activity_min_nm = 0.4;
+  double stop_low_activity_min_nm = 0.08;
 };
+
+/// Longest joint-row activity window of the wheel-mode fallback, samples
+/// (detector.stop_activity_window_s / sample_period_s; fixed storage, no allocation).
+inline constexpr int kMaxStopActivityWindowSamples = 128;
 
 /// Contact point localisation (paper eqs. 13-18).
 struct LocalisationConfig {
