@@ -48,16 +48,16 @@ struct ClimbParams {
   double stance_press_m = 0.0;    ///< toe targets this far below the tread in stance
   bool keep_com_inside = false;   ///< shift the body fore-aft to keep the COM over the support
   double com_margin_m = 0.04;     ///< ... by this margin along the body centre line
-  /// Rim on the edge (the paper's climb): a leg whose hip at touch-down is within
-  /// [-edge_before_m, +edge_after_m] of a riser it has not climbed lays an upper rim on that
-  /// riser's nosing and pivots over it for one stance, instead of a toe foothold.
+  /// Rim on the edge (the paper's climb, rim_climb_plan.cpp): a stop-and-shift sequence in
+  /// which a leg lays an upper rim on each riser's nosing from above once its hip is within
+  /// [-edge_before_m, +edge_after_m] of the riser (or takes the nosing on its rim in stance).
   bool rim_on_edge = false;
-  double edge_before_m = 0.13;  ///< window of touch-down hip x behind the riser face, m
+  double edge_before_m = 0.13;  ///< window of the hip x behind the riser face, m
   double edge_after_m = 0.06;   ///< ... and in front of it, m
   double edge_radius_m = 0.01;  ///< rounding radius of the simulated nosings, m
-  /// Rim on the edge: the stop-and-shift sequence (rim_climb_plan.cpp). Each swing moves a
-  /// foothold about stride_m ahead, takes swing_time_s, and a rim stays on a nosing only while
-  /// its contact normal is within edge_normal_rad of the vertical.
+  /// Rim on the edge: a new toe foothold lies stride_m / 2 ahead of the hip, a swing takes
+  /// swing_time_s, and a rim laid on a nosing from above keeps its contact normal within
+  /// edge_normal_rad of the vertical (a rim met in stance: within 60 deg).
   double stride_m = 0.12;
   double swing_time_s = 1.0;
   double edge_normal_rad = 25.0 * M_PI / 180.0;
