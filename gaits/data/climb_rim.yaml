@@ -6,8 +6,8 @@
 # contact normal within edge_normal_deg of the vertical) or, where its waiting toe's rim runs
 # into the nosing, takes the nosing on that rim in stance and turns over it; toes on the treads
 # in between. Measured (seeds 1-3, 11, 12; open loop, so the seeds change only the noise): the
-# default 3 x 0.12 m stair climbed, steps_climbed 3, no fall, 109.5 s; 10.7 % of the stance
-# samples on an upper rim; final detector 97.9 / 92.0 %, contact RMS 27-28 mm. Rise 0.10 m climbs
+# default 3 x 0.12 m stair climbed, steps_climbed 3, no fall, 106.5 s; 13.0 % of the stance
+# samples on an upper rim; final detector 98.0 / 92.3-92.5 %, contact RMS 28-29 mm. Rise 0.10 m climbs
 # too (seed 1). Details and what does not plan: docs/gaits.md, "The climbs".
 # The stair must match the simulator's (config/sim.yaml terrain.stairs); the body COM
 # starts at x = 0.
@@ -40,7 +40,7 @@ climb:
   stance_press_m: 0.0       # toe targets this far below the tread in stance (keeps legs loaded)
   foothold_tilt: 0.0        # 0: footholds below the hips in the world, 1: along body -z
   rim_on_edge: true         # the stop-and-shift sequence with rims on the nosings
-  edge_before_m: 0.06       # a rim is laid on a nosing from above once the hip is within
+  edge_before_m: 0.10       # a rim is laid on a nosing from above once the hip is within
   edge_after_m: 0.10        #   [-edge_before_m, +edge_after_m] of the riser
   edge_radius_m: 0.01       # nosing rounding (sim.yaml terrain.stairs.edge_radius)
   stride_m: 0.12            # a new foothold lies stride_m / 2 ahead of the hip

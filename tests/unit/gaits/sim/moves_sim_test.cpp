@@ -104,7 +104,7 @@ TEST(ClimbSim, ClimbsThreeStepsOfTheHighestMeasuredRise) {
 }
 
 // The rim-on-edge climb on the default stair (3 x 0.12 m, run 0.30 m), run once for the tests
-// below (about 110 s simulated).
+// below (about 107 s simulated).
 const RunSummary& RimClimbOnTheDefaultStair() {
   static const RunSummary s = [] {
     SimConfig cfg = LoadSimConfig(DefaultConfigPath("sim.yaml"));
@@ -124,7 +124,7 @@ TEST(ClimbRimSim, ClimbsThreeStepsOfTheDefaultStair) {
 }
 
 // Upper rims carry a share of the climb's stance samples (the rims on the nosings; measured
-// 10.7 %, the toe climb has 6.9 % on upper_L only).
+// 13.0 %, the toe climb has 6.9 % on upper_L only).
 TEST(ClimbRimSim, UpperRimsCarryATenthOfTheStanceOnTheDefaultStair) {
   const RunSummary& s = RimClimbOnTheDefaultStair();
   const double upper =
