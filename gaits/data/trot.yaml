@@ -42,3 +42,16 @@ feedback:                   # IMU pitch only (attitude_feedback.hpp; the terrain
   filter_s: 1.0             # support follows the COM's line of gravity. Uphill 8 deg (seed 11):
   max_shift_m: 0.04         # trot 0.23 -> 0.37 m/s, hybrid 0.086 -> 0.124 m/s; gain 1.0 gave
                             # 0.34 m/s for the trot. Level ground stays inside the dead band.
+  # Load feedback (load_feedback.hpp): each leg's vertical force from its torques (F = -J^-T tau),
+  # against the mean of the planned stance legs. Tuned on rough_1cm / rough_2cm, seeds 11, 12.
+  load_extend_rate_mps: 0.3  # from 30 to 75 % of its stance a leg under 0.5 x the mean extends
+  load_low_share: 0.5        # at up to 0.3 m/s until it carries 0.7 x the mean, at most 3 cm
+  load_target_share: 0.7     # (level ground: the fronts carry nothing before ~30 % of their
+  load_max_extend_m: 0.03    # stance, then at least 0.65 x the mean).
+  load_stance_from: 0.3
+  load_stance_to: 0.75
+  load_early_contact_n: 25   # late swing: a toe above 25 N stops descending (level: < 11 N)
+  load_early_from: 0.5
+  load_level_gain: 1.0       # levelling: the roll / pitch deviation (over 0.05 s) from its 2 s
+  load_level_deadband_deg: 3.0  # mean beyond 3 deg (level ground: < 1.5 deg) is levelled by the
+                             # legs' offsets; gain 1.5 fell on rough_2cm seed 11, 0.7 ran 0.21 m/s.

@@ -6,6 +6,7 @@
 #include "legwheel/config_reader.hpp"
 #include "legwheel/gaits/attitude_feedback.hpp"
 #include "legwheel/gaits/gait_plan.hpp"
+#include "legwheel/gaits/load_feedback.hpp"
 #include "legwheel/gaits/transform_plan.hpp"
 #include "legwheel/gaits/wheel_lift_plan.hpp"
 
@@ -39,7 +40,10 @@ class FixedPoseSource final : public CommandSource {
 class GaitSource final : public CommandSource {
  public:
   GaitSource(const RobotDescription& robot, GaitPlan plan)
-      : plan_(std::move(plan)), feedback_(robot, plan_.gait), theta0_rad_(robot.linkage.theta0) {
+      : plan_(std::move(plan)),
+        feedback_(robot, plan_.gait),
+        load_(robot, plan_.gait),
+        theta0_rad_(robot.linkage.theta0) {
     pose_.legs = plan_.neutral;
     pose_.body_height_m = plan_.body_height_m;
   }
@@ -52,8 +56,11 @@ class GaitSource final : public CommandSource {
     }
     feedback_.Update(t_s, latest);
     for (int i = 0; i < kNumLegs; ++i) {
-      const LegAngles a = feedback_.Adjust(i, PlannedLegAngles(plan_, i, t_s));
-      const MotorAngles m = ToMotorAngles(a, theta0_rad_);
+      target_[i] = feedback_.Adjust(i, PlannedLegAngles(plan_, i, t_s));
+    }
+    load_.Update(t_s, latest, target_);
+    for (int i = 0; i < kNumLegs; ++i) {
+      const MotorAngles m = ToMotorAngles(load_.Adjust(i, target_[i]), theta0_rad_);
       out->motor_angle_rad[2 * i] = m.phi_R_rad;
       out->motor_angle_rad[2 * i + 1] = m.phi_L_rad;
     }
@@ -71,6 +78,8 @@ class GaitSource final : public CommandSource {
  private:
   GaitPlan plan_;
   AttitudeFeedbackLoop feedback_;
+  LoadFeedbackLoop load_;
+  std::array<LegAngles, kNumLegs> target_{};  // after the attitude feedback, before the load's
   double theta0_rad_;
   InitialPose pose_;
 };

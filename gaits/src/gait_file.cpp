@@ -55,6 +55,44 @@ void VisitFeedback(ConfigVisitor& v, Gait& g) {
             "lower-rim legs: the shift is reduced so that the upper rim stays this far above the "
             "lower rim's lowest point (or the plan's clearance); 0 = off"},
            f.min_rim_clearance_m, 0.0, 0.05);
+  LoadFeedback& l = g.load_feedback;
+  v.Number({"feedback.load_extend_rate_mps", "m/s",
+            "load feedback: an under-loaded stance leg extends at up to this rate; 0 = off"},
+           l.extend_rate_mps, 0.0, 0.5);
+  v.Number({"feedback.load_low_share", "",
+            "... while its vertical force is below this fraction of the stance legs' mean"},
+           l.low_share, 0.0, 1.0);
+  v.Number({"feedback.load_target_share", "",
+            "... and then until it carries this fraction (at least load_low_share)"},
+           l.target_share, 0.0, 1.5);
+  v.Number({"feedback.load_high_share", "",
+            "a stance leg above this multiple of the mean shortens; 0 = never"},
+           l.high_share, 0.0, 4.0);
+  v.Number({"feedback.load_max_extend_m", "m", "bound of the extension"}, l.max_extend_m, 0.0,
+           0.04);
+  v.Number({"feedback.load_max_shorten_m", "m", "bound of the shortening"}, l.max_shorten_m, 0.0,
+           0.03);
+  v.Number({"feedback.load_stance_from", "", "regulated from this stance fraction"}, l.stance_from,
+           0.0, 1.0);
+  v.Number({"feedback.load_stance_to", "", "... to this stance fraction"}, l.stance_to, 0.0, 1.0);
+  v.Number({"feedback.load_early_contact_n", "N",
+            "late swing: a leg above this vertical force stops descending; 0 = off"},
+           l.early_contact_n, 0.0, 200.0);
+  v.Number({"feedback.load_early_from", "", "... from this swing fraction on"}, l.early_from, 0.0,
+           1.0);
+  v.Number({"feedback.load_fade_fraction", "", "the offset returns to 0 over this swing fraction"},
+           l.fade_fraction, 0.05, 1.0);
+  v.Number({"feedback.load_filter_s", "s", "time constant of the force low-pass"}, l.filter_s, 0.0,
+           0.2);
+  v.Number({"feedback.load_level_gain", "",
+            "levelling: offsets level the body's attitude deviation from its slow mean; 0 = off"},
+           l.level_gain, 0.0, 2.0);
+  v.Angle({"feedback.load_level_deadband_deg", "deg", "... beyond this dead band"},
+          l.level_deadband_rad, 0.0, 20.0);
+  v.Number({"feedback.load_level_filter_s", "s", "... of the attitude low-passed over this"},
+           l.level_filter_s, 0.0, 1.0);
+  v.Number({"feedback.load_level_mean_s", "s", "... from its mean over this (the ground's slope)"},
+           l.level_mean_s, 0.1, 20.0);
 }
 
 void VisitClimb(ConfigVisitor& v, Gait& g) {
@@ -171,6 +209,13 @@ void CheckGaitFileRules(const Gait& g) {
     if (sw.lift_hold_fraction + sw.land_hold_fraction > 0.5)
       Bad(g, "swing.lift_hold_fraction + swing.land_hold_fraction", "must not exceed 0.5");
   }
+  const LoadFeedback& lf = g.load_feedback;
+  if (lf.stance_from >= lf.stance_to)
+    Bad(g, "feedback.load_stance_from", "must be below feedback.load_stance_to");
+  if (lf.target_share < lf.low_share)
+    Bad(g, "feedback.load_target_share", "must not be below feedback.load_low_share");
+  if (lf.high_share > 0.0 && lf.high_share <= lf.target_share)
+    Bad(g, "feedback.load_high_share", "must be above feedback.load_target_share (or 0)");
   if (g.kind == GaitKind::kClimb && g.stance_segment != RimSegment::kToe) {
     Bad(g, "stance.segment", "the climb needs toe stance");
   }

@@ -138,6 +138,36 @@ struct AttitudeFeedback {
   double min_rim_clearance_m = 0.0;
 };
 
+/// Per-leg load feedback of a legged gait (file section `feedback:`, keys load_*; see
+/// load_feedback.hpp): from each leg's motor torques and encoders only. Extension rate 0: off.
+struct LoadFeedback {
+  /// A leg in planned stance whose vertical force is below low_share x the mean of the stance
+  /// legs' forces extends along the body's vertical at up to this rate (proportional to the
+  /// shortfall), m/s; 0 = off.
+  double extend_rate_mps = 0.0;
+  double low_share = 0.3;  ///< ... below this fraction of the stance legs' mean force
+  /// ... and, once below it, keeps extending until it carries this fraction (>= low_share)
+  double target_share = 0.3;
+  double high_share = 0.0;       ///< above this multiple of the mean it shortens; 0 = never
+  double max_extend_m = 0.025;   ///< bound of the extension, m
+  double max_shorten_m = 0.015;  ///< bound of the shortening, m
+  double stance_from = 0.2;      ///< regulated from this stance fraction (after the loading)
+  double stance_to = 0.85;       ///< ... to this one (before the unloading)
+  /// Late swing: a leg whose vertical force exceeds this already meets the ground and stops
+  /// descending, N; 0 = off.
+  double early_contact_n = 0.0;
+  double early_from = 0.6;     ///< ... from this swing fraction on
+  double fade_fraction = 0.5;  ///< the offset returns to 0 over this first fraction of the swing
+  double filter_s = 0.01;      ///< time constant of the force low-pass, s
+  /// Levelling: every leg's offset gains level_gain x (hip x sin(pitch) - hip y sin(roll)) of
+  /// the attitude's fast deviation (low-passed over level_filter_s) from its slow mean (over
+  /// level_mean_s, the ground's own slope), beyond level_deadband_rad; 0 = off.
+  double level_gain = 0.0;
+  double level_deadband_rad = 0.05;
+  double level_filter_s = 0.05;
+  double level_mean_s = 2.0;
+};
+
 /// Height of the toe target of `leg` above the stance level at stance fraction u in [0, 1] (soft
 /// loading of ToeSwingProfile; 0 when the leg's touch-down height is 0).
 double StanceLoadOffset(const ToeSwingProfile& swing, int leg, double u);
@@ -178,6 +208,7 @@ struct Gait {
   double body_sway_m = 0.0;      ///< four-beat walks: fore-aft body sway amplitude
   ToeSwingProfile swing;         ///< toe stance: shape of the swing trajectory
   AttitudeFeedback feedback;     ///< legged: attitude feedback on the plan
+  LoadFeedback load_feedback;    ///< legged: per-leg load feedback on the plan
   // Stance (legged and climb).
   RimSegment stance_segment = RimSegment::kToe;       ///< front legs: toe, lower_L or lower_R
   RimSegment stance_segment_hind = RimSegment::kToe;  ///< hind legs (default: as the front)

@@ -1,0 +1,177 @@
+// Per-leg load feedback: see load_feedback.hpp.
+#include "legwheel/gaits/load_feedback.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "legwheel/attitude.hpp"
+#include "legwheel/gaits/gait_plan.hpp"
+#include "legwheel/leg_ik.hpp"
+#include "legwheel/rim.hpp"
+
+namespace legwheel::gaits {
+namespace {
+
+double SmoothStep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+
+}  // namespace
+
+LoadFeedbackLoop::LoadFeedbackLoop(const RobotDescription& robot, const Gait& gait)
+    : robot_(robot), gait_(gait), fb_(gait.load_feedback) {
+  active_ = gait.kind == GaitKind::kLegged && fb_.extend_rate_mps > 0.0;
+  for (int leg = 0; leg < kNumLegs; ++leg) segment_[leg] = StanceSegment(gait, leg);
+}
+
+double LoadFeedbackLoop::VerticalForce(int leg, const LegAngles& a, double pitch_up_rad,
+                                       const SensorSample& z) const {
+  // The stance segment's lowest point along gravity: its rim coordinate is minus the segment's
+  // orientation in the world's vertical plane.
+  const SegmentPose s = ComputeSegmentPose(robot_, segment_[leg], a);
+  const double alpha = -(s.phi_rad + pitch_up_rad);
+  const RimPoint p = ComputeRimPoint(robot_.linkage, segment_[leg], alpha, a.theta_rad, a.beta_rad);
+  const Vec2 tau = MotorToLegTorques(z.motor_torque_nm[2 * leg], z.motor_torque_nm[2 * leg + 1]);
+  // Static balance tau + J^T F = 0: F = -J^-T tau, with J^-T = adj(J)^T / det(J).
+  const Mat2& J = p.J_eta;
+  const double det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
+  if (std::abs(det) < 1e-6) return 0.0;
+  const Vec2 f_H =
+      -Vec2(J(1, 1) * tau(0) - J(1, 0) * tau(1), -J(0, 1) * tau(0) + J(0, 0) * tau(1)) / det;
+  return (RotBeta(pitch_up_rad) * f_H).y();
+}
+
+void LoadFeedbackLoop::Update(double t_s, const SensorSample& z,
+                              const std::array<LegAngles, kNumLegs>& commanded) {
+  if (!active_) return;
+  const double dt = started_ ? std::clamp(t_s - t_last_s_, 0.0, 0.1) : 0.0;
+  t_last_s_ = t_s;
+  double roll_rad, pitch_rad;
+  RollPitchOf(z.q_WB, &roll_rad, &pitch_rad);
+  const double pitch_up_rad = -pitch_rad;  // RollPitchOf: > 0 nose down
+  const double k = started_ ? dt / (fb_.filter_s + dt) : 1.0;
+  if (fb_.level_gain > 0.0) {
+    const double kf = started_ ? dt / (fb_.level_filter_s + dt) : 1.0;
+    const double ks = started_ ? dt / (fb_.level_mean_s + dt) : 1.0;
+    roll_fast_ += kf * (roll_rad - roll_fast_);
+    pitch_fast_ += kf * (pitch_rad - pitch_fast_);
+    roll_slow_ += ks * (roll_rad - roll_slow_);
+    pitch_slow_ += ks * (pitch_rad - pitch_slow_);
+  }
+  started_ = true;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const LegAngles a = ToLegAngles({z.motor_angle_rad[2 * leg], z.motor_angle_rad[2 * leg + 1]},
+                                    robot_.linkage.theta0);
+    legs_[leg].fz_n += k * (VerticalForce(leg, a, pitch_up_rad, z) - legs_[leg].fz_n);
+  }
+  weight_ = GaitWeight(gait_, t_s);
+  if (weight_ < 1.0) return;  // start-up and stop: the offsets are held (and blended out)
+  // The first cycle after the start-up blend is a transient of its own: no feedback yet.
+  if (t_s < gait_.start_delay_s + gait_.ramp_s + gait_.period_s) return;
+  if (fb_.level_gain > 0.0) {
+    // Beyond the dead band, a body pitched nose down (pitch > 0) extends the front legs, one
+    // rolled left side up (roll > 0) shortens the left legs.
+    const auto beyond = [&](double x) {
+      return std::copysign(std::max(0.0, std::abs(x) - fb_.level_deadband_rad), x);
+    };
+    const double d_pitch = beyond(pitch_fast_ - pitch_slow_);
+    const double d_roll = beyond(roll_fast_ - roll_slow_);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const Eigen::Vector3d& hip = robot_.p_BoH_B[leg];
+      level_m_[leg] =
+          fb_.level_gain * (hip.x() * std::sin(d_pitch) - hip.y() * std::sin(d_roll));
+    }
+  }
+
+  // The share: the mean vertical force of the legs the plan has in stance.
+  double sum_n = 0.0;
+  int n = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!ScheduledStance(gait_, leg, t_s)) continue;
+    sum_n += legs_[leg].fz_n;
+    ++n;
+  }
+  const double mean_n = n > 0 ? sum_n / n : 0.0;
+  const double duty = gait_.duty_factor;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    LegState& L = legs_[leg];
+    const double phase = LegPhase(gait_, leg, t_s);
+    if (phase >= duty) {
+      // Swing: fade the offset out, and hold the stance point where a late swing met the ground.
+      const double s = (phase - duty) / (1.0 - duty);
+      if (!L.was_swing) {
+        L.was_swing = true;
+        L.holding = false;
+        L.ext_lo_m = L.ext_m;
+      }
+      L.ext_m = L.ext_lo_m * (1.0 - SmoothStep(s / fb_.fade_fraction));
+      const double z_m = ComputeSegmentPose(robot_, segment_[leg], commanded[leg]).p_HoC_H.y();
+      if (!L.holding && fb_.early_contact_n > 0.0 && s >= fb_.early_from &&
+          L.fz_n > fb_.early_contact_n) {
+        L.holding = true;
+        L.z_hold_m = z_m - L.ext_m;
+      }
+      if (L.holding) {
+        L.ext_m = std::clamp(std::min(L.ext_m, z_m - L.z_hold_m), -fb_.max_shorten_m,
+                             fb_.max_extend_m);
+      }
+      continue;
+    }
+    if (L.was_swing) L.extending = false;
+    L.was_swing = false;
+    L.holding = false;
+    const double u = phase / duty;
+    if (u < fb_.stance_from || u > fb_.stance_to || mean_n <= 0.0) continue;
+    // Stance: extend while under-loaded, shorten while over-loaded, hold in between.
+    double rate = 0.0;
+    const double target_n = fb_.target_share * mean_n;
+    if (L.fz_n < fb_.low_share * mean_n) L.extending = true;
+    if (L.fz_n >= target_n) L.extending = false;
+    if (L.extending) {
+      rate = fb_.extend_rate_mps * std::min(1.0, (target_n - L.fz_n) / target_n);
+    } else if (fb_.high_share > 0.0 && L.fz_n > fb_.high_share * mean_n) {
+      const double high_n = fb_.high_share * mean_n;
+      rate = -fb_.extend_rate_mps * std::min(1.0, (L.fz_n - high_n) / high_n);
+    }
+    L.ext_m = std::clamp(L.ext_m + rate * dt, -fb_.max_shorten_m, fb_.max_extend_m);
+  }
+}
+
+LegAngles LoadFeedbackLoop::Adjust(int leg, const LegAngles& commanded) const {
+  const double ext_m = ExtensionM(leg);
+  if (!active_ || ext_m == 0.0) return commanded;
+  bool ok = false;
+  return MoveSegmentCentre(robot_, segment_[leg], commanded, Vec2(0.0, -ext_m), &ok);
+}
+
+LegAngles MoveSegmentCentre(const RobotDescription& robot, RimSegment segment,
+                            const LegAngles& angles, const Vec2& d_H, bool* ok) {
+  *ok = false;
+  const Vec2 target = ComputeSegmentPose(robot, segment, angles).p_HoC_H + d_H;
+  if (segment == RimSegment::kToe) {
+    const IkResult ik = SolveToeIk(robot, target);
+    if (!ik.ok()) return angles;
+    *ok = true;
+    return ik.angles;
+  }
+  LegAngles a = angles;
+  for (int it = 0; it < 8; ++it) {
+    const SegmentPose s = ComputeSegmentPose(robot, segment, a);
+    const Vec2 f = s.p_HoC_H - target;
+    if (f.norm() < 1e-9) break;
+    const Mat2& j = s.dC_deta;
+    const double det = j(0, 0) * j(1, 1) - j(0, 1) * j(1, 0);
+    if (!(std::abs(det) > 1e-12)) return angles;
+    a.theta_rad -= (j(1, 1) * f(0) - j(0, 1) * f(1)) / det;
+    a.beta_rad -= (-j(1, 0) * f(0) + j(0, 0) * f(1)) / det;
+  }
+  if (!std::isfinite(a.theta_rad) || a.theta_rad < robot.theta_min ||
+      a.theta_rad > robot.theta_max) {
+    return angles;
+  }
+  *ok = true;
+  return a;
+}
+
+}  // namespace legwheel::gaits
