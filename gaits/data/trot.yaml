@@ -52,6 +52,7 @@ feedback:                   # IMU pitch only (attitude_feedback.hpp; the terrain
   load_stance_to: 0.75
   load_early_contact_n: 25   # late swing: a toe above 25 N stops descending (level: < 11 N)
   load_early_from: 0.5
-  load_level_gain: 1.0       # levelling: the roll / pitch deviation (over 0.05 s) from its 2 s
-  load_level_deadband_deg: 3.0  # mean beyond 3 deg (level ground: < 1.5 deg) is levelled by the
-                             # legs' offsets; gain 1.5 fell on rough_2cm seed 11, 0.7 ran 0.21 m/s.
+  load_level_roll_gain: 1.0  # levelling: the roll and pitch deviation (over 0.05 s) from their
+  load_level_pitch_gain: 1.0 # 2 s mean beyond 5 deg (level ground: < 1.5 deg) is levelled by
+  load_level_deadband_deg: 5.0  # the legs' offsets. Dead band 3 deg: uphill 8 deg slowed to
+                             # 0.30-0.33 m/s (0.366 with 5); roll only: rough 2 cm seed 12 0.206.

@@ -84,9 +84,11 @@ void VisitFeedback(ConfigVisitor& v, Gait& g) {
            l.fade_fraction, 0.05, 1.0);
   v.Number({"feedback.load_filter_s", "s", "time constant of the force low-pass"}, l.filter_s, 0.0,
            0.2);
-  v.Number({"feedback.load_level_gain", "",
-            "levelling: offsets level the body's attitude deviation from its slow mean; 0 = off"},
-           l.level_gain, 0.0, 2.0);
+  v.Number({"feedback.load_level_roll_gain", "",
+            "levelling: offsets level the body's roll deviation from its slow mean; 0 = off"},
+           l.level_roll_gain, 0.0, 2.0);
+  v.Number({"feedback.load_level_pitch_gain", "", "... and its pitch deviation; 0 = off"},
+           l.level_pitch_gain, 0.0, 2.0);
   v.Angle({"feedback.load_level_deadband_deg", "deg", "... beyond this dead band"},
           l.level_deadband_rad, 0.0, 20.0);
   v.Number({"feedback.load_level_filter_s", "s", "... of the attitude low-passed over this"},

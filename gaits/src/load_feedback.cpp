@@ -22,6 +22,7 @@ double SmoothStep(double x) {
 LoadFeedbackLoop::LoadFeedbackLoop(const RobotDescription& robot, const Gait& gait)
     : robot_(robot), gait_(gait), fb_(gait.load_feedback) {
   active_ = gait.kind == GaitKind::kLegged && fb_.extend_rate_mps > 0.0;
+  level_ = fb_.level_roll_gain > 0.0 || fb_.level_pitch_gain > 0.0;
   for (int leg = 0; leg < kNumLegs; ++leg) segment_[leg] = StanceSegment(gait, leg);
 }
 
@@ -51,7 +52,7 @@ void LoadFeedbackLoop::Update(double t_s, const SensorSample& z,
   RollPitchOf(z.q_WB, &roll_rad, &pitch_rad);
   const double pitch_up_rad = -pitch_rad;  // RollPitchOf: > 0 nose down
   const double k = started_ ? dt / (fb_.filter_s + dt) : 1.0;
-  if (fb_.level_gain > 0.0) {
+  if (level_) {
     const double kf = started_ ? dt / (fb_.level_filter_s + dt) : 1.0;
     const double ks = started_ ? dt / (fb_.level_mean_s + dt) : 1.0;
     roll_fast_ += kf * (roll_rad - roll_fast_);
@@ -69,7 +70,7 @@ void LoadFeedbackLoop::Update(double t_s, const SensorSample& z,
   if (weight_ < 1.0) return;  // start-up and stop: the offsets are held (and blended out)
   // The first cycle after the start-up blend is a transient of its own: no feedback yet.
   if (t_s < gait_.start_delay_s + gait_.ramp_s + gait_.period_s) return;
-  if (fb_.level_gain > 0.0) {
+  if (level_) {
     // Beyond the dead band, a body pitched nose down (pitch > 0) extends the front legs, one
     // rolled left side up (roll > 0) shortens the left legs.
     const auto beyond = [&](double x) {
@@ -79,8 +80,8 @@ void LoadFeedbackLoop::Update(double t_s, const SensorSample& z,
     const double d_roll = beyond(roll_fast_ - roll_slow_);
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const Eigen::Vector3d& hip = robot_.p_BoH_B[leg];
-      level_m_[leg] =
-          fb_.level_gain * (hip.x() * std::sin(d_pitch) - hip.y() * std::sin(d_roll));
+      level_m_[leg] = fb_.level_pitch_gain * hip.x() * std::sin(d_pitch) -
+                      fb_.level_roll_gain * hip.y() * std::sin(d_roll);
     }
   }
 
@@ -113,8 +114,8 @@ void LoadFeedbackLoop::Update(double t_s, const SensorSample& z,
         L.z_hold_m = z_m - L.ext_m;
       }
       if (L.holding) {
-        L.ext_m = std::clamp(std::min(L.ext_m, z_m - L.z_hold_m), -fb_.max_shorten_m,
-                             fb_.max_extend_m);
+        L.ext_m =
+            std::clamp(std::min(L.ext_m, z_m - L.z_hold_m), -fb_.max_shorten_m, fb_.max_extend_m);
       }
       continue;
     }

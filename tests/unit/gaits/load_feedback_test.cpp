@@ -39,7 +39,8 @@ Gait TrotWithLoadFeedback() {
   f.early_contact_n = 0.0;
   f.fade_fraction = 0.5;
   f.filter_s = 0.005;
-  f.level_gain = 0.0;
+  f.level_roll_gain = 0.0;
+  f.level_pitch_gain = 0.0;
   return g;
 }
 
@@ -65,7 +66,8 @@ struct Runner {
   GaitPlan plan;
   LoadFeedbackLoop loop;
   explicit Runner(const Gait& g) : plan(MakeGaitPlan(Robot(), g)), loop(Robot(), g) {}
-  std::array<LegAngles, kNumLegs> Step(double t_s, const std::function<double(int, double)>& force) {
+  std::array<LegAngles, kNumLegs> Step(double t_s,
+                                       const std::function<double(int, double)>& force) {
     SensorSample s;
     std::array<LegAngles, kNumLegs> cmd;
     for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -204,7 +206,7 @@ TEST(LoadFeedback, LateSwingContactHoldsTheToeWhereItMetTheGround) {
 
 TEST(LoadFeedback, LevellingExtendsTheLegsOfTheLowSide) {
   Gait g = TrotWithLoadFeedback();
-  g.load_feedback.level_gain = 1.0;
+  g.load_feedback.level_roll_gain = 1.0;
   g.load_feedback.level_deadband_rad = 0.0;
   g.load_feedback.level_filter_s = 0.01;
   g.load_feedback.level_mean_s = 2.0;
@@ -245,8 +247,8 @@ TEST(LoadFeedback, GaitFileRejectsAStanceWindowThatEndsBeforeItStarts) {
   std::ifstream in(GaitFilePath("trot"));
   std::stringstream text;
   text << in.rdbuf();
-  const std::string yaml = std::regex_replace(
-      text.str(), std::regex("load_stance_from: [0-9.]+"), "load_stance_from: 0.9");
+  const std::string yaml = std::regex_replace(text.str(), std::regex("load_stance_from: [0-9.]+"),
+                                              "load_stance_from: 0.9");
   ASSERT_NE(yaml, text.str());
   try {
     LoadGaitFromString(yaml, "test.yaml");

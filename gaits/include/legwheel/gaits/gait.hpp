@@ -159,10 +159,11 @@ struct LoadFeedback {
   double early_from = 0.6;     ///< ... from this swing fraction on
   double fade_fraction = 0.5;  ///< the offset returns to 0 over this first fraction of the swing
   double filter_s = 0.01;      ///< time constant of the force low-pass, s
-  /// Levelling: every leg's offset gains level_gain x (hip x sin(pitch) - hip y sin(roll)) of
-  /// the attitude's fast deviation (low-passed over level_filter_s) from its slow mean (over
-  /// level_mean_s, the ground's own slope), beyond level_deadband_rad; 0 = off.
-  double level_gain = 0.0;
+  /// Levelling: every leg's offset gains level_pitch_gain x hip x sin(pitch) - level_roll_gain
+  /// x hip y sin(roll) of the attitude's fast deviation (low-passed over level_filter_s) from its
+  /// slow mean (over level_mean_s, the ground's own slope), beyond level_deadband_rad; 0 = off.
+  double level_roll_gain = 0.0;
+  double level_pitch_gain = 0.0;
   double level_deadband_rad = 0.05;
   double level_filter_s = 0.05;
   double level_mean_s = 2.0;

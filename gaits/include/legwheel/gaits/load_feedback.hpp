@@ -11,7 +11,8 @@
 // - late swing: a leg already carrying more than early_contact_n stops descending (it met the
 //   ground early);
 // - swing: the offset returns to 0 over the first fade_fraction of the swing;
-// - levelling (level_gain > 0): every leg's offset also raises the low side of the body by the
+// - levelling (level_roll_gain or level_pitch_gain > 0): every leg's offset also raises the low
+// side of the body by the
 //   attitude's fast deviation from its slow mean (the ground's slope stays the attitude
 //   feedback's), beyond a dead band.
 // Inside the dead band (low_share .. high_share) nothing starts moving, so level ground runs
@@ -73,6 +74,7 @@ class LoadFeedbackLoop {
   Gait gait_;
   LoadFeedback fb_;
   bool active_ = false;
+  bool level_ = false;  // levelling on (a roll or pitch gain > 0)
   bool started_ = false;
   double t_last_s_ = 0.0;
   double weight_ = 0.0;  // gait blend weight (the offsets apply in full while the gait runs)
