@@ -219,6 +219,46 @@ TEST(GaitCommands, PitchedBodyCommandDoesNotAllocate) {
   }
 }
 
+// Every leg's torques balance fz_n (N) up at its toe's lowest point at the commanded angles.
+void SetLoads(const MotorCommand& cmd, const std::array<double, kNumLegs>& fz_n, SensorSample* s) {
+  const auto& lk = Robot().linkage;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    s->motor_angle_rad[2 * leg] = cmd.motor_angle_rad[2 * leg];
+    s->motor_angle_rad[2 * leg + 1] = cmd.motor_angle_rad[2 * leg + 1];
+    const LegAngles a =
+        ToLegAngles({cmd.motor_angle_rad[2 * leg], cmd.motor_angle_rad[2 * leg + 1]}, lk.theta0);
+    const double phi = ComputeSegmentPose(Robot(), RimSegment::kToe, a).phi_rad;
+    const RimPoint p = ComputeRimPoint(lk, RimSegment::kToe, -phi, a.theta_rad, a.beta_rad);
+    const Vec2 tau = -p.J_eta.transpose() * Vec2(0.0, fz_n[leg]);
+    s->motor_torque_nm[2 * leg] = 0.5 * (tau(0) + tau(1));
+    s->motor_torque_nm[2 * leg + 1] = 0.5 * (tau(1) - tau(0));
+  }
+}
+
+// The load feedback's 1 kHz path with a leg that carries nothing (it extends, through the IK).
+TEST(GaitCommands, UnloadedLegCommandDoesNotAllocate) {
+  for (const char* name : {"walk", "trot"}) {
+    auto src = CreateCommandSource(name, Robot());
+    auto ref = CreateCommandSource(name, Robot());
+    SensorSample s, s_ref;
+    MotorCommand out, level;
+    g_allocs = 0;
+    g_count_allocs = true;
+    for (int k = 0; k < 4000; ++k) {
+      src->Command(k * 1e-3, s, &out);
+      SetLoads(out, {0.0, 50.0, 50.0, 50.0}, &s);
+    }
+    g_count_allocs = false;
+    EXPECT_EQ(g_allocs.load(), 0) << name;
+    // The feedback acted: the command differs from the one with every leg loaded.
+    for (int k = 0; k < 4000; ++k) {
+      ref->Command(k * 1e-3, s_ref, &level);
+      SetLoads(level, {50.0, 50.0, 50.0, 50.0}, &s_ref);
+    }
+    EXPECT_NE(out.motor_angle_rad, level.motor_angle_rad) << name;
+  }
+}
+
 // The planned stance moves the hip at the commanded speed relative to the ground contact,
 // computed independently from the model's rim point (rolling: the contact advances by
 // (contact radius) x (change of contact alpha)), at constant height.
