@@ -7,6 +7,7 @@ usage: evaluate_short_trot.py REPO_ROOT BUILD_DIR CYCLONEDDS_XML
 """
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -22,7 +23,7 @@ def main():
     failures = []
     if res.returncode != 0:
         print(res.stdout[-4000:], res.stderr[-4000:])
-        print(f"FAIL: evaluate exited {res.returncode}")
+        print(f"FAIL: evaluate exited {res.returncode} (output kept in {out})")
         return 1
     for name in ("report.md", "summary.json", "fig6_trot_final.png", "fig6_trot_paper.png",
                  "fig7_trot.png", "point_error_trot.png", "trot/sensors.csv", "trot/truth.csv",
@@ -55,8 +56,12 @@ def main():
                 failures.append(f"report.md lacks '{needle}'")
     for f_ in failures:
         print("FAIL:", f_)
-    print(f"{'1 passed, 0 failed' if not failures else '0 passed, 1 failed'} (report in {out})")
-    return 1 if failures else 0
+    if failures:
+        print(f"0 passed, 1 failed (report kept in {out})")
+        return 1
+    shutil.rmtree(out)  # 40 MB of recordings per run; a failed run keeps them for diagnosis
+    print("1 passed, 0 failed")
+    return 0
 
 
 if __name__ == "__main__":
