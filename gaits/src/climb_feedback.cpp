@@ -127,12 +127,8 @@ double ClimbFeedback::VerticalForce(int leg, const LegAngles& a, const LegSample
   }
   const RimPoint p = ComputeRimPoint(robot_.linkage, seg, alpha, a.theta_rad, a.beta_rad);
   const Vec2 tau = MotorToLegTorques(z.motor_torque_nm[2 * leg], z.motor_torque_nm[2 * leg + 1]);
-  // F = -J^-T tau, with J^-T = adj(J)^T / det(J).
-  const Mat2& J = p.J_eta;
-  const double det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
-  if (std::abs(det) < 1e-6) return 0.0;
-  const Vec2 f_H =
-      -Vec2(J(1, 1) * tau(0) - J(1, 0) * tau(1), -J(0, 1) * tau(0) + J(0, 0) * tau(1)) / det;
+  Vec2 f_H;
+  if (!StaticGroundForceH(p.J_eta, tau, &f_H)) return 0.0;
   return (RotBeta(pitch_) * f_H).y();
 }
 

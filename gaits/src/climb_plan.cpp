@@ -212,31 +212,16 @@ class ClimbPlanner {
     return ComputeLegPoints(robot_.linkage, theta, 0.0).side[0].G.norm();
   }
 
-  // Height of the line through the tread centres (ground: 0, top: N * rise), C1 at both ends.
-  double StairLine(double x_W) const {
-    const double u = (x_W - (s_.start_x_m - 0.5 * s_.depth_m)) / s_.depth_m;
-    return s_.rise_m * SoftClamp(u, s_.num_steps, 0.5);
-  }
-
   BodyPose Body(double t) const {
-    const double hx = robot_.p_BoH_B[0].x();
-    BodyPose b;
     // Forward motion plus the fore-aft shift that keeps the COM inside the support triangle.
-    b.x = g_.speed_mps * GaitWeightIntegral(g_, t) + ShiftAt(t);
-    const double z_f = StairLine(b.x + hx) + g_.stand_height_m;
-    const double z_r = StairLine(b.x - hx) + g_.stand_height_m;
-    b.pitch = g_.climb.pitch_gain * std::atan2(z_f - z_r, 2.0 * hx);
-    b.z = 0.5 * (z_f + z_r) - robot_.p_BoH_B[0].z();
-    return b;
+    const double x = g_.speed_mps * GaitWeightIntegral(g_, t) + ShiftAt(t);
+    return StairBodyPose(robot_, s_, g_.stand_height_m, g_.climb.pitch_gain, x);
   }
 
-  Vec2 HipW(int leg, const BodyPose& b) const {
-    const Vec2 p_BoH(robot_.p_BoH_B[leg].x(), robot_.p_BoH_B[leg].z());
-    return Vec2(b.x, b.z) + RotBeta(b.pitch) * p_BoH;
-  }
+  Vec2 HipW(int leg, const BodyPose& b) const { return HipInWorld(robot_, leg, b); }
 
   Vec2 WorldToHip(int leg, const BodyPose& b, const Vec2& p_W) const {
-    return RotBeta(-b.pitch) * (p_W - HipW(leg, b));
+    return WorldToHipFrame(robot_, leg, b, p_W);
   }
 
   // Moves a nominal foothold x off the forbidden bands next to each riser.

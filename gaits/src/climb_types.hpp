@@ -48,6 +48,38 @@ struct BodyPose {
   double x = 0, z = 0, pitch = 0;  // COM (x, z) in {W}; pitch nose-up, rad (CCW in x-z)
 };
 
+// Height of the line through the tread centres (ground: 0, top: N * rise), C1 at both ends, m.
+inline double StairLine(const StairGeometry& s, double x_W) {
+  const double u = (x_W - (s.start_x_m - 0.5 * s.depth_m)) / s.depth_m;
+  return s.rise_m * SoftClamp(u, s.num_steps, 0.5);
+}
+
+// Body pose with its COM at world x_W: the hips stand_height_m above the stair line, the body
+// pitched by pitch_gain times the slope between the front and rear hips' points of that line.
+inline BodyPose StairBodyPose(const RobotDescription& robot, const StairGeometry& s,
+                              double stand_height_m, double pitch_gain, double x_W) {
+  const double hx = robot.p_BoH_B[0].x();
+  BodyPose b;
+  b.x = x_W;
+  const double z_f = StairLine(s, x_W + hx) + stand_height_m;
+  const double z_r = StairLine(s, x_W - hx) + stand_height_m;
+  b.pitch = pitch_gain * std::atan2(z_f - z_r, 2.0 * hx);
+  b.z = 0.5 * (z_f + z_r) - robot.p_BoH_B[0].z();
+  return b;
+}
+
+// Hip of `leg` in {W} (x, z), m, for body pose b.
+inline Vec2 HipInWorld(const RobotDescription& robot, int leg, const BodyPose& b) {
+  const Vec2 p_BoH(robot.p_BoH_B[leg].x(), robot.p_BoH_B[leg].z());
+  return Vec2(b.x, b.z) + RotBeta(b.pitch) * p_BoH;
+}
+
+// World point p_W (x, z) in the hip frame {H} of `leg`, m, for body pose b.
+inline Vec2 WorldToHipFrame(const RobotDescription& robot, int leg, const BodyPose& b,
+                            const Vec2& p_W) {
+  return RotBeta(-b.pitch) * (p_W - HipInWorld(robot, leg, b));
+}
+
 struct Foothold {
   double t_td = 0.0;  // touch-down time (0 for the initial stance)
   double t_lo = 0.0;  // lift-off time (end of plan for the last one)

@@ -8,16 +8,9 @@
 #include "legwheel/gaits/gait_plan.hpp"
 #include "legwheel/leg_ik.hpp"
 #include "legwheel/rim.hpp"
+#include "plan_internal.hpp"
 
 namespace legwheel::gaits {
-namespace {
-
-double SmoothStep(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3.0 - 2.0 * x);
-}
-
-}  // namespace
 
 LoadFeedbackLoop::LoadFeedbackLoop(const RobotDescription& robot, const Gait& gait)
     : robot_(robot), gait_(gait), fb_(gait.load_feedback) {
@@ -34,12 +27,8 @@ double LoadFeedbackLoop::VerticalForce(int leg, const LegAngles& a, double pitch
   const double alpha = -(s.phi_rad + pitch_up_rad);
   const RimPoint p = ComputeRimPoint(robot_.linkage, segment_[leg], alpha, a.theta_rad, a.beta_rad);
   const Vec2 tau = MotorToLegTorques(z.motor_torque_nm[2 * leg], z.motor_torque_nm[2 * leg + 1]);
-  // Static balance tau + J^T F = 0: F = -J^-T tau, with J^-T = adj(J)^T / det(J).
-  const Mat2& J = p.J_eta;
-  const double det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
-  if (std::abs(det) < 1e-6) return 0.0;
-  const Vec2 f_H =
-      -Vec2(J(1, 1) * tau(0) - J(1, 0) * tau(1), -J(0, 1) * tau(0) + J(0, 0) * tau(1)) / det;
+  Vec2 f_H;
+  if (!StaticGroundForceH(p.J_eta, tau, &f_H)) return 0.0;
   return (RotBeta(pitch_up_rad) * f_H).y();
 }
 

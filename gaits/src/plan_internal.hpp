@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "legwheel/gaits/gait_plan.hpp"
@@ -12,6 +13,19 @@ namespace legwheel::gaits {
 inline double SmoothStep(double u) {
   u = std::clamp(u, 0.0, 1.0);
   return u * u * (3.0 - 2.0 * u);
+}
+
+/// Ground force on a leg in its hip frame (x, z), N, from its leg torques tau_leg (theta, beta
+/// rows, N m) by the static balance tau + J^T F = 0 at a rim point with Jacobian J_eta:
+/// F = -J^-T tau = -adj(J)^T tau / det(J). Returns false (f_H untouched) when J is singular.
+inline bool StaticGroundForceH(const Mat2& J_eta, const Vec2& tau_leg, Vec2* f_H) {
+  const Mat2& J = J_eta;
+  const double det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
+  if (std::abs(det) < 1e-6) return false;
+  *f_H = -Vec2(J(1, 1) * tau_leg(0) - J(1, 0) * tau_leg(1),
+               -J(0, 1) * tau_leg(0) + J(0, 0) * tau_leg(1)) /
+         det;
+  return true;
 }
 
 /// Throws ConfigError naming the gait's source, the gait, the parameter and the reason.

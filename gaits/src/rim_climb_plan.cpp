@@ -150,31 +150,15 @@ class RimClimbPlanner {
     return os.str();
   }
 
-  // Height of the line through the tread centres (ground: 0, top: N * rise), C1 at both ends.
-  double StairLine(double x_W) const {
-    const double u = (x_W - (s_.start_x_m - 0.5 * s_.depth_m)) / s_.depth_m;
-    return s_.rise_m * SoftClamp(u, s_.num_steps, 0.5);
-  }
-
   // Body pose with its COM at world x: hips stand_height_m above the stair line, pitched with it.
   BodyPose PoseAt(double x) const {
-    const double hx = robot_.p_BoH_B[0].x();
-    BodyPose b;
-    b.x = x;
-    const double z_f = StairLine(x + hx) + g_.stand_height_m;
-    const double z_r = StairLine(x - hx) + g_.stand_height_m;
-    b.pitch = c_.pitch_gain * std::atan2(z_f - z_r, 2.0 * hx);
-    b.z = 0.5 * (z_f + z_r) - robot_.p_BoH_B[0].z();
-    return b;
+    return StairBodyPose(robot_, s_, g_.stand_height_m, c_.pitch_gain, x);
   }
 
-  Vec2 HipW(int leg, const BodyPose& b) const {
-    const Vec2 p_BoH(robot_.p_BoH_B[leg].x(), robot_.p_BoH_B[leg].z());
-    return Vec2(b.x, b.z) + RotBeta(b.pitch) * p_BoH;
-  }
+  Vec2 HipW(int leg, const BodyPose& b) const { return HipInWorld(robot_, leg, b); }
 
   Vec2 WorldToHip(int leg, const BodyPose& b, const Vec2& p_W) const {
-    return RotBeta(-b.pitch) * (p_W - HipW(leg, b));
+    return WorldToHipFrame(robot_, leg, b, p_W);
   }
 
   // Centre of the rounding of nosing k in {W}.
