@@ -58,7 +58,7 @@ void VisitFeedback(ConfigVisitor& v, Gait& g) {
   LoadFeedback& l = g.load_feedback;
   v.Number({"feedback.load_extend_rate_mps", "m/s",
             "load feedback: an under-loaded stance leg extends at up to this rate; 0 = off"},
-           l.extend_rate_mps, 0.0, 0.5);
+           l.extend_rate_mps, 0.0, 1.0);
   v.Number({"feedback.load_low_share", "",
             "... while its vertical force is below this fraction of the stance legs' mean"},
            l.low_share, 0.0, 1.0);
@@ -75,11 +75,26 @@ void VisitFeedback(ConfigVisitor& v, Gait& g) {
   v.Number({"feedback.load_stance_from", "", "regulated from this stance fraction"}, l.stance_from,
            0.0, 1.0);
   v.Number({"feedback.load_stance_to", "", "... to this stance fraction"}, l.stance_to, 0.0, 1.0);
+  v.Number({"feedback.load_stance_from_hind", "",
+            "the hind legs regulated from this stance fraction (default: load_stance_from)"},
+           l.stance_from_hind, 0.0, 1.0);
+  v.Number(
+      {"feedback.load_stance_to_hind", "", "... to this stance fraction (default: load_stance_to)"},
+      l.stance_to_hind, 0.0, 1.0);
   v.Number({"feedback.load_early_contact_n", "N",
             "late swing: a leg above this vertical force stops descending; 0 = off"},
            l.early_contact_n, 0.0, 200.0);
   v.Number({"feedback.load_early_from", "", "... from this swing fraction on"}, l.early_from, 0.0,
            1.0);
+  v.Number({"feedback.load_swing_contact_n", "N",
+            "mid-swing: a leg above this vertical force lifts for the rest of the swing; 0 = off"},
+           l.swing_contact_n, 0.0, 300.0);
+  v.Number(
+      {"feedback.load_swing_lift_rate_mps", "m/s", "... at this rate (at most load_max_shorten_m)"},
+      l.swing_lift_rate_mps, 0.0, 0.5);
+  v.Number({"feedback.load_swing_from", "", "... from this swing fraction"}, l.swing_from, 0.0,
+           1.0);
+  v.Number({"feedback.load_swing_to", "", "... to this swing fraction"}, l.swing_to, 0.0, 1.0);
   v.Number({"feedback.load_fade_fraction", "", "the offset returns to 0 over this swing fraction"},
            l.fade_fraction, 0.05, 1.0);
   v.Number({"feedback.load_filter_s", "s", "time constant of the force low-pass"}, l.filter_s, 0.0,
@@ -221,6 +236,10 @@ void CheckGaitFileRules(const Gait& g) {
   const LoadFeedback& lf = g.load_feedback;
   if (lf.stance_from >= lf.stance_to)
     Bad(g, "feedback.load_stance_from", "must be below feedback.load_stance_to");
+  if (lf.stance_from_hind >= lf.stance_to_hind)
+    Bad(g, "feedback.load_stance_from_hind", "must be below feedback.load_stance_to_hind");
+  if (lf.swing_from >= lf.swing_to)
+    Bad(g, "feedback.load_swing_from", "must be below feedback.load_swing_to");
   if (lf.target_share < lf.low_share)
     Bad(g, "feedback.load_target_share", "must not be below feedback.load_low_share");
   if (lf.high_share > 0.0 && lf.high_share <= lf.target_share)
@@ -273,6 +292,10 @@ Gait GaitFromReader(const ConfigReader& cfg, const std::string& source,
   if (!loader.Has("stance.segment_hind")) g.stance_segment_hind = g.stance_segment;
   if (!loader.Has("swing.touchdown_height_hind_m"))
     g.swing.touchdown_height_hind_m = g.swing.touchdown_height_m;
+  if (!loader.Has("feedback.load_stance_from_hind"))
+    g.load_feedback.stance_from_hind = g.load_feedback.stance_from;
+  if (!loader.Has("feedback.load_stance_to_hind"))
+    g.load_feedback.stance_to_hind = g.load_feedback.stance_to;
   loader.Finish();
   CheckGaitFileRules(g);
   ValidateGait(g);

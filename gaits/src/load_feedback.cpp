@@ -94,8 +94,13 @@ void LoadFeedbackLoop::Update(double t_s, const SensorSample& z,
         L.was_swing = true;
         L.holding = false;
         L.ext_lo_m = L.ext_m;
+        L.lift_m = 0.0;
       }
-      L.ext_m = L.ext_lo_m * (1.0 - SmoothStep(s / fb_.fade_fraction));
+      if (fb_.swing_contact_n > 0.0 && s >= fb_.swing_from && s < fb_.swing_to &&
+          L.fz_n > fb_.swing_contact_n) {
+        L.lift_m = std::min(fb_.max_shorten_m, L.lift_m + fb_.swing_lift_rate_mps * dt);
+      }
+      L.ext_m = L.ext_lo_m * (1.0 - SmoothStep(s / fb_.fade_fraction)) - L.lift_m;
       const double z_m = ComputeSegmentPose(robot_, segment_[leg], commanded[leg]).p_HoC_H.y();
       if (!L.holding && fb_.early_contact_n > 0.0 && s >= fb_.early_from &&
           L.fz_n > fb_.early_contact_n) {
@@ -112,7 +117,10 @@ void LoadFeedbackLoop::Update(double t_s, const SensorSample& z,
     L.was_swing = false;
     L.holding = false;
     const double u = phase / duty;
-    if (u < fb_.stance_from || u > fb_.stance_to || mean_n <= 0.0) continue;
+    const bool hind = leg == kRH || leg == kLH;
+    const double from = hind ? fb_.stance_from_hind : fb_.stance_from;
+    const double to = hind ? fb_.stance_to_hind : fb_.stance_to;
+    if (u < from || u > to || mean_n <= 0.0) continue;
     // Stance: extend while under-loaded, shorten while over-loaded, hold in between.
     double rate = 0.0;
     const double target_n = fb_.target_share * mean_n;

@@ -1,6 +1,7 @@
 // The gaits' per-leg load feedback: the force estimate from torques, the extension of an
 // unloaded stance leg and its bounds, the hold of a loaded one, the shortening of an overloaded
-// one, the fade in swing, the late-swing hold, the levelling and the off switch.
+// one, the fade in swing, the late-swing hold, the mid-swing lift, the hind legs' window, the
+// levelling and the off switch.
 #include "legwheel/gaits/load_feedback.hpp"
 
 #include <gtest/gtest.h>
@@ -36,6 +37,8 @@ Gait TrotWithLoadFeedback() {
   f.max_shorten_m = 0.01;
   f.stance_from = 0.3;
   f.stance_to = 0.75;
+  f.stance_from_hind = 0.3;
+  f.stance_to_hind = 0.75;
   f.early_contact_n = 0.0;
   f.fade_fraction = 0.5;
   f.filter_s = 0.005;
@@ -204,6 +207,84 @@ TEST(LoadFeedback, LateSwingContactHoldsTheToeWhereItMetTheGround) {
   EXPECT_NEAR(ToeZ(run.loop.Adjust(kLF, cmd_late[kLF])), z_held, 1e-3);
 }
 
+TEST(LoadFeedback, HindLegsRegulateInTheirOwnStanceWindow) {
+  Gait g = TrotWithLoadFeedback();
+  g.load_feedback.stance_from_hind = 0.0;
+  g.load_feedback.stance_to_hind = 0.3;
+  Runner run(g);
+  // LF and RH carry nothing; at 25 % of their stance only RH is inside its window.
+  const auto force = [&](int leg, double t) {
+    return leg == kLF || leg == kRH ? 0.0 : Even(g, leg, t);
+  };
+  const double t_rh = TimeAtStance(g, kRH, 0.25, 2.0);
+  run.Until(0.0, t_rh, force);
+  EXPECT_GT(run.loop.ExtensionM(kRH), 0.005);
+  Runner run_lf(g);
+  const double t_lf = TimeAtStance(g, kLF, 0.25, 2.0);
+  run_lf.Until(0.0, t_lf, force);
+  EXPECT_EQ(run_lf.loop.ExtensionM(kLF), 0.0);
+}
+
+TEST(LoadFeedback, MidSwingContactLiftsTheLegForTheRestOfTheSwing) {
+  Gait g = TrotWithLoadFeedback();
+  g.load_feedback.swing_contact_n = 20.0;
+  g.load_feedback.swing_lift_rate_mps = 0.2;
+  g.load_feedback.swing_from = 0.1;
+  g.load_feedback.swing_to = 0.9;
+  g.load_feedback.max_shorten_m = 0.02;
+  Runner run(g);
+  const double t_swing = (1.0 - g.duty_factor) * g.period_s;
+  const double t_lo = TimeAtStance(g, kLF, 1.0, 2.0);
+  // LF drags over something from 30 to 40 % of its swing.
+  const double t_on = t_lo + 0.3 * t_swing, t_off = t_lo + 0.4 * t_swing;
+  const auto force = [&](int leg, double t) {
+    if (leg == kLF) return t >= t_on && t < t_off ? 60.0 : 0.0;
+    return Even(g, leg, t);
+  };
+  run.Until(0.0, t_off + 0.03, force);  // the filtered force falls below 20 N within 30 ms
+  const double lift = -run.loop.ExtensionM(kLF);
+  EXPECT_GT(lift, 0.002);
+  const double t_late = t_lo + 0.95 * t_swing;
+  run.Until(t_off + 0.03, t_late, force);
+  const auto cmd = run.Step(t_late, force);
+  EXPECT_DOUBLE_EQ(run.loop.ExtensionM(kLF), -lift);
+  EXPECT_NEAR(ToeZ(run.loop.Adjust(kLF, cmd[kLF])) - ToeZ(cmd[kLF]), lift, 1e-6);
+}
+
+TEST(LoadFeedback, MidSwingLiftIsBoundedByMaxShorten) {
+  Gait g = TrotWithLoadFeedback();
+  g.load_feedback.swing_contact_n = 20.0;
+  g.load_feedback.swing_lift_rate_mps = 0.5;
+  g.load_feedback.max_shorten_m = 0.003;
+  Runner run(g);
+  const double t_swing = (1.0 - g.duty_factor) * g.period_s;
+  const double t_lo = TimeAtStance(g, kLF, 1.0, 2.0);
+  run.Until(0.0, t_lo + 0.85 * t_swing, [&](int leg, double t) {
+    return leg == kLF && !ScheduledStance(g, leg, t) ? 60.0 : Even(g, leg, t);
+  });
+  EXPECT_DOUBLE_EQ(run.loop.ExtensionM(kLF), -0.003);
+}
+
+TEST(LoadFeedback, SwingLiftCarriesIntoTheStance) {
+  Gait g = TrotWithLoadFeedback();
+  g.load_feedback.swing_contact_n = 20.0;
+  g.load_feedback.swing_lift_rate_mps = 0.2;
+  Runner run(g);
+  const double t_swing = (1.0 - g.duty_factor) * g.period_s;
+  const double t_lo = TimeAtStance(g, kLF, 1.0, 2.0);
+  const double t_on = t_lo + 0.3 * t_swing, t_off = t_lo + 0.4 * t_swing;
+  const auto force = [&](int leg, double t) {
+    if (leg == kLF) return (t >= t_on && t < t_off) || ScheduledStance(g, leg, t) ? 60.0 : 0.0;
+    return Even(g, leg, t);
+  };
+  run.Until(0.0, t_lo + 0.95 * t_swing, force);
+  const double ext_swing = run.loop.ExtensionM(kLF);
+  ASSERT_LT(ext_swing, -0.002);
+  // Early stance, before the stance window (from 30 %): the lift is held.
+  run.Until(t_lo + 0.95 * t_swing, t_lo + t_swing + 0.05 * g.duty_factor * g.period_s, force);
+  EXPECT_DOUBLE_EQ(run.loop.ExtensionM(kLF), ext_swing);
+}
+
 TEST(LoadFeedback, LevellingExtendsTheLegsOfTheLowSide) {
   Gait g = TrotWithLoadFeedback();
   g.load_feedback.level_roll_gain = 1.0;
@@ -257,6 +338,29 @@ TEST(LoadFeedback, GaitFileRejectsAStanceWindowThatEndsBeforeItStarts) {
     EXPECT_NE(std::string(e.what()).find("feedback.load_stance_from"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(LoadFeedback, GaitFileRejectsAHindStanceWindowThatEndsBeforeItStarts) {
+  // The shipped hybrid with its hind window starting at 90 % of the stance.
+  std::ifstream in(GaitFilePath("hybrid"));
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string yaml = std::regex_replace(
+      text.str(), std::regex("load_stance_from_hind: [0-9.]+"), "load_stance_from_hind: 0.9");
+  ASSERT_NE(yaml, text.str());
+  try {
+    LoadGaitFromString(yaml, "test.yaml");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("feedback.load_stance_from_hind"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(LoadFeedback, GaitFileWithoutAHindWindowGivesTheHindLegsTheFrontWindow) {
+  const Gait g = LoadGait(GaitFilePath("trot"));
+  EXPECT_EQ(g.load_feedback.stance_from_hind, g.load_feedback.stance_from);
+  EXPECT_EQ(g.load_feedback.stance_to_hind, g.load_feedback.stance_to);
 }
 
 }  // namespace

@@ -159,10 +159,21 @@ struct LoadFeedback {
   double max_shorten_m = 0.015;  ///< bound of the shortening, m
   double stance_from = 0.2;      ///< regulated from this stance fraction (after the loading)
   double stance_to = 0.85;       ///< ... to this one (before the unloading)
+  /// The hind legs' (RH, LH) window, where their load on level ground dips at other stance
+  /// fractions than the front legs' (a gait file that omits them gets stance_from / stance_to).
+  double stance_from_hind = 0.2;
+  double stance_to_hind = 0.85;
   /// Late swing: a leg whose vertical force exceeds this already meets the ground and stops
   /// descending, N; 0 = off.
   double early_contact_n = 0.0;
-  double early_from = 0.6;     ///< ... from this swing fraction on
+  double early_from = 0.6;  ///< ... from this swing fraction on
+  /// Swing: a leg whose vertical force exceeds this meets the ground in mid-swing (a bump it
+  /// drags over) and lifts at swing_lift_rate_mps (at most max_shorten_m) for the rest of the
+  /// swing; the lift carries into the stance. N; 0 = off.
+  double swing_contact_n = 0.0;
+  double swing_lift_rate_mps = 0.1;  ///< ... at this rate, m/s
+  double swing_from = 0.1;           ///< ... between this swing fraction
+  double swing_to = 0.9;             ///< ... and this one
   double fade_fraction = 0.5;  ///< the offset returns to 0 over this first fraction of the swing
   double filter_s = 0.01;      ///< time constant of the force low-pass, s
   /// Levelling: every leg's offset gains level_pitch_gain x hip x sin(pitch) - level_roll_gain

@@ -11,6 +11,8 @@
 // - late swing: a leg already carrying more than early_contact_n stops descending (it met the
 //   ground early);
 // - swing: the offset returns to 0 over the first fade_fraction of the swing;
+// - mid-swing (swing_from .. swing_to): a leg carrying more than swing_contact_n drags over the
+//   ground and lifts (at swing_lift_rate_mps, at most max_shorten_m) for the rest of the swing;
 // - levelling (level_roll_gain or level_pitch_gain > 0): every leg's offset also raises the low
 // side of the body by the
 //   attitude's fast deviation from its slow mean (the ground's slope stays the attitude
@@ -61,6 +63,7 @@ class LoadFeedbackLoop {
     double fz_n = 0.0;       // filtered vertical force, N
     double ext_m = 0.0;      // offset, m (> 0: extended)
     double ext_lo_m = 0.0;   // offset at the last lift-off, m
+    double lift_m = 0.0;     // swing: lift after a mid-swing contact, m (>= 0)
     bool was_swing = false;  // in swing at the previous tick
     bool holding = false;    // late swing: met the ground early, stance point held
     bool extending = false;  // stance: fell below low_share, extends up to target_share
