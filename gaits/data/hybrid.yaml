@@ -45,13 +45,13 @@ feedback:                   # IMU pitch only (attitude_feedback.hpp; the terrain
   # against the mean of the planned stance legs. Tuned on rough_2cm / rough_1.5cm, seeds 11, 12.
   load_extend_rate_mps: 0.8  # a stance leg under 0.15 x the mean extends at up to 0.8 m/s
   load_low_share: 0.15       # (proportional to the shortfall) until it carries 0.8 x the mean,
-  load_target_share: 0.8     # at most 4 cm. Level ground stays outside the windows' triggers:
+  load_target_share: 0.8     # at most 2 cm. Level ground stays outside the windows' triggers:
   load_high_share: 0         # the fronts bounce off after touch-down (about 0 from 5 to 20 % of
-  load_max_extend_m: 0.04    # their stance), then carry at least 0.57 x the mean; the hinds carry
+  load_max_extend_m: 0.02    # their stance), then carry at least 0.57 x the mean; the hinds carry
   load_stance_from: 0.25     # at least 0.52 x up to 60 % of their stance, then dip to 0 at 65-75 %
-  load_stance_to: 1.0        # (the other hind lands): front window 25-100 %, hind 0-60 %.
-  load_stance_from_hind: 0.0
-  load_stance_to_hind: 0.6
+  load_stance_to: 1.0        # (the other hind lands): front window 25-100 %, hind 0-60 %. From
+  load_stance_from_hind: 0.0 # 3 cm on, downhill 8 deg puts the hind legs on the toe (76-79 % of
+  load_stance_to_hind: 0.6   # their contacts, RMS 11 mm against 3.6 mm with 2 cm)
   load_swing_contact_n: 30   # mid-swing (10-90 % of the swing): a leg above 30 N drags over a
   load_swing_lift_rate_mps: 0.2 # bump (rough 2 cm: a front leg's upper rim, 100-300 N) and lifts
   load_max_shorten_m: 0.02   # at 0.2 m/s, at most 2 cm (level ground: below 10 N there)

@@ -4,19 +4,19 @@
 // segment's lowest point along the gravity the IMU measures); never the terrain or the
 // simulator's truth. On top of the planned joint trajectories, each leg's stance point (toe G
 // or the lower rim's centre) moves along the body's vertical by an offset:
-// - planned stance (between stance_from and stance_to): a leg carrying less than low_share of
-//   the stance legs' mean force extends until it carries target_share of it (rate proportional
-//   to the shortfall, bounded), a leg carrying more than high_share times the mean shortens; in
-//   between the offset is held;
+// - planned stance (between stance_from and stance_to; the hind legs between stance_from_hind
+//   and stance_to_hind): a leg carrying less than low_share of the stance legs' mean force
+//   extends until it carries target_share of it (rate proportional to the shortfall, bounded),
+//   a leg carrying more than high_share times the mean shortens; in between the offset is held;
 // - late swing: a leg already carrying more than early_contact_n stops descending (it met the
 //   ground early);
 // - swing: the offset returns to 0 over the first fade_fraction of the swing;
 // - mid-swing (swing_from .. swing_to): a leg carrying more than swing_contact_n drags over the
 //   ground and lifts (at swing_lift_rate_mps, at most max_shorten_m) for the rest of the swing;
+//   the lift carries into the stance;
 // - levelling (level_roll_gain or level_pitch_gain > 0): every leg's offset also raises the low
-// side of the body by the
-//   attitude's fast deviation from its slow mean (the ground's slope stays the attitude
-//   feedback's), beyond a dead band.
+//   side of the body by the attitude's fast deviation from its slow mean (the ground's slope
+//   stays the attitude feedback's), beyond a dead band.
 // Inside the dead band (low_share .. high_share) nothing starts moving, so level ground runs
 // the plan.
 #pragma once
