@@ -84,7 +84,14 @@ localisation:
   ground_time_constant_s: 0.5   # ground plane through the loaded legs' tyre points: "lowest"
                                 # along its normal (height prior, payload); 0 = flat ground
   continuity_weight: 1000000.0 # + kappa_p min(|p - p_prev|, cap)^2, N^2/m^2; 0 = off (paper)
-  continuity_cap_m: 0.02
+  continuity_cap_m: 0.025       # > height_weight * height_cap_m^2: a leg at rest keeps its point
+  still_weight: 5.0e7           # + kappa_s min(|e|, cap)^2, e: displacement of the candidate's
+                                # material point over the window, N^2/m^2; 0 = off (paper)
+  still_cap_m: 0.005
+  still_window_s: 0.1
+  still_average_s: 0.02         # each end of the window: the mean angles over this long
+  still_force_n: 40.0           # the term scales with the leg's last contact force below this
+  still_rolling_tol_m: 0.0005   # ... and fades with a rolling rim's second-order displacement
   friction_cone_mu: 1.5         # unilateral contact + friction cone on candidates; 0 = off (paper)
   refine: true
   refine_iterations: 3

@@ -146,6 +146,26 @@ void VisitEstimatorConfig(ConfigVisitor& v, EstimatorConfig& c) {
            l.continuity_weight, 0.0, 1e9);
   v.Number({"localisation.continuity_cap_m", "m", "jumps longer than this cost the same"},
            l.continuity_cap_m, 1e-4, 1.0);
+  v.Number({"localisation.still_weight", "N^2/m^2",
+            "+ kappa_s min(|e|, cap)^2 per leg, e: displacement of the candidate's material "
+            "point over the window; 0 = off (paper)"},
+           l.still_weight, 0.0, 1e12);
+  v.Number({"localisation.still_cap_m", "m", "displacements longer than this cost the same"},
+           l.still_cap_m, 1e-5, 1.0);
+  v.Number({"localisation.still_window_s", "s",
+            "window of the stillness prior's displacement (with still_average_s below 0.512 s at 1 "
+            "kHz)"},
+           l.still_window_s, 0.001, 0.5);
+  v.Number({"localisation.still_average_s", "s",
+            "each end of the stillness window: the mean of the angles over this long"},
+           l.still_average_s, 0.001, 0.5);
+  v.Number({"localisation.still_force_n", "N",
+            "the stillness term scales with the leg's last contact force below this"},
+           l.still_force_n, 0.01, 1000.0);
+  v.Number({"localisation.still_rolling_tol_m", "m",
+            "the stillness term fades as 1 / (1 + (d / this)^2), d: a rolling rim's "
+            "second-order displacement over the window"},
+           l.still_rolling_tol_m, 1e-6, 1.0);
   v.Number({"localisation.friction_cone_mu", "",
             "candidates must push into the leg within this friction cone; 0 = off (paper)"},
            l.friction_cone_mu, 0.0, 100.0);
@@ -212,6 +232,12 @@ void CheckCrossFieldRules(const EstimatorConfig& c, const std::string& source) {
           source,
           "detector.stop_activity_window_s too long for sample_period_s (at most " +
               std::to_string(kMaxStopActivityWindowSamples) + " samples)");
+  Require(std::lround(c.localisation.still_window_s / c.sample_period_s) +
+                  std::lround(c.localisation.still_average_s / c.sample_period_s) <
+              kMaxStillWindowSamples,
+          source,
+          "localisation.still_window_s + still_average_s too long for sample_period_s (at most " +
+              std::to_string(kMaxStillWindowSamples - 1) + " samples)");
   Require(c.detector.p_exit < c.detector.p_enter, source,
           "detector.p_exit must be < detector.p_enter");
 }

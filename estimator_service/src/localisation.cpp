@@ -15,6 +15,8 @@ namespace legwheel {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kPriorRows = 6;  // tangential, height, continuity (2), stillness (2)
+using PriorVec = Eigen::Matrix<double, kPriorRows, 1>;
 
 }  // namespace
 
@@ -26,9 +28,9 @@ struct Localiser::Impl {
   Vec4 LegWrench(int leg, const Eigen::Vector2d& p_H, const Eigen::Vector2d& f_H) const;
   /// Force and scaled wrench of one candidate; false if J_p is near singular.
   bool Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled, Eigen::Vector2d* f_H,
-                 RimPoint* rp, Vec4* prior) const;
-  bool CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eigen::Vector2d* f_H,
-                   Vec4* prior) const;
+                 RimPoint* rp, PriorVec* prior) const;
+  bool CandidateAt(int k, RimSegment seg, const RimPoint& rp, Vec4* w_scaled, Eigen::Vector2d* f_H,
+                   PriorVec* prior) const;
   /// Height of a candidate above the body COM along the ground normal (n_B_), m.
   double HeightW(int k, const Eigen::Vector2d& p_H) const;
   /// Incumbent of the fast search in pick_ (candidate per stance slot): a seed per leg (the
@@ -36,7 +38,7 @@ struct Localiser::Impl {
   /// else the lowest), improved by coordinate descent. False if a leg has no seed.
   bool SeedIncumbent(int num, const Vec4& t, bool warm_ok);
   double Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
-                std::array<Vec4, kNumLegs>* prior, double cost);
+                std::array<PriorVec, kNumLegs>* prior, double cost);
 
   LinkageGeometry linkage_;
   DynamicsModel model_;
@@ -49,6 +51,7 @@ struct Localiser::Impl {
   double sqrt_kt_ = 0.0;                 // sqrt of the tangential-force weight
   double sqrt_kh_ = 0.0;                 // sqrt of the height weight
   double sqrt_kp_ = 0.0;                 // sqrt of the continuity weight
+  double sqrt_ks_ = 0.0;                 // sqrt of the stillness weight
   std::array<double, kNumLegs> zmin_{};  // lowest grid point of each stance slot, world z
   std::array<std::array<RimPoint, kMaxRimCandidates>, kNumLegs> points_;
   std::array<bool, kNumLegs> prev_valid_{};          // by leg: in stance at the last Solve
@@ -82,6 +85,7 @@ Localiser::Impl::Impl(const RobotDescription& robot, const DynamicsModel& model,
   sqrt_kt_ = std::sqrt(config.tangential_force_weight);
   sqrt_kh_ = std::sqrt(config.height_weight);
   sqrt_kp_ = std::sqrt(config.continuity_weight);
+  sqrt_ks_ = std::sqrt(config.still_weight);
   prev_valid_.fill(false);
   cone_cos_ = config.friction_cone_mu > 0.0
                   ? 1.0 / std::sqrt(1.0 + config.friction_cone_mu * config.friction_cone_mu)
@@ -118,9 +122,9 @@ Vec4 Localiser::Impl::LegWrench(int leg, const Eigen::Vector2d& p_H,
 }
 
 bool Localiser::Impl::Candidate(int k, RimSegment seg, double alpha, Vec4* w_scaled,
-                                Eigen::Vector2d* f_H, RimPoint* rp, Vec4* prior) const {
+                                Eigen::Vector2d* f_H, RimPoint* rp, PriorVec* prior) const {
   *rp = EvaluateRimPoint(geom_[k], seg, alpha, in_[k].beta_rad);
-  return CandidateAt(k, *rp, w_scaled, f_H, prior);
+  return CandidateAt(k, seg, *rp, w_scaled, f_H, prior);
 }
 
 double Localiser::Impl::HeightW(int k, const Eigen::Vector2d& p_H) const {
@@ -129,8 +133,8 @@ double Localiser::Impl::HeightW(int k, const Eigen::Vector2d& p_H) const {
   return n_B_.x() * cx + n_B_.y() * cy + n_B_.z() * cz;
 }
 
-bool Localiser::Impl::CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eigen::Vector2d* f_H,
-                                  Vec4* prior) const {
+bool Localiser::Impl::CandidateAt(int k, RimSegment seg, const RimPoint& rp, Vec4* w_scaled,
+                                  Eigen::Vector2d* f_H, PriorVec* prior) const {
   const Mat2& J = rp.J_phi;
   const double det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
   const double fro2 = J.squaredNorm();
@@ -147,8 +151,9 @@ bool Localiser::Impl::CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eig
     if (!(push >= 0.0) || push * push < cone_cos2_ * f_H->squaredNorm()) return false;
   }
   // Prior rows (each squared into the cost): tangential force, height above the leg's lowest
-  // grid point (world z), and the jump from the previous sample's contact point.
-  Vec4 r = Vec4::Zero();
+  // grid point (world z), the jump from the previous sample's contact point, and the
+  // displacement of the candidate's material point over the stillness window.
+  PriorVec r = PriorVec::Zero();
   r[0] = sqrt_kt_ * (f_H->x() * -rp.n_H.y() + f_H->y() * rp.n_H.x());
   if (sqrt_kh_ > 0.0) {
     // Truncated like the continuity prior: a point far above the lowest (a stair edge) costs
@@ -169,6 +174,38 @@ bool Localiser::Impl::CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eig
     r[2] = sqrt_kp_ * dx;
     r[3] = sqrt_kp_ * dz;
   }
+  const StanceLegInput& in = in_[k];
+  if (sqrt_ks_ > 0.0 && in.still_gain > 0.0) {
+    // The material point at p_H moved by the hip's displacement, its own through the joints
+    // (J_eta at fixed alpha) and the body's pitch (dpitch e_y x p), in the body axes.
+    const Mat2& Je = rp.J_eta;
+    double ex = in.d_hip_B.x() + Je(0, 0) * in.dtheta_rad + Je(0, 1) * in.dbeta_rad +
+                in.dpitch_rad * rp.p_H.y();
+    double ez = in.d_hip_B.y() + Je(1, 0) * in.dtheta_rad + Je(1, 1) * in.dbeta_rad -
+                in.dpitch_rad * rp.p_H.x();
+    if (seg == RimSegment::kToe) {
+      // The toe's tyre turns with one of the two lower rims, whose orientations differ from
+      // the mean (beta) by +-dref/dtheta dtheta: along the surface its point is known to
+      // r |dref/dtheta dtheta| only, which is not counted.
+      const SegmentFrame& lower = geom_[k][RimSegment::kLowerL];
+      const double slack =
+          geom_[k][RimSegment::kToe].radius * std::abs(lower.dref_dtheta * in.dtheta_rad);
+      const double tx = -rp.n_H.y(), tz = rp.n_H.x();
+      const double et = ex * tx + ez * tz;
+      const double shrink = et > slack ? et - slack : (et < -slack ? et + slack : 0.0);
+      ex += (shrink - et) * tx;
+      ez += (shrink - et) * tz;
+    }
+    const double e2 = ex * ex + ez * ez, cap = config_.still_cap_m;
+    if (e2 > cap * cap) {
+      const double scale = cap / std::sqrt(e2);
+      ex *= scale;
+      ez *= scale;
+    }
+    const double g = sqrt_ks_ * std::sqrt(in.still_gain);
+    r[4] = g * ex;
+    r[5] = g * ez;
+  }
   *prior = r;
   Vec4 w = LegWrench(in_[k].leg, rp.p_H, *f_H);
   w[2] *= sqrt_w_roll_;
@@ -178,39 +215,41 @@ bool Localiser::Impl::CandidateAt(int k, const RimPoint& rp, Vec4* w_scaled, Eig
 }
 
 double Localiser::Impl::Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>* w,
-                               std::array<Vec4, kNumLegs>* ft, double cost) {
+                               std::array<PriorVec, kNumLegs>* ft, double cost) {
   // Levenberg-Marquardt over the n alphas jointly. Residual (4 + n): the scaled base rows
   // t - sum_k w_k(alpha_k) and the weighted tangential forces -ft_k(alpha_k); derivatives by
   // forward differences; each alpha boxed to [alpha* - step, alpha* + step] within its segment.
-  using Vec8 = Eigen::Matrix<double, 4 + 4 * kNumLegs, 1>;
+  constexpr int kRows = 4 + kPriorRows * kNumLegs;
+  using Vec8 = Eigen::Matrix<double, kRows, 1>;
   double lo[kNumLegs], hi[kNumLegs];
   for (int k = 0; k < n; ++k) {
     const SegmentFrame& f = geom_[k][seg_[k]];
     lo[k] = std::max(f.alpha_min, alpha_[k] - step_rad_);
     hi[k] = std::min(f.alpha_max, alpha_[k] + step_rad_);
   }
-  auto residual = [&](const std::array<Vec4, kNumLegs>& ww, const std::array<Vec4, kNumLegs>& ff) {
+  auto residual = [&](const std::array<Vec4, kNumLegs>& ww,
+                      const std::array<PriorVec, kNumLegs>& ff) {
     Vec8 r = Vec8::Zero();
     Vec4 sum = Vec4::Zero();
     for (int k = 0; k < n; ++k) sum += ww[k];
     r.head<4>() = t - sum;
-    for (int k = 0; k < n; ++k) r.segment<4>(4 + 4 * k) = -ff[k];
+    for (int k = 0; k < n; ++k) r.segment<kPriorRows>(4 + kPriorRows * k) = -ff[k];
     return r;
   };
   double mu = 1e-3;
   const double h = 1e-6;
   for (int it = 0; it < config_.refine_iterations; ++it) {
     const Vec8 r = residual(*w, *ft);
-    Eigen::Matrix<double, 4 + 4 * kNumLegs, kNumLegs> J =
-        Eigen::Matrix<double, 4 + 4 * kNumLegs, kNumLegs>::Zero();
+    Eigen::Matrix<double, kRows, kNumLegs> J = Eigen::Matrix<double, kRows, kNumLegs>::Zero();
     for (int k = 0; k < n; ++k) {
       const double hk = alpha_[k] + h <= hi[k] ? h : -h;
-      Vec4 wk, fk;
+      Vec4 wk;
+      PriorVec fk;
       Eigen::Vector2d fH;
       RimPoint rp;
       if (!Candidate(k, seg_[k], alpha_[k] + hk, &wk, &fH, &rp, &fk)) return cost;
       J.col(k).head<4>() = (wk - (*w)[k]) / hk;  // = -dr/dalpha_k
-      J.col(k).segment<4>(4 + 4 * k) = (fk - (*ft)[k]) / hk;
+      J.col(k).segment<kPriorRows>(4 + kPriorRows * k) = (fk - (*ft)[k]) / hk;
     }
     // Linearised r(alpha + d) = r - J d; normal equations (J^T J + mu diag) d = J^T r.
     const Eigen::Matrix<double, kNumLegs, kNumLegs> A = J.transpose().lazyProduct(J);
@@ -223,7 +262,7 @@ double Localiser::Impl::Refine(int n, const Vec4& t, std::array<Vec4, kNumLegs>*
       const Eigen::Matrix<double, kNumLegs, 1> d = Am.ldlt().solve(g);
       std::array<double, kNumLegs> a_new = alpha_;
       std::array<Vec4, kNumLegs> w_new = *w;
-      std::array<Vec4, kNumLegs> f_new = *ft;
+      std::array<PriorVec, kNumLegs> f_new = *ft;
       bool ok = true;
       for (int k = 0; k < n && ok; ++k) {
         a_new[k] = std::min(hi[k], std::max(lo[k], alpha_[k] + d[k]));
@@ -353,8 +392,8 @@ bool Localiser::Impl::Solve(const StanceLegInput* legs, int num, const Vec4& w_b
       zmin_[k] = std::min(zmin_[k], HeightW(k, points_[k][c].p_H));
     for (int c = 0; c < grids_[k].size; ++c) {
       Eigen::Vector2d fH;
-      Vec4 prior;
-      if (CandidateAt(k, points_[k][c], &s.w[s.size], &fH, &prior)) {
+      PriorVec prior;
+      if (CandidateAt(k, grids_[k].c[c].segment, points_[k][c], &s.w[s.size], &fH, &prior)) {
         s.penalty[s.size] = prior.squaredNorm();
         s.grid_index[s.size++] = static_cast<int16_t>(c);
       }
@@ -370,7 +409,7 @@ bool Localiser::Impl::Solve(const StanceLegInput* legs, int num, const Vec4& w_b
           : FastSearch(sets, num, t, &scratch_, &best, have_incumbent ? &pick_ : nullptr);
   if (!std::isfinite(grid_cost)) return false;
   std::array<Vec4, kNumLegs> w;
-  std::array<Vec4, kNumLegs> ft;
+  std::array<PriorVec, kNumLegs> ft;
   for (int k = 0; k < num; ++k) {
     const RimCandidate& c = grids_[k].c[sets_[k].grid_index[best[k]]];
     seg_[k] = c.segment;
@@ -387,7 +426,8 @@ bool Localiser::Impl::Solve(const StanceLegInput* legs, int num, const Vec4& w_b
   }
   for (int k = 0; k < num; ++k) {
     LegContactPoint& out = result->legs[legs[k].leg];
-    Vec4 ws, prior;
+    Vec4 ws;
+    PriorVec prior;
     RimPoint rp;
     Eigen::Vector2d fH;
     Candidate(k, seg_[k], alpha_[k], &ws, &fH, &rp, &prior);
@@ -396,6 +436,7 @@ bool Localiser::Impl::Solve(const StanceLegInput* legs, int num, const Vec4& w_b
     out.p_HoC_H = rp.p_H;
     out.p_BoC_B = model_.p_BoH_B[legs[k].leg] + Eigen::Vector3d(rp.p_H.x(), 0.0, rp.p_H.y());
     out.f_contact_H = fH;
+    out.J_eta = rp.J_eta;
     out.valid = true;
   }
   prev_num_ = num;

@@ -65,5 +65,20 @@ TEST(EstimatorConfigSchema, ActivityWindowLongerThanItsStorageIsRefused) {
   EXPECT_NO_THROW(ValidateEstimatorConfig(c));
 }
 
+// The stillness prior's window lives in fixed storage of kMaxStillWindowSamples.
+TEST(EstimatorConfigSchema, StillWindowLongerThanItsStorageIsRefused) {
+  EstimatorConfig c;
+  c.localisation.still_window_s = 0.5;  // in the file range, but 500 + 20 samples at 1 kHz
+  try {
+    ValidateEstimatorConfig(c);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("localisation.still_window_s"), std::string::npos)
+        << e.what();
+  }
+  c.localisation.still_window_s = 0.4;
+  EXPECT_NO_THROW(ValidateEstimatorConfig(c));
+}
+
 }  // namespace
 }  // namespace legwheel

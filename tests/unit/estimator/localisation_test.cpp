@@ -352,6 +352,54 @@ TEST_F(LocalisationTest, HeightPriorIsTruncatedAtItsCap) {
   EXPECT_NEAR(hi, 100.0, 1e-9);  // 1e6 * 0.01^2: the rim reaches far higher than 1 cm
 }
 
+// Only the stillness prior, with the displacements of a leg pivoting about its true contact
+// point (the hip moved so that this material point stayed put): the pivot costs nothing, the
+// other candidates cost their material points' displacement, at most kappa cap^2.
+TEST_F(LocalisationTest, StillPriorIsZeroAtThePivotAndGrowsAwayFromIt) {
+  std::mt19937 rng(33);
+  LocalisationConfig lc = config.localisation;
+  lc.tangential_force_weight = 0.0;
+  lc.continuity_weight = 0.0;
+  lc.height_weight = 0.0;
+  lc.friction_cone_mu = 0.0;
+  lc.still_weight = 1e8;
+  lc.still_cap_m = 0.005;
+  Localiser loc(robot, model, lc);
+  Case cs = MakeCase(rng, 1, true, lc);
+  const TrueContact& c = cs.c[0];
+  StanceLegInput& in = cs.in[0];
+  const RimGeometry geom = ComputeRimGeometry(robot.linkage, in.theta_rad);
+  const RimPoint rp = EvaluateRimPoint(geom, c.segment, c.alpha, in.beta_rad);
+  in.still_gain = 1.0;
+  in.dtheta_rad = 0.01;
+  in.dbeta_rad = 0.02;
+  in.dpitch_rad = 0.005;
+  const Eigen::Vector2d joint = rp.J_eta * Eigen::Vector2d(in.dtheta_rad, in.dbeta_rad);
+  in.d_hip_B = -joint - in.dpitch_rad * Eigen::Vector2d(rp.p_H.y(), -rp.p_H.x());
+  LocalisationResult res;
+  ASSERT_TRUE(loc.Solve(cs.in.data(), 1, cs.w_body, cs.q[kIdxRoll], cs.q[kIdxPitch],
+                        SearchMode::kFast, &res));
+  const CandidateSet& set = loc.candidates(0);
+  RimGrid grid;
+  MakeRimGrid(geom, lc.grid_step_rad, lc.upper_rim_max_rad, &grid);
+  double at_pivot = -1.0, far_max = 0.0, far_min = 1e300;
+  for (int k = 0; k < set.size; ++k) {
+    const RimCandidate& g = grid.c[set.grid_index[k]];
+    const RimPoint p = EvaluateRimPoint(geom, g.segment, g.alpha_rad, in.beta_rad);
+    const double d = (p.p_H - c.p_H).norm();
+    if (d < 1e-9) at_pivot = set.penalty[k];
+    if (d > 0.05) {
+      far_max = std::max(far_max, set.penalty[k]);
+      far_min = std::min(far_min, set.penalty[k]);
+    }
+  }
+  EXPECT_NEAR(at_pivot, 0.0, 1e-9);
+  // The leg turned by 0.02 - 0.005 rad about the pivot (and opened by 0.01 rad): a point 5 cm
+  // away moved by roughly a millimetre at least; none beyond the cap.
+  EXPECT_GT(far_min, 1e8 * 0.0002 * 0.0002);
+  EXPECT_LE(far_max, 1e8 * 0.005 * 0.005 + 1e-6);
+}
+
 TEST_F(LocalisationTest, HeightIsMeasuredAlongTheGroundNormal) {
   // A ground normal tilted 8 deg about y moves the zero-cost (lowest) candidate round the rim.
   std::mt19937 rng(32);

@@ -111,6 +111,8 @@ struct DetectorConfig {
 /// Longest joint-row activity window of the wheel-mode fallback, samples
 /// (detector.stop_activity_window_s / sample_period_s; fixed storage, no allocation).
 inline constexpr int kMaxStopActivityWindowSamples = 128;
+/// Longest window of the localisation's stillness prior, samples (its ring buffer).
+inline constexpr int kMaxStillWindowSamples = 512;
 
 /// Contact point localisation (paper eqs. 13-18).
 struct LocalisationConfig {
@@ -143,7 +145,24 @@ struct LocalisationConfig {
   /// Prior on the jump from the previous sample's contact point of the leg, N^2/m^2; 0 = off.
   double continuity_weight = 1e6;
   /// Jumps longer than this cost the same as this (truncated quadratic), m.
-  double continuity_cap_m = 0.02;
+  double continuity_cap_m = 0.025;
+  /// Stillness prior (localisation.hpp): weight of the squared displacement of the
+  /// candidate's material point over still_window_s, N^2/m^2; 0 = off.
+  double still_weight = 5.0e7;
+  /// Displacements longer than this cost the same as this (truncated quadratic), m.
+  double still_cap_m = 0.005;
+  /// Window of the displacement, s (both the leg and the legs it is referred to must have
+  /// been in stance that long; at most kMaxStillWindowSamples - 1 samples).
+  double still_window_s = 0.1;
+  /// Each end of the window is the mean of the angles over this long (the angles' noise
+  /// averaged out), s; still_window_s + still_average_s below kMaxStillWindowSamples samples.
+  double still_average_s = 0.02;
+  /// The term scales with the leg's contact force at the last sample below this, N (a
+  /// lightly loaded contact slides), > 0.
+  double still_force_n = 40.0;
+  /// ... and by 1 / (1 + (d / this)^2), d = (R + r) turn^2 / 2 the second-order displacement
+  /// of a rolling rim's contact point over the window (turn: |dtheta| + |dbeta| + |dpitch|), m.
+  double still_rolling_tol_m = 0.0005;
   bool refine = true;         ///< continuous refinement of alpha after the grid search
   int refine_iterations = 3;  ///< Levenberg-Marquardt iterations (max)
   /// Stance legs at the theta0 stop (wheel mode): the stop carries the theta row, so the motor

@@ -21,6 +21,12 @@
 // vertical; z_min: the leg's lowest grid point; the ground is
 // below the robot, an obstacle costs its height) and continuity_weight * |p - p_prev|^2 (the
 // contact point rolls, it does not jump, p_prev: the leg's point at the previous sample).
+// A fourth (still_weight, 0 = off): on rigid ground without slip the rim's material point at
+// the contact stays put in the world, whether the rim rolls on a tread or pivots on an edge,
+// while the points beside it turn with the leg. Over a window the candidate's material point
+// moved by e = d_hip + J_eta (dtheta, dbeta) + dpitch x p (hip frame, linearised; d_hip: the
+// hip's displacement from the other stance legs, StanceLegInput), cost
+// still_gain still_weight min(|e|, cap)^2.
 // Every prior is a per-candidate additive term, so both searches stay exact and agree.
 //
 // Searches (both exact on the same grid, same tie-break: the lexicographically first index
@@ -58,6 +64,13 @@ struct StanceLegInput {
   int leg = 0;
   double theta_rad = 0.0, beta_rad = 0.0;
   double tau_theta = 0.0, tau_beta = 0.0;  ///< estimated external generalized forces, N m
+  /// Stillness prior (still_weight): its weight multiplier for this leg, 0 = no term. Over the
+  /// last still_window_s the leg's angles changed by (dtheta, dbeta), the body turned by
+  /// dpitch about its y axis, and the hip moved by d_hip_B relative to the world ((x, z) in
+  /// the body axes, as the other stance legs' contact points tell).
+  double still_gain = 0.0;
+  double dtheta_rad = 0.0, dbeta_rad = 0.0, dpitch_rad = 0.0;
+  Eigen::Vector2d d_hip_B{0, 0};  ///< m
 };
 
 /// Result per stance leg.
@@ -67,6 +80,7 @@ struct LegContactPoint {
   Eigen::Vector2d p_HoC_H{0, 0};      ///< contact point, hip frame (x, z), m
   Eigen::Vector3d p_BoC_B{0, 0, 0};   ///< contact point from the body COM, {B}, m
   Eigen::Vector2d f_contact_H{0, 0};  ///< contact force on the leg (F_x, F_z), hip axes, N
+  Mat2 J_eta = Mat2::Zero();          ///< dp_HoC_H/d(theta, beta) of that material point, m/rad
   bool valid = false;
 };
 
