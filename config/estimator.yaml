@@ -57,6 +57,12 @@ detector:
   stop_activity_window_s: 0.025
   stop_low_band_m: 0.002
   stop_low_activity_min_nm: 0.08
+  # The HMM's score references for a leg at the stop (instead of 1 in swing and exit_score in
+  # stance): the stop and the motors' torque against it take part of the theta row, and a
+  # wheel just off the ground keeps that torque for 20-40 ms. Tuned on wheel_obstacles seeds 11
+  # and 12 (estimator_service/README.md).
+  stop_enter_score: 0.4
+  stop_exit_score: 1.7
 adaptation:                    # online noise and payload estimates (final detector only;
                                # estimator_service/README.md)
   enabled: true

@@ -279,7 +279,8 @@ struct Estimator::Impl {
       const double s_final =
           detectors[leg].FinalScore(tau_det[BetaIndex(leg)] / thr_scale, F_det / thr_scale);
       double prob = 0.0;
-      bool st = detectors[leg].Update(paper_score[leg], s_final, config.detector.mode, &prob);
+      bool st = detectors[leg].Update(paper_score[leg], s_final, config.detector.mode,
+                                      stop.at_stop[leg], &prob);
       if (stop_stance[leg] && !st) {
         st = true;
         prob = 1.0;  // held by the wheel-mode fallback, not by the HMM

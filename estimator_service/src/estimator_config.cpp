@@ -112,6 +112,14 @@ void VisitEstimatorConfig(ConfigVisitor& v, EstimatorConfig& c) {
             "wheel-mode fallback: joint-row activity a leg off the stop at the lowest level "
             "needs"},
            d.stop_low_activity_min_nm, 0.0, 100.0);
+  v.Number({"detector.stop_enter_score", "",
+            "final detector, a leg at the theta0 stop (fallback on): HMM score reference in "
+            "swing, instead of 1; 0 = as off the stop"},
+           d.stop_enter_score, 0.0, 3.0);
+  v.Number({"detector.stop_exit_score", "",
+            "final detector, a leg at the theta0 stop (fallback on): HMM score reference in "
+            "stance, instead of exit_score; 0 = as off the stop"},
+           d.stop_exit_score, 0.0, 3.0);
   LocalisationConfig& l = c.localisation;
   v.Bool({"localisation.enabled", "", "contact point localisation (eqs. 13-18) on or off"},
          l.enabled);

@@ -295,6 +295,60 @@ TEST(Detector, FinalEuclideanScoreCombinesBothComponents) {
   EXPECT_NEAR(q.FinalScore(0.0, 10.0), 0.5, 1e-12);
 }
 
+// Samples of a constant score s until the decided state differs from `from` (at most n);
+// returns how many it took (n: it did not change).
+int SamplesUntilChange(LegContactDetector* d, double s, bool at_stop, bool from, int n) {
+  double p = 0.0;
+  for (int k = 0; k < n; ++k)
+    if (d->Update(s, s, DetectorMode::kFinal, at_stop, &p) != from) return k;
+  return n;
+}
+
+// A leg at the theta0 stop leaves stance below stop_exit_score (above exit_score elsewhere):
+// a wheel just off the ground keeps the motors' torque against the stop in its theta row.
+TEST(Detector, AtTheStopStanceEndsBelowTheStopExitScore) {
+  DetectorConfig c;  // exit_score 1.39, stop_exit_score 1.7, fallback on
+  for (const bool at_stop : {false, true}) {
+    LegContactDetector d(c, 1e-3);
+    ASSERT_LT(SamplesUntilChange(&d, 5.0, at_stop, false, 100), 100);  // into stance
+    const int k = SamplesUntilChange(&d, 1.55, at_stop, true, 200);
+    if (at_stop)
+      EXPECT_LT(k, 30);
+    else
+      EXPECT_EQ(k, 200);  // 1.55 > exit_score: stays in stance
+  }
+}
+
+// A leg at the stop enters stance above stop_enter_score (above 1 elsewhere): the stop takes
+// part of a loaded wheel's theta row.
+TEST(Detector, AtTheStopStanceBeginsAboveTheStopEnterScore) {
+  DetectorConfig c;  // stop_enter_score 0.4
+  for (const bool at_stop : {false, true}) {
+    LegContactDetector d(c, 1e-3);
+    ASSERT_EQ(SamplesUntilChange(&d, 0.0, at_stop, false, 50), 50);  // settled in swing
+    const int k = SamplesUntilChange(&d, 0.7, at_stop, false, 200);
+    if (at_stop)
+      EXPECT_LT(k, 50);
+    else
+      EXPECT_EQ(k, 200);
+  }
+}
+
+// With the wheel-mode fallback off (stop_weight_fraction 0), or the stop references 0, a leg
+// at the stop is treated as everywhere else.
+TEST(Detector, StopReferencesActOnlyWithTheFallbackOnAndSet) {
+  DetectorConfig off;
+  off.stop_weight_fraction = 0.0;
+  DetectorConfig unset;
+  unset.stop_enter_score = unset.stop_exit_score = 0.0;
+  for (const DetectorConfig& c : {off, unset}) {
+    LegContactDetector d(c, 1e-3);
+    EXPECT_EQ(SamplesUntilChange(&d, 0.7, true, false, 200), 200);  // 0.7 < 1: swing
+    ASSERT_LT(SamplesUntilChange(&d, 5.0, true, false, 100), 100);
+    EXPECT_EQ(SamplesUntilChange(&d, 1.55, true, true, 200), 200);  // 1.55 > exit_score
+  }
+}
+
 // The HMM integrates evidence (shipped-like parameters: slope 5.5, p_liftoff 0.05, exit 1.4):
 // a short dip of the score below the exit level (a few samples, e.g. a load oscillation in
 // stance) does not end a stance, a sustained one does, and exit_score > 1 ends it while the

@@ -33,7 +33,8 @@
 //    within stop_height_band_m of the lowest tyre point of all legs, and its share of the body
 //    wrench exceeds stop_min_force_n (stop_fallback.hpp; a leg held just off the stop by its
 //    motors is left to the HMM where its theta row sees the load). The HMM keeps running
-//    underneath; the paper detector is never changed. No leg near the stop: no effect.
+//    underneath, at the stop with its own references (stop_enter_score, stop_exit_score:
+//    StanceReference); the paper detector is never changed. No leg near the stop: no effect.
 // No ground truth and no gait timing is used; one config for every gait.
 #pragma once
 
@@ -97,14 +98,16 @@ class LegContactDetector {
     return s_final_;
   }
   /// One sample: s_paper (score of the paper's channel and thresholds) decides the paper mode,
-  /// s (FinalScore) drives the HMM. Returns the state of `mode`, writes P(stance).
-  bool Update(double s_paper, double s, DetectorMode mode, double* probability) {
+  /// s (FinalScore) drives the HMM; at_stop: the leg is at the theta0 stop (wheel mode), where
+  /// the HMM's references are stop_enter_score / stop_exit_score (see StanceReference).
+  /// Returns the state of `mode`, writes P(stance).
+  bool Update(double s_paper, double s, DetectorMode mode, bool at_stop, double* probability) {
     // HMM forward step (run in both modes so that switching mode is seamless).
     const double prior = p_ * (1.0 - c_.p_liftoff) + (1.0 - p_) * c_.p_touchdown;
     // Hysteresis in the emission: evidence is measured against 1 in swing and against
     // exit_score in stance. Shipped 1.4 (> 1): an unloading leg, whose lagging filtered wrench
     // is still above the swing noise, leaves stance early; a value < 1 would hold it longer.
-    double l = c_.score_slope * (s - (stance_ ? c_.exit_score : 1.0));
+    double l = c_.score_slope * (s - StanceReference(at_stop));
     l = std::min(30.0, std::max(-30.0, l));
     const double el = std::exp(l);
     p_ = prior * el / (prior * el + 1.0 - prior);
@@ -128,9 +131,25 @@ class LegContactDetector {
     *probability = p_;
     return stance_;
   }
-  /// Same score for both modes (unit tests, single-channel use).
+  /// Off the stop.
+  bool Update(double s_paper, double s, DetectorMode mode, double* probability) {
+    return Update(s_paper, s, mode, false, probability);
+  }
+  /// Same score for both modes, off the stop (unit tests, single-channel use).
   bool Update(double s, DetectorMode mode, double* probability) {
-    return Update(s, s, mode, probability);
+    return Update(s, s, mode, false, probability);
+  }
+  /// The HMM's emission reference s_ref for the next sample: while the decided state is
+  /// stance exit_score, else 1; for a leg at the theta0 stop with the wheel-mode fallback on
+  /// (stop_weight_fraction > 0) stop_exit_score / stop_enter_score instead (0: as off the
+  /// stop). There the stop and the motors' torque against it take part of the theta row: a
+  /// loaded wheel scores less than the same load off the stop, and a wheel that has just left
+  /// the ground keeps the motors' torque against the stop in its theta row for 20-40 ms
+  /// (wheel_obstacles), a score above exit_score with no load.
+  double StanceReference(bool at_stop) const {
+    const bool stop = at_stop && c_.stop_weight_fraction > 0.0;
+    if (stance_) return stop && c_.stop_exit_score > 0.0 ? c_.stop_exit_score : c_.exit_score;
+    return stop && c_.stop_enter_score > 0.0 ? c_.stop_enter_score : 1.0;
   }
   double probability() const { return p_; }
 

@@ -106,6 +106,11 @@ struct DetectorConfig {
   /// with activity >= stop_low_activity_min_nm, N m); stop_low_band_m = 0 turns this off.
   double stop_low_band_m = 0.002;
   double stop_low_activity_min_nm = 0.08;
+  /// Final detector, a leg at the stop (theta <= theta0 + stop_theta_tol_rad) with the
+  /// fallback on: the HMM's score reference while in swing (instead of 1) and while in stance
+  /// (instead of exit_score); 0 = as off the stop (LegContactDetector::StanceReference).
+  double stop_enter_score = 0.4;
+  double stop_exit_score = 1.7;
 };
 
 /// Longest joint-row activity window of the wheel-mode fallback, samples
