@@ -259,7 +259,7 @@ struct Estimator::Impl {
     FindStopLegs(robot.linkage, model, q, stop_tol_rad, config.detector.stop_on_tol_rad, &stop);
     const double thr_scale =
         noise_s > 1.0 ? std::pow(noise_s, config.adaptation.threshold_exponent) : 1.0;
-    stop_activity.Update(tau_det, stop.on_stop);
+    stop_activity.Update(tau_det);
     const std::array<bool, kNumLegs> stop_stance =
         StopStance(config.detector, model, stop, tau_det, q[kIdxRoll], q[kIdxPitch], stop_activity);
     for (int leg = 0; leg < kNumLegs; ++leg) {

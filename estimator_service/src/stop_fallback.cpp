@@ -28,7 +28,7 @@ void JointRowActivity::Reset() {
   sum_beta_.fill(0.0);
 }
 
-void JointRowActivity::Update(const VecQ& tau_hat, const std::array<bool, kNumLegs>& on_stop) {
+void JointRowActivity::Update(const VecQ& tau_hat) {
   const bool full = filled_ == window_;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     double& th = theta_[next_][leg];
@@ -37,8 +37,8 @@ void JointRowActivity::Update(const VecQ& tau_hat, const std::array<bool, kNumLe
       sum_theta_[leg] -= th;
       sum_beta_[leg] -= be;
     }
-    th = on_stop[leg] ? 0.0 : tau_hat[ThetaIndex(leg)];
-    be = on_stop[leg] ? 0.0 : tau_hat[BetaIndex(leg)];
+    th = tau_hat[ThetaIndex(leg)];
+    be = tau_hat[BetaIndex(leg)];
     sum_theta_[leg] += th;
     sum_beta_[leg] += be;
   }

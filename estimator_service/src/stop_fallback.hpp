@@ -41,10 +41,7 @@ TyrePoint LowestTyrePoint(const LinkageGeometry& linkage, const Eigen::Vector3d&
 /// keeps the noise's mean magnitude: 0.3-0.4 N m on wheel_obstacles); on the ground, even
 /// under a few newtons, rolling couples it to the ground with a steady sign (the load pushes
 /// theta towards the stop, traction turns beta). After a lift-off the average is free of the
-/// load after one window (a first-order low-pass of the same noise decays over several). A
-/// sample of a leg resting on the stop enters the average as 0: there the rows hold the stop's
-/// reaction to the motors' torque, load or not (a wheel just off the ground keeps it for 20-40
-/// ms, wheel_obstacles), not the rolling coupling; the fallback needs no activity there.
+/// load after one window (a first-order low-pass of the same noise decays over several).
 class JointRowActivity {
  public:
   JointRowActivity() = default;
@@ -52,11 +49,8 @@ class JointRowActivity {
   explicit JointRowActivity(int window_samples);
   /// Back to 0 for every leg (an empty window).
   void Reset();
-  /// Reads the theta and beta rows of tau_hat (N m), one sample; on_stop: per leg, resting on
-  /// the theta0 stop (StopLegs::on_stop), its sample enters as 0. No allocation.
-  void Update(const VecQ& tau_hat, const std::array<bool, kNumLegs>& on_stop);
-  /// The same with no leg on the stop.
-  void Update(const VecQ& tau_hat) { Update(tau_hat, std::array<bool, kNumLegs>{}); }
+  /// Reads the theta and beta rows of tau_hat (N m), one sample. No allocation.
+  void Update(const VecQ& tau_hat);
   /// Returns the activity of `leg` (0-3): |(average tau_theta, average tau_beta)| over the
   /// window (over the samples seen, while fewer), N m.
   double nm(int leg) const {

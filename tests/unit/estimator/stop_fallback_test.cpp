@@ -135,25 +135,6 @@ TEST(JointRowActivity, LoadLeavesTheAverageOneWindowAfterTheLiftOff) {
   EXPECT_NEAR(activity.nm(kLF), 0.0, 1e-12);
 }
 
-// On the stop the rows hold the stop's reaction to the motors' torque, not the rolling
-// coupling: those samples enter the average as 0, so a leg leaving the stop starts from no
-// activity and the stop's reaction never has to leave the window.
-TEST(JointRowActivity, SamplesOnTheStopEnterAsZero) {
-  JointRowActivity activity(25);
-  VecQ tau = VecQ::Zero();
-  tau[ThetaIndex(kRH)] = -1.0;
-  tau[BetaIndex(kRH)] = 1.0;
-  tau[ThetaIndex(kLF)] = -1.0;
-  std::array<bool, kNumLegs> on_stop{};
-  on_stop[kRH] = true;
-  for (int i = 0; i < 300; ++i) activity.Update(tau, on_stop);
-  EXPECT_EQ(activity.nm(kRH), 0.0);
-  EXPECT_NEAR(activity.nm(kLF), 1.0, 1e-9);  // off the stop: as before
-  on_stop[kRH] = false;
-  for (int i = 0; i < 5; ++i) activity.Update(tau, on_stop);
-  EXPECT_NEAR(activity.nm(kRH), std::sqrt(2.0) * 5.0 / 25.0, 1e-9);  // 5 of 25 samples
-}
-
 // Four wheels held 0.3 deg off the stop by their motors, the robot rolled by roll_rad, the body
 // rows those of four equal loads.
 struct HeldOffTheStop {
