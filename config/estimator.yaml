@@ -90,7 +90,7 @@ localisation:
   ground_time_constant_s: 0.5   # ground plane through the loaded legs' tyre points: "lowest"
                                 # along its normal (height prior, payload); 0 = flat ground
   continuity_weight: 1000000.0 # + kappa_p min(|p - p_prev|, cap)^2, N^2/m^2; 0 = off (paper)
-  continuity_cap_m: 0.025       # > height_weight * height_cap_m^2: a leg at rest keeps its point
+  continuity_cap_m: 0.02
   still_weight: 5.0e7           # + kappa_s min(|e|, cap)^2, e: displacement of the candidate's
                                 # material point over the window, N^2/m^2; 0 = off (paper)
   still_cap_m: 0.005

@@ -150,7 +150,7 @@ struct LocalisationConfig {
   /// Prior on the jump from the previous sample's contact point of the leg, N^2/m^2; 0 = off.
   double continuity_weight = 1e6;
   /// Jumps longer than this cost the same as this (truncated quadratic), m.
-  double continuity_cap_m = 0.025;
+  double continuity_cap_m = 0.02;
   /// Stillness prior (localisation.hpp): weight of the squared displacement of the
   /// candidate's material point over still_window_s, N^2/m^2; 0 = off.
   double still_weight = 5.0e7;
