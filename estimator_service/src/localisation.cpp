@@ -46,13 +46,14 @@ struct Localiser::Impl {
   double step_rad_ = 0.0, upper_max_rad_ = 0.0;
   double sqrt_w_roll_ = 1.0, sqrt_w_pitch_ = 1.0;  // sqrt of W's torque entries
   double cond_ratio_ = 0.0;                        // threshold on |det J| / |J|_F^2
-  double cone_cos_ = 0.0;                // cos of the friction cone half-angle (0: no cone test)
-  double cone_cos2_ = 0.0;               // its square
-  double sqrt_kt_ = 0.0;                 // sqrt of the tangential-force weight
-  double sqrt_kh_ = 0.0;                 // sqrt of the height weight
-  double sqrt_kp_ = 0.0;                 // sqrt of the continuity weight
-  double sqrt_ks_ = 0.0;                 // sqrt of the stillness weight
-  std::array<double, kNumLegs> zmin_{};  // lowest grid point of each stance slot, world z
+  double cone_cos_ = 0.0;                   // cos of the friction cone half-angle (0: no cone test)
+  double cone_cos2_ = 0.0;                  // its square
+  double sqrt_kt_ = 0.0;                    // sqrt of the tangential-force weight
+  double sqrt_kh_ = 0.0;                    // sqrt of the height weight
+  double sqrt_kp_ = 0.0;                    // sqrt of the continuity weight
+  double sqrt_ks_ = 0.0;                    // sqrt of the stillness weight
+  std::array<double, kNumLegs> still_g_{};  // per stance slot: sqrt(weight gain), 0 = off
+  std::array<double, kNumLegs> zmin_{};     // lowest grid point of each stance slot, world z
   std::array<std::array<RimPoint, kMaxRimCandidates>, kNumLegs> points_;
   std::array<bool, kNumLegs> prev_valid_{};          // by leg: in stance at the last Solve
   std::array<Eigen::Vector2d, kNumLegs> prev_p_;     // by leg: last contact point, hip frame
@@ -175,7 +176,7 @@ bool Localiser::Impl::CandidateAt(int k, RimSegment seg, const RimPoint& rp, Vec
     r[3] = sqrt_kp_ * dz;
   }
   const StanceLegInput& in = in_[k];
-  if (sqrt_ks_ > 0.0 && in.still_gain > 0.0) {
+  if (still_g_[k] > 0.0) {
     // The material point at p_H moved by the hip's displacement, its own through the joints
     // (J_eta at fixed alpha) and the body's pitch (dpitch e_y x p), in the body axes.
     const Mat2& Je = rp.J_eta;
@@ -202,7 +203,7 @@ bool Localiser::Impl::CandidateAt(int k, RimSegment seg, const RimPoint& rp, Vec
       ex *= scale;
       ez *= scale;
     }
-    const double g = sqrt_ks_ * std::sqrt(in.still_gain);
+    const double g = still_g_[k];
     r[4] = g * ex;
     r[5] = g * ez;
   }
@@ -381,6 +382,7 @@ bool Localiser::Impl::Solve(const StanceLegInput* legs, int num, const Vec4& w_b
   const CandidateSet* sets[kNumLegs];
   for (int k = 0; k < num; ++k) {
     in_[k] = legs[k];
+    still_g_[k] = legs[k].still_gain > 0.0 ? sqrt_ks_ * std::sqrt(legs[k].still_gain) : 0.0;
     const double th = std::min(std::max(legs[k].theta_rad, model_.theta_min), model_.theta_max);
     geom_[k] = ComputeRimGeometry(linkage_, th);
     MakeRimGrid(geom_[k], step_rad_, upper_max_rad_, &grids_[k]);
