@@ -525,25 +525,36 @@ class RimClimbPlanner {
 void PlanRimClimb(const RobotDescription& robot, GaitPlan* plan) {
   plan->rho_m = robot.linkage.r;
   const Gait asked = plan->gait;
+  // Stairs steeper than kMaxPitchRad: the body pitches less than the stair, as in the toe climb
+  // (run 0.25 m at rise 0.12 m, 25.6 deg, tips backwards past 30 deg when the body follows it).
+  const double slope = std::atan2(asked.stairs.rise_m, asked.stairs.depth_m);
+  const double pitch_gain = std::min(asked.climb.pitch_gain, kMaxPitchRad / slope);
   // A stair the file's values stall on: the toes wait closer to the risers (a lower rise lets the
-  // leg come nearer before its rim meets the nosing). The first that plans wins.
+  // leg come nearer before its rim meets the nosing), or the strides are 0.02 m shorter or longer
+  // (the greedy swing order depends on where the footholds fall against the treads). The first
+  // that plans wins, so a stair the file's values plan on keeps them.
   std::string first_error;
-  for (double closer_m : {0.0, 0.02}) {
-    plan->gait = asked;
-    plan->gait.climb.edge_margin_m = asked.climb.edge_margin_m - closer_m;
-    for (auto& tl : plan->timeline) tl.clear();
-    plan->body_timeline.clear();
-    try {
-      RimClimbPlanner(robot, plan).Run();
-      return;
-    } catch (const ConfigError& e) {
-      if (first_error.empty()) first_error = e.what();
+  for (double stride_dm : {0.0, -0.02, 0.02}) {
+    for (double closer_m : {0.0, 0.02}) {
+      plan->gait = asked;
+      plan->gait.climb.pitch_gain = pitch_gain;
+      plan->gait.climb.stride_m = asked.climb.stride_m + stride_dm;
+      plan->gait.climb.edge_margin_m = asked.climb.edge_margin_m - closer_m;
+      for (auto& tl : plan->timeline) tl.clear();
+      plan->body_timeline.clear();
+      try {
+        RimClimbPlanner(robot, plan).Run();
+        return;
+      } catch (const ConfigError& e) {
+        if (first_error.empty()) first_error = e.what();
+      }
     }
   }
   plan->gait = asked;
   throw ConfigError(first_error +
-                    " (also with the toes waiting 0.02 m closer to the risers; the stairs this "
-                    "climb plans are limits.stair_rise_m / stair_run_m in " +
+                    " (also with the toes waiting 0.02 m closer to the risers and strides 0.02 m "
+                    "shorter or longer; the stairs this climb plans are limits.stair_rise_m / "
+                    "stair_run_m in " +
                     asked.source + ")");
 }
 

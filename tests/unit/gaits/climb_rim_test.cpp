@@ -2,6 +2,8 @@
 // refuse stairs outside their measured range.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -85,18 +87,33 @@ TEST(ClimbRim, StairRunOutsideMeasuredRangeNamesOptionAndRange) {
   EXPECT_NE(shallow.find("--stair-depth 0.28"), std::string::npos) << shallow;
 }
 
-// The rim-on-edge climb plans the stairs it was measured on (rise 0.10-0.12 m, run 0.30 m) and
-// refuses other rises and runs at start-up, naming the option and the range (its sequence stalls
-// there).
+// The rim-on-edge climb plans the stairs it was measured on (rise 0.10-0.12 m, run 0.25-0.30 m)
+// and refuses other rises and runs at start-up, naming the option and the range (its sequence
+// stalls there).
 TEST(ClimbRim, RimClimbPlansItsMeasuredStairAndRefusesOthers) {
   EXPECT_EQ(ErrorOf(0.12, 0.30, "climb_rim"), "");
   EXPECT_EQ(ErrorOf(0.10, 0.30, "climb_rim"), "");
+  EXPECT_EQ(ErrorOf(0.12, 0.25, "climb_rim"), "");
   const std::string high = ErrorOf(0.16, 0.30, "climb_rim");
   EXPECT_NE(high.find("--stair-height 0.16"), std::string::npos) << high;
   EXPECT_NE(high.find("[0.1, 0.12]"), std::string::npos) << high;
   const std::string deep = ErrorOf(0.12, 0.40, "climb_rim");
   EXPECT_NE(deep.find("--stair-depth 0.4"), std::string::npos) << deep;
-  EXPECT_NE(deep.find("[0.3, 0.3]"), std::string::npos) << deep;
+  EXPECT_NE(deep.find("[0.25, 0.3]"), std::string::npos) << deep;
+}
+
+// On a stair steeper than 22 deg (rise 0.12 m, run 0.25 m: 25.6 deg) the rim climb's body
+// pitches 22 deg at most, as the toe climb's; on the default stair (21.8 deg) it follows it.
+TEST(ClimbRim, BodyPitchesAtMost22DegreesOnASteeperStair) {
+  auto max_pitch = [](const GaitPlan& plan) {
+    double m = 0.0;
+    for (const auto& b : plan.body_timeline) m = std::max(m, std::abs(b[2]));
+    return m * 180.0 / M_PI;
+  };
+  const double steep = max_pitch(ClimbPlan(0.12, 0.25, "climb_rim"));
+  EXPECT_LE(steep, 22.0 + 1e-6);
+  EXPECT_GT(steep, 21.0);
+  EXPECT_GT(max_pitch(ClimbPlan(0.12, 0.30, "climb_rim")), 21.0);
 }
 
 // The stop-and-shift sequence starts where the robot is spawned (COM at x = 0) and swings one

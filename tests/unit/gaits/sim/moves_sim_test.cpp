@@ -133,6 +133,19 @@ TEST(ClimbRimSim, UpperRimsCarryATenthOfTheStanceOnTheDefaultStair) {
   EXPECT_GT(upper, 0.09);
 }
 
+// The steepest stair the rim-on-edge climb was measured on (rise 0.12 m, run 0.25 m: 25.6 deg,
+// the body pitched 22 deg): all three steps without a fall (with the body following the stair
+// it tipped backwards after 1 step).
+TEST(ClimbRimSim, ClimbsThreeStepsOfTheSteepestMeasuredStair) {
+  SimConfig cfg = LoadSimConfig(DefaultConfigPath("sim.yaml"));
+  cfg.terrain.type = TerrainType::kStairs;
+  cfg.terrain.stairs.height_m = 0.12;
+  cfg.terrain.stairs.depth_m = 0.25;
+  const RunSummary s = RunScenario("climb_rim", cfg, {}, 150.0);
+  EXPECT_FALSE(s.Fell());
+  EXPECT_EQ(s.StepsClimbed(), 3);
+}
+
 // A run far slower than commanded, or with a leg in stance far longer than planned, is named.
 TEST(RunSummaryWarnings, SlowRunAndOffPlanStanceAreNamed) {
   SimConfig cfg = LoadSimConfig(DefaultConfigPath("sim.yaml"));
