@@ -7,8 +7,9 @@
 # into the nosing, takes the nosing on that rim in stance and turns over it; toes on the treads
 # in between. Measured (seeds 1-3, 11, 12; open loop, so the seeds change only the noise): the
 # default 3 x 0.12 m stair climbed, steps_climbed 3, no fall, 106.5 s; 13.0 % of the stance
-# samples on an upper rim; final detector 98.0 / 92.3-92.5 %, contact RMS 28-29 mm. Rise 0.10 m climbs
-# too (seed 1). Details and what does not plan: docs/gaits.md, "The climbs".
+# samples on an upper rim; final detector 98.0 / 92.3-92.5 %, contact RMS 28-29 mm. Rises 0.11 and
+# 0.12 m at runs 0.25-0.30 m climb too (seed 11; 0.12 / 0.25 m seeds 1-3: 13.0 % upper rim, final
+# 98.3 / 93.5-93.6 %, RMS 42-43 mm). Details and what does not plan: docs/gaits.md, "The climbs".
 # The stair must match the simulator's (config/sim.yaml terrain.stairs); the body COM
 # starts at x = 0.
 name: climb_rim
@@ -50,7 +51,7 @@ climb:
 start:
   delay_s: 0.2
   ramp_s: 1.0
-limits:                     # measured (seed 1, 3 steps, no fall); others are refused
-  stair_rise_m: [0.10, 0.12]  # 0.14, 0.16 at run 0.30 do not plan (the sequence stalls); 0.08
-                              #   plans and falls after 2 steps
-  stair_run_m: [0.30, 0.30]   # 0.35, 0.40 do not plan; 0.25 plans and falls after 1 step
+limits:                     # measured (seed 11, 3 steps, no fall); others are refused
+  stair_rise_m: [0.11, 0.12]  # runs 0.25-0.30 at both; 0.10 climbs at 0.25, 0.28-0.30 but falls
+                              #   at 0.26 and 0.27; 0.14, 0.16 at 0.30 do not plan (stalls)
+  stair_run_m: [0.25, 0.30]   # 0.35, 0.40 do not plan; on stairs over 22 deg the body pitches 22

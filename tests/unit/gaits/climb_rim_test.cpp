@@ -87,16 +87,16 @@ TEST(ClimbRim, StairRunOutsideMeasuredRangeNamesOptionAndRange) {
   EXPECT_NE(shallow.find("--stair-depth 0.28"), std::string::npos) << shallow;
 }
 
-// The rim-on-edge climb plans the stairs it was measured on (rise 0.10-0.12 m, run 0.25-0.30 m)
+// The rim-on-edge climb plans the stairs it was measured on (rise 0.11-0.12 m, run 0.25-0.30 m)
 // and refuses other rises and runs at start-up, naming the option and the range (its sequence
-// stalls there).
+// stalls at 0.14 / 0.16 m and runs over 0.30 m; 0.10 m falls at some runs).
 TEST(ClimbRim, RimClimbPlansItsMeasuredStairAndRefusesOthers) {
   EXPECT_EQ(ErrorOf(0.12, 0.30, "climb_rim"), "");
-  EXPECT_EQ(ErrorOf(0.10, 0.30, "climb_rim"), "");
+  EXPECT_EQ(ErrorOf(0.11, 0.28, "climb_rim"), "");
   EXPECT_EQ(ErrorOf(0.12, 0.25, "climb_rim"), "");
   const std::string high = ErrorOf(0.16, 0.30, "climb_rim");
   EXPECT_NE(high.find("--stair-height 0.16"), std::string::npos) << high;
-  EXPECT_NE(high.find("[0.1, 0.12]"), std::string::npos) << high;
+  EXPECT_NE(high.find("[0.11, 0.12]"), std::string::npos) << high;
   const std::string deep = ErrorOf(0.12, 0.40, "climb_rim");
   EXPECT_NE(deep.find("--stair-depth 0.4"), std::string::npos) << deep;
   EXPECT_NE(deep.find("[0.25, 0.3]"), std::string::npos) << deep;
