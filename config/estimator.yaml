@@ -57,6 +57,12 @@ detector:
   stop_activity_window_s: 0.025
   stop_low_band_m: 0.002
   stop_low_activity_min_nm: 0.08
+  # The HMM's score references for a leg at the stop (instead of 1 in swing and exit_score in
+  # stance): the stop and the motors' torque against it take part of the theta row, and a
+  # wheel just off the ground keeps that torque for 20-40 ms. Tuned on wheel_obstacles seeds 11
+  # and 12 (estimator_service/README.md).
+  stop_enter_score: 0.4
+  stop_exit_score: 1.7
 adaptation:                    # online noise and payload estimates (final detector only;
                                # estimator_service/README.md)
   enabled: true
@@ -85,6 +91,13 @@ localisation:
                                 # along its normal (height prior, payload); 0 = flat ground
   continuity_weight: 1000000.0 # + kappa_p min(|p - p_prev|, cap)^2, N^2/m^2; 0 = off (paper)
   continuity_cap_m: 0.02
+  still_weight: 5.0e7           # + kappa_s min(|e|, cap)^2, e: displacement of the candidate's
+                                # material point over the window, N^2/m^2; 0 = off (paper)
+  still_cap_m: 0.005
+  still_window_s: 0.1
+  still_average_s: 0.02         # each end of the window: the mean angles over this long
+  still_force_n: 40.0           # the term scales with the leg's last contact force below this
+  still_rolling_tol_m: 0.0005   # ... and fades with a rolling rim's second-order displacement
   friction_cone_mu: 1.5         # unilateral contact + friction cone on candidates; 0 = off (paper)
   refine: true
   refine_iterations: 3
