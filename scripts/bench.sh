@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Benchmarks (speed targets are measured here, never in timed unit tests):
-#   1. records walk, trot, wheel (10 s) and climb (20 s, onto the stairs) with sim_server
+#   1. records walk, trot, wheel (10 s) and climb_toe (20 s, onto the stairs) with sim_server
 #      (offline, seed 1) into
 #      $BENCH_DIR (default build/bench_recordings; kept between runs, --fresh redoes them);
 #   2. estimator_bench: the synthetic streams (1-4 stance legs, fast and brute-force search)
@@ -22,11 +22,11 @@ PIN=""
 if command -v taskset > /dev/null; then PIN="taskset -c 1"; fi
 
 recordings=()
-for gait in walk trot climb wheel; do
+for gait in walk trot climb_toe wheel; do
   dir="$BENCH_DIR/$gait"
   if [ ! -f "$dir/sensors.csv" ]; then
     duration=10
-    if [ "$gait" = climb ]; then duration=20; fi
+    if [ "$gait" = climb_toe ]; then duration=20; fi
     echo "bench: recording $gait ($duration s) into $dir"
     "$BUILD_DIR/sim_server/sim_server" --scenario "$gait" --duration "$duration" --seed 1 \
       --mode offline --record "$dir" --log-level warn

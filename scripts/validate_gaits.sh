@@ -68,7 +68,7 @@ legs = ["LF", "RF", "RH", "LH"]
 v_cmd, v = s["commanded_speed_mps"], s["mean_forward_speed_mps"]
 if s["fell"]:
     misses.append("fell")
-if full and scenario != "climb" and (v_cmd <= 0 or abs(v - v_cmd) > 0.15 * v_cmd):
+if full and scenario != "climb_toe" and (v_cmd <= 0 or abs(v - v_cmd) > 0.15 * v_cmd):
     misses.append("speed %.3f m/s vs commanded %.3f (%.0f %%)" % (v, v_cmd, 100 * (v / v_cmd - 1) if v_cmd else 0))
 seg = s["segment_fraction"]
 extra = ""
@@ -124,9 +124,9 @@ if full and scenario == "hybrid":
     extra = "lower-rim stance %.2f" % lower
     if lower < 0.8:
         misses.append("hybrid: only %.0f %% of stance on a lower rim" % (100 * lower))
-if scenario == "climb":
+if scenario == "climb_toe":
     extra = "steps_climbed %d" % s["steps_climbed"]
-if full and scenario == "climb":
+if full and scenario == "climb_toe":
     extra = "steps_climbed %d" % s["steps_climbed"]
     if s["steps_climbed"] != 3:
         misses.append("climb: steps_climbed %d" % s["steps_climbed"])
@@ -180,8 +180,8 @@ echo "== default gaits (20 s, seed from sim.yaml)"
 for g in walk hybrid trot wheel; do
   run "$g" "$g" 20 "$GAIT_SRC" && check "$g" "$g" full
 done
-echo "== climb (stairs terrain, until on top or 60 s)"
-run climb climb 60 "$GAIT_SRC" --terrain stairs && check climb climb full
+echo "== climb_toe (stairs terrain, until on top or 60 s)"
+run climb climb_toe 60 "$GAIT_SRC" --terrain stairs && check climb climb_toe full
 echo "== transform (wheel -> walk -> wheel, until the plan ends or 60 s)"
 run transform transform 60 "$GAIT_SRC" && check transform transform full
 
@@ -189,14 +189,14 @@ echo "== robustness: seed 2"
 for g in walk hybrid trot wheel transform; do
   run "${g}_seed2" "$g" 20 "$GAIT_SRC" --seed 2 && check "${g}_seed2" "$g" fall
 done
-run climb_seed2 climb 60 "$GAIT_SRC" --terrain stairs --seed 2 && check climb_seed2 climb fall
+run climb_seed2 climb_toe 60 "$GAIT_SRC" --terrain stairs --seed 2 && check climb_seed2 climb_toe fall
 for f in 0.75 1.25; do
   echo "== robustness: speed x$f"
   dir="$(scaled_dir "$f")"
   for g in walk hybrid trot wheel transform; do
     run "${g}_x$f" "$g" 20 "$dir" && check "${g}_x$f" "$g" fall
   done
-  run "climb_x$f" climb 80 "$dir" --terrain stairs && check "climb_x$f" climb fall
+  run "climb_x$f" climb_toe 80 "$dir" --terrain stairs && check "climb_x$f" climb_toe fall
 done
 
 if [[ $FAILS -gt 0 ]]; then

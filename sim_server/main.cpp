@@ -117,9 +117,11 @@ int main(int argc, char** argv) {
   double duration_s = 5.0;
   long seed = 0;
   app.add_option("--scenario", scenario,
-                 "stand, walk, hybrid, trot, climb, climb_rim, wheel, wheel_obstacles, transform, "
+                 "stand, walk, hybrid, trot, climb (rims on the nosings), climb_toe (toe "
+                 "footholds), wheel, "
+                 "wheel_obstacles, transform, "
                  "wheel_lift")
-      ->check(CLI::IsMember({"stand", "walk", "hybrid", "trot", "climb", "climb_rim", "wheel",
+      ->check(CLI::IsMember({"stand", "walk", "hybrid", "trot", "climb_toe", "climb", "wheel",
                              "wheel_obstacles", "transform", "wheel_lift"}));
   app.add_option("--duration", duration_s, "sim seconds to run")
       ->check(cli::FiniteRange(0.001, 1e6));

@@ -36,7 +36,7 @@ struct Rec {
 };
 
 std::string GaitOf(const std::string& dir) {
-  for (const char* g : {"walk", "hybrid", "trot", "climb", "wheel"}) {
+  for (const char* g : {"walk", "hybrid", "trot", "climb_toe", "wheel"}) {
     const std::string name(g);
     size_t pos = 0;
     while ((pos = dir.find(name, pos)) != std::string::npos) {
@@ -62,7 +62,7 @@ Rec LoadRec(const std::string& arg) {
   } table_ii[] = {{"walk", 0.9916, 0.9676},
                   {"hybrid", 0.9504, 0.8028},
                   {"trot", 0.9730, 0.8920},
-                  {"climb", 0.9260, 0.7924}};
+                  {"climb_toe", 0.9260, 0.7924}};
   for (const auto& t : table_ii) {
     if (r.gait == t.gait) {
       r.paper_single = t.single;

@@ -104,7 +104,7 @@ std::unique_ptr<gaits::CommandSource> MakeSource(const RobotDescription& robot, 
         omega * rho);
   }
   gaits::GaitOptions opt;
-  if (c == "climb") {
+  if (c == "climb_toe") {
     cfg->terrain.type = sim::TerrainType::kStairs;
     opt.stair_height_m = cfg->terrain.stairs.height_m;
     opt.stair_depth_m = cfg->terrain.stairs.depth_m;
@@ -204,7 +204,7 @@ int main(int argc, char** argv) {
   double duration = 3.0;
   int repeat = 1;
   std::string sim_path = DefaultConfigPath("sim.yaml");
-  std::string cases_arg = "stand,sweep,walk,hybrid,trot,climb,wheel,roll,energy";
+  std::string cases_arg = "stand,sweep,walk,hybrid,trot,climb_toe,wheel,roll,energy";
   std::string variants_arg = "default";
   app.add_option("--duration", duration,
                  "sim seconds per case (sweep: at most 1.2 s; roll: at least 5.5 s; climb: at "
@@ -212,7 +212,7 @@ int main(int argc, char** argv) {
       ->check(cli::FiniteRange(0.001, 1e4));
   app.add_option("--sim-config", sim_path, "base simulation YAML");
   app.add_option("--cases", cases_arg,
-                 "comma list of stand,sweep,walk,hybrid,trot,climb,wheel,roll,energy");
+                 "comma list of stand,sweep,walk,hybrid,trot,climb_toe,wheel,roll,energy");
   app.add_option("--variants", variants_arg, "comma list of variant names, 'default' or 'all'");
   double amp_deg = 70.0;
   app.add_option("--energy-amplitude", amp_deg, "energy case: release angle beta, deg")
@@ -277,15 +277,16 @@ int main(int argc, char** argv) {
   }
   const std::vector<std::string> cases = Split(cases_arg);
   for (const std::string& c : cases) {
-    static const std::vector<std::string> known = {"stand", "sweep", "walk", "hybrid", "trot",
-                                                   "climb", "wheel", "roll", "energy"};
+    static const std::vector<std::string> known = {"stand",     "sweep", "walk", "hybrid", "trot",
+                                                   "climb_toe", "wheel", "roll", "energy"};
     if (std::find(known.begin(), known.end(), c) == known.end()) {
       std::fprintf(stderr, "sim_bench: unknown case '%s'\n", c.c_str());
       return 2;
     }
   }
   std::printf(
-      "sim_bench: %s, %.1f s per case (sweep <= 1.2 s, roll >= 5.5 s, climb >= 30 s, energy 2 s), "
+      "sim_bench: %s, %.1f s per case (sweep <= 1.2 s, roll >= 5.5 s, climb_toe >= 30 s, energy 2 "
+      "s), "
       "fastest of %d; "
       "us/tick and RTF from this thread's CPU time; closure errors in um; pts: mean contact points "
       "per touching leg\n",
@@ -314,11 +315,11 @@ int main(int argc, char** argv) {
     if (v->stop_solver >= 0)
       cfg.physics.stop_solver = v->stop_solver ? sim::SolverKind::kDantzig : sim::SolverKind::kPgs;
     for (const std::string& c : cases) {
-      const double d = c == "sweep"    ? std::min(duration, 1.2)
-                       : c == "energy" ? 2.0
-                       : c == "climb"  ? std::max(duration, 30.0)
-                       : c == "roll"   ? std::max(duration, 5.5)
-                                       : duration;
+      const double d = c == "sweep"       ? std::min(duration, 1.2)
+                       : c == "energy"    ? 2.0
+                       : c == "climb_toe" ? std::max(duration, 30.0)
+                       : c == "roll"      ? std::max(duration, 5.5)
+                                          : duration;
       Result best;
       for (int k = 0; k < repeat; ++k) {
         const Result r = Run(robot, cfg, c, d);

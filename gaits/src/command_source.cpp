@@ -151,8 +151,8 @@ class WheelLiftSource final : public CommandSource {
 }  // namespace
 
 std::vector<const char*> ScenarioNames() {
-  return {"stand",     "walk",  "hybrid",          "trot",      "climb",
-          "climb_rim", "wheel", "wheel_obstacles", "transform", "wheel_lift"};
+  return {"stand", "walk",  "hybrid",          "trot",      "climb_toe",
+          "climb", "wheel", "wheel_obstacles", "transform", "wheel_lift"};
 }
 
 std::unique_ptr<CommandSource> CreateCommandSource(const std::string& scenario,

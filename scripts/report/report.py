@@ -16,13 +16,14 @@ import windows as win
 
 # Paper Table II (single-leg average, overall) and Sec. IV-C contact point RMS.
 PAPER = {"walk": (0.9916, 0.9676), "hybrid": (0.9504, 0.8028), "trot": (0.9730, 0.8920),
-         "climb": (0.9260, 0.7924)}
+         "climb": (0.9260, 0.7924),
+         "climb_toe": (0.9260, 0.7924)}  # the toe climb is compared with the same row
 PAPER_TROT_RMS_M = 0.0173
 TARGET_TROT_RMS_M = 0.010
-# The robot's own moves (final detector): single-leg, overall, contact RMS (climb_rim: the
+# The robot's own moves (final detector): single-leg, overall, contact RMS (climb: the
 # targets of the paper's rim-on-edge climb); the transform's
 # transition windows separately; wheel over obstacles: true lift-offs detected within 30 ms.
-MOVE_TARGETS = {"climb_rim": (0.95, 0.85, 0.015), "transform": (0.97, 0.90, 0.012),
+MOVE_TARGETS = {"climb": (0.95, 0.85, 0.015), "transform": (0.97, 0.90, 0.012),
                 "wheel_obstacles": (0.97, 0.90, None)}
 TRANSITION_TARGETS = (0.90, 0.75)
 MIN_LIFTOFFS = 20

@@ -74,16 +74,16 @@ TEST(SimServerCli, SeedAboveSimYamlMaximumRefused) {
   ExpectRefused(Sim({"--seed", "99999999999"}), "--seed", "2147483647");
 }
 TEST(SimServerCli, StairHeightAboveSimYamlRangeRefused) {
-  ExpectRefused(Sim({"--scenario", "climb", "--stair-height", "10"}), "--stair-height");
+  ExpectRefused(Sim({"--scenario", "climb_toe", "--stair-height", "10"}), "--stair-height");
 }
 TEST(SimServerCli, StairHeightNegativeRefused) {
-  ExpectRefused(Sim({"--scenario", "climb", "--stair-height", "-1"}), "--stair-height");
+  ExpectRefused(Sim({"--scenario", "climb_toe", "--stair-height", "-1"}), "--stair-height");
 }
 TEST(SimServerCli, StairDepthZeroRefused) {
-  ExpectRefused(Sim({"--scenario", "climb", "--stair-depth", "0"}), "--stair-depth");
+  ExpectRefused(Sim({"--scenario", "climb_toe", "--stair-depth", "0"}), "--stair-depth");
 }
 TEST(SimServerCli, StairStartXNanRefused) {
-  ExpectRefused(Sim({"--scenario", "climb", "--stair-start-x", "nan"}), "--stair-start-x");
+  ExpectRefused(Sim({"--scenario", "climb_toe", "--stair-start-x", "nan"}), "--stair-start-x");
 }
 TEST(SimServerCli, StairHeightWithoutStairRefused) {
   ExpectRefused(Sim({"--scenario", "walk", "--stair-height", "0.1"}), "--stair-height", "no stair");
@@ -137,7 +137,7 @@ TEST(SimServerCli, RoughRmsNanRefused) {
   ExpectRefused(Sim({"--rough-rms", "nan"}), "--rough-rms");
 }
 TEST(SimServerCli, SlopeWithClimbRefused) {
-  ExpectRefused(Sim({"--scenario", "climb", "--slope", "5"}), "--slope", "flat");
+  ExpectRefused(Sim({"--scenario", "climb_toe", "--slope", "5"}), "--slope", "flat");
 }
 TEST(SimServerCli, ConditionFlagsReachSummaryJson) {
   const std::string dir = ::testing::TempDir() + "cli_conditions_" + std::to_string(getpid());

@@ -18,7 +18,7 @@ using test::Robot;
 
 // The toe climb's plan (the rim climb's rims meet their nosings in stance, which the
 // controller's re-anchoring does not follow).
-GaitPlan ClimbPlan() { return MakeGaitPlan(Robot(), LoadGait(GaitFilePath("climb"))); }
+GaitPlan ClimbPlan() { return MakeGaitPlan(Robot(), LoadGait(GaitFilePath("climb_toe"))); }
 
 // The sensor sample of a robot exactly on the plan at plan time t: encoders at the planned
 // angles, IMU pitch of the planned body, each stance leg carrying `load_n` vertically at its

@@ -1,4 +1,4 @@
-// The rim-on-edge stair climb (climb_rim.yaml): upper rims on the nosings; and how the climbs
+// The rim-on-edge stair climb (climb.yaml): upper rims on the nosings; and how the climbs
 // refuse stairs outside their measured range.
 #include <gtest/gtest.h>
 
@@ -20,7 +20,7 @@ namespace {
 
 using test::Robot;
 
-GaitPlan ClimbPlan(double rise, double run, const char* gait = "climb") {
+GaitPlan ClimbPlan(double rise, double run, const char* gait = "climb_toe") {
   GaitOptions opt;
   opt.stair_height_m = rise;
   opt.stair_depth_m = run;
@@ -30,7 +30,7 @@ GaitPlan ClimbPlan(double rise, double run, const char* gait = "climb") {
 // On the default stair every upper-rim stance of the plan rests on a nosing, and every leg
 // rests an upper rim on at least two of the three nosings (else its toe steps up).
 TEST(ClimbRim, UpperRimStancesRestOnNosings) {
-  const GaitPlan plan = MakeGaitPlan(Robot(), LoadGait(GaitFilePath("climb_rim")));
+  const GaitPlan plan = MakeGaitPlan(Robot(), LoadGait(GaitFilePath("climb")));
   const StairGeometry& st = plan.gait.stairs;
   long stance = 0, upper = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -55,11 +55,11 @@ TEST(ClimbRim, UpperRimStancesRestOnNosings) {
     EXPECT_GE(nosings.size(), 2u);
   }
   const double share = static_cast<double>(upper) / stance;
-  std::printf("[ info ] climb_rim: planned upper-rim share of stance samples %.3f\n", share);
+  std::printf("[ info ] climb: planned upper-rim share of stance samples %.3f\n", share);
   EXPECT_GT(share, 0.09);
 }
 
-std::string ErrorOf(double rise, double run, const char* gait = "climb") {
+std::string ErrorOf(double rise, double run, const char* gait = "climb_toe") {
   try {
     ClimbPlan(rise, run, gait);
   } catch (const ConfigError& e) {
@@ -91,13 +91,13 @@ TEST(ClimbRim, StairRunOutsideMeasuredRangeNamesOptionAndRange) {
 // and refuses other rises and runs at start-up, naming the option and the range (its sequence
 // stalls at 0.14 / 0.16 m and runs over 0.30 m; 0.10 m falls at some runs).
 TEST(ClimbRim, RimClimbPlansItsMeasuredStairAndRefusesOthers) {
-  EXPECT_EQ(ErrorOf(0.12, 0.30, "climb_rim"), "");
-  EXPECT_EQ(ErrorOf(0.11, 0.28, "climb_rim"), "");
-  EXPECT_EQ(ErrorOf(0.12, 0.25, "climb_rim"), "");
-  const std::string high = ErrorOf(0.16, 0.30, "climb_rim");
+  EXPECT_EQ(ErrorOf(0.12, 0.30, "climb"), "");
+  EXPECT_EQ(ErrorOf(0.11, 0.28, "climb"), "");
+  EXPECT_EQ(ErrorOf(0.12, 0.25, "climb"), "");
+  const std::string high = ErrorOf(0.16, 0.30, "climb");
   EXPECT_NE(high.find("--stair-height 0.16"), std::string::npos) << high;
   EXPECT_NE(high.find("[0.11, 0.12]"), std::string::npos) << high;
-  const std::string deep = ErrorOf(0.12, 0.40, "climb_rim");
+  const std::string deep = ErrorOf(0.12, 0.40, "climb");
   EXPECT_NE(deep.find("--stair-depth 0.4"), std::string::npos) << deep;
   EXPECT_NE(deep.find("[0.25, 0.3]"), std::string::npos) << deep;
 }
@@ -110,16 +110,16 @@ TEST(ClimbRim, BodyPitchesAtMost22DegreesOnASteeperStair) {
     for (const auto& b : plan.body_timeline) m = std::max(m, std::abs(b[2]));
     return m * 180.0 / M_PI;
   };
-  const double steep = max_pitch(ClimbPlan(0.12, 0.25, "climb_rim"));
+  const double steep = max_pitch(ClimbPlan(0.12, 0.25, "climb"));
   EXPECT_LE(steep, 22.0 + 1e-6);
   EXPECT_GT(steep, 21.0);
-  EXPECT_GT(max_pitch(ClimbPlan(0.12, 0.30, "climb_rim")), 21.0);
+  EXPECT_GT(max_pitch(ClimbPlan(0.12, 0.30, "climb")), 21.0);
 }
 
 // The stop-and-shift sequence starts where the robot is spawned (COM at x = 0) and swings one
 // leg at a time: at every planning sample at least three legs are in stance.
 TEST(ClimbRim, OneLegSwingsAtATimeFromTheSpawnedPose) {
-  const GaitPlan plan = MakeGaitPlan(Robot(), LoadGait(GaitFilePath("climb_rim")));
+  const GaitPlan plan = MakeGaitPlan(Robot(), LoadGait(GaitFilePath("climb")));
   EXPECT_NEAR(plan.body_timeline[0][0], 0.0, 1e-9);
   for (size_t k = 0; k < plan.body_timeline.size(); ++k) {
     int stance = 0;

@@ -67,7 +67,7 @@ std::string ErrorOf(const std::string& yaml) {
 }
 
 TEST(GaitFile, ShippedGaitsLoadAndPlan) {
-  for (const char* name : {"walk", "trot", "hybrid", "wheel", "climb"}) {
+  for (const char* name : {"walk", "trot", "hybrid", "wheel", "climb_toe"}) {
     SCOPED_TRACE(name);
     const Gait g = LoadGait(GaitFilePath(name));
     EXPECT_EQ(g.name, name);
@@ -146,7 +146,7 @@ TEST(GaitFile, FactoryKnowsEveryScenarioAndRejectsOthers) {
 // limits, and starting exactly at the initial pose.
 TEST(GaitCommands, ContinuousAndWithinLimits) {
   const RobotDescription& robot = Robot();
-  for (const char* name : {"walk", "trot", "hybrid", "wheel", "climb", "wheel_lift"}) {
+  for (const char* name : {"walk", "trot", "hybrid", "wheel", "climb_toe", "wheel_lift"}) {
     SCOPED_TRACE(name);
     auto src = CreateCommandSource(name, robot);
     const InitialPose pose = src->Initial();
@@ -159,7 +159,7 @@ TEST(GaitCommands, ContinuousAndWithinLimits) {
       EXPECT_NEAR(prev.motor_angle_rad[2 * i + 1], m.phi_L_rad, 1e-9);
     }
     double max_step = 0.0;
-    const int ticks = std::string(name) == "climb" ? 60000 : 20000;
+    const int ticks = std::string(name) == "climb_toe" ? 60000 : 20000;
     for (int k = 1; k <= ticks; ++k) {
       const double t = k * 1e-3;
       src->Command(t, s, &cur);
@@ -186,7 +186,7 @@ TEST(GaitCommands, ContinuousAndWithinLimits) {
 }
 
 TEST(GaitCommands, CommandDoesNotAllocate) {
-  for (const char* name : {"walk", "hybrid", "wheel", "climb"}) {
+  for (const char* name : {"walk", "hybrid", "wheel", "climb_toe"}) {
     auto src = CreateCommandSource(name, Robot());
     SensorSample s;
     MotorCommand out;
@@ -532,7 +532,7 @@ namespace {
 // The planned climb keeps the whole leg outline (every segment, not just the toe) and the body
 // box out of the stair, with the stance toe's contact excluded.
 TEST(ClimbPlanTest, LegsAndBodyClearTheStair) {
-  const GaitPlan plan = Plan("climb");
+  const GaitPlan plan = Plan("climb_toe");
   const Gait& g = plan.gait;
   const RobotDescription& robot = Robot();
   const StairGeometry& st = g.stairs;
@@ -636,11 +636,11 @@ namespace {
 // A speed override of the climb changes its cadence, not its stride (footholds fit the stair),
 // and the plan stays feasible at 0.75x and 1.25x the default speed.
 TEST(ClimbPlanTest, SpeedOverrideKeepsStrideAndPlans) {
-  const Gait base = LoadGait(GaitFilePath("climb"));
+  const Gait base = LoadGait(GaitFilePath("climb_toe"));
   for (double f : {0.75, 1.25}) {
     GaitOptions opt;
     opt.speed_mps = base.speed_mps * f;
-    const Gait g = LoadGait(GaitFilePath("climb"), opt);
+    const Gait g = LoadGait(GaitFilePath("climb_toe"), opt);
     EXPECT_NEAR(g.speed_mps * g.period_s, base.speed_mps * base.period_s, 1e-12);
     EXPECT_NO_THROW(MakeGaitPlan(Robot(), g)) << "x" << f;
   }

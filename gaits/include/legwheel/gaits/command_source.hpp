@@ -63,8 +63,9 @@ struct GaitOptions {
 };
 
 /// Makes the command source of a scenario. "stand" holds the default standing pose; the gait
-/// scenarios (walk, hybrid, trot, climb, climb_rim, wheel, transform) come from gait files. Throws
-/// ConfigError naming the scenario when it is unknown, or the file and key when a gait file is bad.
+/// scenarios (walk, hybrid, trot, climb, climb_toe, wheel, transform, ...) come from gait files.
+/// Throws ConfigError naming the scenario when it is unknown, or the file and key when a gait file
+/// is bad.
 std::unique_ptr<CommandSource> CreateCommandSource(const std::string& scenario,
                                                    const RobotDescription& robot,
                                                    const GaitOptions& options = {});

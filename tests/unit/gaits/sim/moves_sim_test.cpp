@@ -98,7 +98,7 @@ TEST(ClimbSim, ClimbsThreeStepsOfTheHighestMeasuredRise) {
   cfg.terrain.type = TerrainType::kStairs;
   cfg.terrain.stairs.height_m = 0.12;
   cfg.terrain.stairs.depth_m = 0.30;
-  const RunSummary s = RunScenario("climb", cfg, {}, 40.0);
+  const RunSummary s = RunScenario("climb_toe", cfg, {}, 40.0);
   EXPECT_FALSE(s.Fell());
   EXPECT_EQ(s.StepsClimbed(), 3);
 }
@@ -111,7 +111,7 @@ const RunSummary& RimClimbOnTheDefaultStair() {
     cfg.terrain.type = TerrainType::kStairs;
     cfg.terrain.stairs.height_m = 0.12;
     cfg.terrain.stairs.depth_m = 0.30;
-    return RunScenario("climb_rim", cfg, {}, 150.0);
+    return RunScenario("climb", cfg, {}, 150.0);
   }();
   return s;
 }
@@ -129,7 +129,7 @@ TEST(ClimbRimSim, UpperRimsCarryATenthOfTheStanceOnTheDefaultStair) {
   const RunSummary& s = RimClimbOnTheDefaultStair();
   const double upper =
       s.SegmentFraction(RimSegment::kUpperL) + s.SegmentFraction(RimSegment::kUpperR);
-  std::printf("[ info ] climb_rim: upper-rim share of stance samples %.3f\n", upper);
+  std::printf("[ info ] climb: upper-rim share of stance samples %.3f\n", upper);
   EXPECT_GT(upper, 0.09);
 }
 
@@ -141,7 +141,7 @@ TEST(ClimbRimSim, ClimbsThreeStepsOfTheSteepestMeasuredStair) {
   cfg.terrain.type = TerrainType::kStairs;
   cfg.terrain.stairs.height_m = 0.12;
   cfg.terrain.stairs.depth_m = 0.25;
-  const RunSummary s = RunScenario("climb_rim", cfg, {}, 150.0);
+  const RunSummary s = RunScenario("climb", cfg, {}, 150.0);
   EXPECT_FALSE(s.Fell());
   EXPECT_EQ(s.StepsClimbed(), 3);
 }
