@@ -416,8 +416,8 @@ struct Estimator::Impl {
   /// Stage 7 (stillness prior). For detected stance leg `leg`: writes into *in the angle and
   /// pitch changes over a window and the hip's displacement over it relative to the world,
   /// in {B}: each other leg's contact material point (the last sample's, contact_p_H,
-  /// contact_J) is taken as fixed, which gives the body's displacement; their mean, moved to
-  /// this hip by the body's rotation (per component the median of the other legs'). The leg
+  /// contact_J) is taken as fixed, which gives the body's displacement; their per-component
+  /// median (the mean of two), moved to this hip by the body's rotation. The leg
   /// and the other legs count only if in stance over the whole window, and the leg only if
   /// localised at the last sample; otherwise no term (still_gain 0). Weight: 1 / s^2 (encoder
   /// noise scale) times the leg's last contact force over still_force_n, at most 1.
@@ -437,16 +437,17 @@ struct Estimator::Impl {
     const StillSample* b0 = &at(lag);
     const StillSample* b1 = &at(lag + still_average);
     const Eigen::Vector3d dphi = inv_m * (a0.phi_B - a1.phi_B - b0->phi_B + b1->phi_B);
-    const Eigen::Vector2d dq_leg =
-        inv_m * Eigen::Vector2d(a0.theta[leg] - a1.theta[leg] - b0->theta[leg] + b1->theta[leg],
-                                a0.beta[leg] - a1.beta[leg] - b0->beta[leg] + b1->beta[leg]);
+    // Leg j's change of (theta, beta) between the two means, rad.
+    auto angle_change = [&](int j) -> Eigen::Vector2d {
+      return inv_m * Eigen::Vector2d(a0.theta[j] - a1.theta[j] - b0->theta[j] + b1->theta[j],
+                                     a0.beta[j] - a1.beta[j] - b0->beta[j] + b1->beta[j]);
+    };
+    const Eigen::Vector2d dq_leg = angle_change(leg);
     std::array<Eigen::Vector2d, kNumLegs> d_ref;  // body origin's displacement, (x, z) in {B}
     int num_ref = 0;
     for (int j = 0; j < kNumLegs; ++j) {
       if (j == leg || !contact_ok[j] || stance_age[j] <= lag + still_average) continue;
-      const Eigen::Vector2d dq =
-          inv_m * Eigen::Vector2d(a0.theta[j] - a1.theta[j] - b0->theta[j] + b1->theta[j],
-                                  a0.beta[j] - a1.beta[j] - b0->beta[j] + b1->beta[j]);
+      const Eigen::Vector2d dq = angle_change(j);
       const Eigen::Vector3d r =
           model.p_BoH_B[j] + Eigen::Vector3d(contact_p_H[j].x(), 0.0, contact_p_H[j].y());
       const Eigen::Vector3d rot = dphi.cross(r);

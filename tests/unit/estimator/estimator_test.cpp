@@ -398,11 +398,12 @@ TEST(Detector, FinalLeadCompensationExitsEarlierOnFallingRamp) {
     c.lead_gain = lead;
     LegContactDetector d(c, 1e-3, 2.0 * M_PI * 30.0);
     double p = 0;
-    for (int k = 0; k < 30; ++k) d.Update(0.0, d.FinalScore(0.0, -100.0), DetectorMode::kFinal, &p);
+    for (int k = 0; k < 30; ++k)
+      d.Update(0.0, d.FinalScore(0.0, -100.0), DetectorMode::kFinal, false, &p);
     EXPECT_GT(p, 0.99);
     for (int k = 0; k < 200; ++k) {
       const double f = -100.0 + 1.0 * k;  // unloading at 1 N per sample
-      if (!d.Update(0.0, d.FinalScore(0.0, f), DetectorMode::kFinal, &p)) return k;
+      if (!d.Update(0.0, d.FinalScore(0.0, f), DetectorMode::kFinal, false, &p)) return k;
     }
     return 1000;
   };

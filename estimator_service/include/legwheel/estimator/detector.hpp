@@ -131,10 +131,6 @@ class LegContactDetector {
     *probability = p_;
     return stance_;
   }
-  /// Off the stop.
-  bool Update(double s_paper, double s, DetectorMode mode, double* probability) {
-    return Update(s_paper, s, mode, false, probability);
-  }
   /// Same score for both modes, off the stop (unit tests, single-channel use).
   bool Update(double s, DetectorMode mode, double* probability) {
     return Update(s, s, mode, false, probability);

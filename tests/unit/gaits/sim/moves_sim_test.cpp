@@ -91,14 +91,19 @@ TEST(WheelObstaclesSim, WheelLeavesTheGroundOffTheFourCentimetreBump) {
   EXPECT_GE(longest, 0.02) << "no wheel left the ground for 20 ms off the 4 cm bump";
 }
 
+// The shipped sim config on a stair of the given rise and run, m.
+SimConfig StairConfig(double rise_m, double run_m) {
+  SimConfig cfg = LoadSimConfig(DefaultConfigPath("sim.yaml"));
+  cfg.terrain.type = TerrainType::kStairs;
+  cfg.terrain.stairs.height_m = rise_m;
+  cfg.terrain.stairs.depth_m = run_m;
+  return cfg;
+}
+
 // The highest stair the climb was measured to climb (0.12 m rise, 0.30 m run): all three steps,
 // without a fall.
 TEST(ClimbSim, ClimbsThreeStepsOfTheHighestMeasuredRise) {
-  SimConfig cfg = LoadSimConfig(DefaultConfigPath("sim.yaml"));
-  cfg.terrain.type = TerrainType::kStairs;
-  cfg.terrain.stairs.height_m = 0.12;
-  cfg.terrain.stairs.depth_m = 0.30;
-  const RunSummary s = RunScenario("climb_toe", cfg, {}, 40.0);
+  const RunSummary s = RunScenario("climb_toe", StairConfig(0.12, 0.30), {}, 40.0);
   EXPECT_FALSE(s.Fell());
   EXPECT_EQ(s.StepsClimbed(), 3);
 }
@@ -107,11 +112,7 @@ TEST(ClimbSim, ClimbsThreeStepsOfTheHighestMeasuredRise) {
 // below (about 107 s simulated).
 const RunSummary& RimClimbOnTheDefaultStair() {
   static const RunSummary s = [] {
-    SimConfig cfg = LoadSimConfig(DefaultConfigPath("sim.yaml"));
-    cfg.terrain.type = TerrainType::kStairs;
-    cfg.terrain.stairs.height_m = 0.12;
-    cfg.terrain.stairs.depth_m = 0.30;
-    return RunScenario("climb", cfg, {}, 150.0);
+    return RunScenario("climb", StairConfig(0.12, 0.30), {}, 150.0);
   }();
   return s;
 }
@@ -137,11 +138,7 @@ TEST(ClimbRimSim, UpperRimsCarryATenthOfTheStanceOnTheDefaultStair) {
 // the body pitched 22 deg): all three steps without a fall (with the body following the stair
 // it tipped backwards after 1 step).
 TEST(ClimbRimSim, ClimbsThreeStepsOfTheSteepestMeasuredStair) {
-  SimConfig cfg = LoadSimConfig(DefaultConfigPath("sim.yaml"));
-  cfg.terrain.type = TerrainType::kStairs;
-  cfg.terrain.stairs.height_m = 0.12;
-  cfg.terrain.stairs.depth_m = 0.25;
-  const RunSummary s = RunScenario("climb", cfg, {}, 150.0);
+  const RunSummary s = RunScenario("climb", StairConfig(0.12, 0.25), {}, 150.0);
   EXPECT_FALSE(s.Fell());
   EXPECT_EQ(s.StepsClimbed(), 3);
 }
