@@ -52,6 +52,12 @@ feedback:                   # IMU pitch only (attitude_feedback.hpp; the terrain
   load_stance_to: 0.75
   load_early_contact_n: 25   # late swing: a toe above 25 N stops descending (level: < 11 N)
   load_early_from: 0.5
+  load_strike_contact_n: 100 # swing strike: from 20 % of the swing a leg whose torques give a
+  load_strike_from: 0.2      # ground force above 100 N (any direction: a rim meeting a bump
+  load_strike_max_shift_m: 0.06  # ahead pushes the leg back) stops where it is in the world
+                             # (back in the hip frame at the body speed, at most 6 cm) instead of
+                             # pushing through (rough 2 cm seed 12: 0.274 -> 0.326 m/s; level
+                             # ground: truth.csv byte-identical). 80 N / 150 N: 0.268 / 0.237.
   load_level_roll_gain: 1.0  # levelling: the roll and pitch deviation (over 0.05 s) from their
   load_level_pitch_gain: 1.0 # 2 s mean beyond 5 deg (level ground: < 1.5 deg) is levelled by
   load_level_deadband_deg: 5.0  # the legs' offsets. Dead band 3 deg: uphill 8 deg slowed to

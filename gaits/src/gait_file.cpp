@@ -95,6 +95,14 @@ void VisitFeedback(ConfigVisitor& v, Gait& g) {
   v.Number({"feedback.load_swing_from", "", "... from this swing fraction"}, l.swing_from, 0.0,
            1.0);
   v.Number({"feedback.load_swing_to", "", "... to this swing fraction"}, l.swing_to, 0.0, 1.0);
+  v.Number({"feedback.load_strike_contact_n", "N",
+            "swing strike: a leg above this vertical force stops where it is in the world (its "
+            "fore-aft motion and descent) for the rest of the swing; 0 = off"},
+           l.strike_contact_n, 0.0, 500.0);
+  v.Number({"feedback.load_strike_from", "", "... from this swing fraction on"}, l.strike_from, 0.0,
+           1.0);
+  v.Number({"feedback.load_strike_max_shift_m", "m", "... at most this far behind the plan"},
+           l.strike_max_shift_m, 0.0, 0.1);
   v.Number({"feedback.load_fade_fraction", "", "the offset returns to 0 over this swing fraction"},
            l.fade_fraction, 0.05, 1.0);
   v.Number({"feedback.load_filter_s", "s", "time constant of the force low-pass"}, l.filter_s, 0.0,

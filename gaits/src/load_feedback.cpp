@@ -20,7 +20,7 @@ LoadFeedbackLoop::LoadFeedbackLoop(const RobotDescription& robot, const Gait& ga
 }
 
 double LoadFeedbackLoop::VerticalForce(int leg, const LegAngles& a, double pitch_up_rad,
-                                       const SensorSample& z) const {
+                                       const SensorSample& z, double* norm_n) const {
   // The stance segment's lowest point along gravity: its rim coordinate is minus the segment's
   // orientation in the world's vertical plane.
   const SegmentPose s = ComputeSegmentPose(robot_, segment_[leg], a);
@@ -28,7 +28,9 @@ double LoadFeedbackLoop::VerticalForce(int leg, const LegAngles& a, double pitch
   const RimPoint p = ComputeRimPoint(robot_.linkage, segment_[leg], alpha, a.theta_rad, a.beta_rad);
   const Vec2 tau = MotorToLegTorques(z.motor_torque_nm[2 * leg], z.motor_torque_nm[2 * leg + 1]);
   Vec2 f_H;
+  *norm_n = 0.0;
   if (!StaticGroundForceH(p.J_eta, tau, &f_H)) return 0.0;
+  *norm_n = f_H.norm();
   return (RotBeta(pitch_up_rad) * f_H).y();
 }
 
@@ -53,7 +55,9 @@ void LoadFeedbackLoop::Update(double t_s, const SensorSample& z,
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const LegAngles a = ToLegAngles({z.motor_angle_rad[2 * leg], z.motor_angle_rad[2 * leg + 1]},
                                     robot_.linkage.theta0);
-    legs_[leg].fz_n += k * (VerticalForce(leg, a, pitch_up_rad, z) - legs_[leg].fz_n);
+    double norm_n = 0.0;
+    legs_[leg].fz_n += k * (VerticalForce(leg, a, pitch_up_rad, z, &norm_n) - legs_[leg].fz_n);
+    legs_[leg].f_norm_n += k * (norm_n - legs_[leg].f_norm_n);
   }
   weight_ = GaitWeight(gait_, t_s);
   if (weight_ < 1.0) return;  // start-up and stop: the offsets are held (and blended out)
@@ -95,13 +99,31 @@ void LoadFeedbackLoop::Update(double t_s, const SensorSample& z,
         L.holding = false;
         L.ext_lo_m = L.ext_m;
         L.lift_m = 0.0;
+        L.dx_lo_m = L.dx_m;
+        L.striking = false;
       }
       if (fb_.swing_contact_n > 0.0 && s >= fb_.swing_from && s < fb_.swing_to &&
           L.fz_n > fb_.swing_contact_n) {
         L.lift_m = std::min(fb_.max_shorten_m, L.lift_m + fb_.swing_lift_rate_mps * dt);
       }
       L.ext_m = L.ext_lo_m * (1.0 - SmoothStep(s / fb_.fade_fraction)) - L.lift_m;
-      const double z_m = ComputeSegmentPose(robot_, segment_[leg], commanded[leg]).p_HoC_H.y();
+      const Vec2 c_H = ComputeSegmentPose(robot_, segment_[leg], commanded[leg]).p_HoC_H;
+      const double z_m = c_H.y();
+      if (L.striking) {
+        L.x_strike_m -= gait_.speed_mps * dt;  // world-stationary: back at the body's speed
+      } else {
+        L.dx_m = L.dx_lo_m * (1.0 - SmoothStep(s / fb_.fade_fraction));
+        if (fb_.strike_contact_n > 0.0 && s >= fb_.strike_from &&
+            L.f_norm_n > fb_.strike_contact_n) {
+          L.striking = true;
+          L.x_strike_m = c_H.x() + L.dx_m;
+          if (!L.holding) {
+            L.holding = true;
+            L.z_hold_m = z_m - L.ext_m;
+          }
+        }
+      }
+      if (L.striking) L.dx_m = std::clamp(L.x_strike_m - c_H.x(), -fb_.strike_max_shift_m, 0.0);
       if (!L.holding && fb_.early_contact_n > 0.0 && s >= fb_.early_from &&
           L.fz_n > fb_.early_contact_n) {
         L.holding = true;
@@ -116,6 +138,7 @@ void LoadFeedbackLoop::Update(double t_s, const SensorSample& z,
     if (L.was_swing) L.extending = false;
     L.was_swing = false;
     L.holding = false;
+    L.striking = false;
     const double u = phase / duty;
     const bool hind = leg == kRH || leg == kLH;
     const double from = hind ? fb_.stance_from_hind : fb_.stance_from;
@@ -138,9 +161,10 @@ void LoadFeedbackLoop::Update(double t_s, const SensorSample& z,
 
 LegAngles LoadFeedbackLoop::Adjust(int leg, const LegAngles& commanded) const {
   const double ext_m = ExtensionM(leg);
-  if (!active_ || ext_m == 0.0) return commanded;
+  const double dx_m = ShiftM(leg);
+  if (!active_ || (ext_m == 0.0 && dx_m == 0.0)) return commanded;
   bool ok = false;
-  return MoveSegmentCentre(robot_, segment_[leg], commanded, Vec2(0.0, -ext_m), &ok);
+  return MoveSegmentCentre(robot_, segment_[leg], commanded, Vec2(dx_m, -ext_m), &ok);
 }
 
 LegAngles MoveSegmentCentre(const RobotDescription& robot, RimSegment segment,

@@ -1,7 +1,7 @@
 // The gaits' per-leg load feedback: the force estimate from torques, the extension of an
 // unloaded stance leg and its bounds, the hold of a loaded one, the shortening of an overloaded
-// one, the fade in swing, the late-swing hold, the mid-swing lift, the hind legs' window, the
-// levelling and the off switch.
+// one, the fade in swing, the late-swing hold, the mid-swing lift, the swing strike, the hind
+// legs' window, the levelling and the off switch.
 #include "legwheel/gaits/load_feedback.hpp"
 
 #include <gtest/gtest.h>
@@ -47,27 +47,28 @@ Gait TrotWithLoadFeedback() {
   return g;
 }
 
-// Sets the motor angles of `leg` to `a` and its torques to those that balance a vertical
-// ground force fz_n at the toe's lowest point (level body): tau_eta = -J^T F.
+// Sets the motor angles of `leg` to `a` and its torques to those that balance a ground force
+// (fx_n forward, fz_n up, hip frame) at the toe's lowest point (level body): tau_eta = -J^T F.
 void SetLeg(const RobotDescription& robot, int leg, const LegAngles& a, double fz_n,
-            SensorSample* s) {
+            SensorSample* s, double fx_n = 0.0) {
   const MotorAngles m = ToMotorAngles(a, robot.linkage.theta0);
   s->motor_angle_rad[2 * leg] = m.phi_R_rad;
   s->motor_angle_rad[2 * leg + 1] = m.phi_L_rad;
   const SegmentPose pose = ComputeSegmentPose(robot, RimSegment::kToe, a);
   const RimPoint p =
       ComputeRimPoint(robot.linkage, RimSegment::kToe, -pose.phi_rad, a.theta_rad, a.beta_rad);
-  const Vec2 tau = -p.J_eta.transpose() * Vec2(0.0, fz_n);
+  const Vec2 tau = -p.J_eta.transpose() * Vec2(fx_n, fz_n);
   s->motor_torque_nm[2 * leg] = 0.5 * (tau(0) + tau(1));      // tau_R
   s->motor_torque_nm[2 * leg + 1] = 0.5 * (tau(1) - tau(0));  // tau_L
 }
 
 // Runs the loop on the plan from t = 0 to t_end_s at 1 kHz; every leg follows its planned
-// angles and carries force(leg, t) (N) while the plan has it in stance, 0 in swing unless
-// swing_force gives one.
+// angles and carries the vertical force(leg, t) (N) and the fore-aft force fx(leg, t) (N, none
+// when fx is empty).
 struct Runner {
   GaitPlan plan;
   LoadFeedbackLoop loop;
+  std::function<double(int, double)> fx;
   explicit Runner(const Gait& g) : plan(MakeGaitPlan(Robot(), g)), loop(Robot(), g) {}
   std::array<LegAngles, kNumLegs> Step(double t_s,
                                        const std::function<double(int, double)>& force) {
@@ -75,7 +76,7 @@ struct Runner {
     std::array<LegAngles, kNumLegs> cmd;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       cmd[leg] = PlannedLegAngles(plan, leg, t_s);
-      SetLeg(Robot(), leg, cmd[leg], force(leg, t_s), &s);
+      SetLeg(Robot(), leg, cmd[leg], force(leg, t_s), &s, fx ? fx(leg, t_s) : 0.0);
     }
     loop.Update(t_s, s, cmd);
     return cmd;
@@ -98,6 +99,19 @@ double Even(const Gait& g, int leg, double t) { return ScheduledStance(g, leg, t
 
 double ToeZ(const LegAngles& a) {
   return ComputeSegmentPose(Robot(), RimSegment::kToe, a).p_HoC_H.y();
+}
+
+double ToeX(const LegAngles& a) {
+  return ComputeSegmentPose(Robot(), RimSegment::kToe, a).p_HoC_H.x();
+}
+
+// The trot with a swing strike at 100 N from 20 % of the swing, shift at most 6 cm.
+Gait TrotWithSwingStrike() {
+  Gait g = TrotWithLoadFeedback();
+  g.load_feedback.strike_contact_n = 100.0;
+  g.load_feedback.strike_from = 0.2;
+  g.load_feedback.strike_max_shift_m = 0.06;
+  return g;
 }
 
 TEST(LoadFeedback, ForceFromTorquesIsTheBalancedVerticalForce) {
@@ -283,6 +297,74 @@ TEST(LoadFeedback, SwingLiftCarriesIntoTheStance) {
   // Early stance, before the stance window (from 30 %): the lift is held.
   run.Until(t_lo + 0.95 * t_swing, t_lo + t_swing + 0.05 * g.duty_factor * g.period_s, force);
   EXPECT_DOUBLE_EQ(run.loop.ExtensionM(kLF), ext_swing);
+}
+
+TEST(LoadFeedback, SwingStrikeKeepsTheToeWhereItIsInTheWorld) {
+  Gait g = TrotWithSwingStrike();
+  g.load_feedback.max_shorten_m = 0.03;
+  g.load_feedback.strike_max_shift_m = 0.1;
+  Runner run(g);
+  const double t_swing = (1.0 - g.duty_factor) * g.period_s;
+  const double t_lo = TimeAtStance(g, kLF, 1.0, 2.0);
+  // LF's front meets a bump at half its swing: the ground pushes it back (150 N).
+  const double t_hit = t_lo + 0.5 * t_swing;
+  run.fx = [&](int leg, double t) { return leg == kLF && t >= t_hit ? -150.0 : 0.0; };
+  const auto force = [&](int leg, double t) { return leg == kLF ? 0.0 : Even(g, leg, t); };
+  run.Until(0.0, t_hit + 0.01, force);  // the filtered force passes 100 N within 10 ms
+  const auto cmd = run.Step(t_hit + 0.01, force);
+  const LegAngles a_hit = run.loop.Adjust(kLF, cmd[kLF]);
+  const double t_late = t_lo + 0.7 * t_swing;
+  run.Until(t_hit + 0.011, t_late, force);
+  const auto cmd_late = run.Step(t_late, force);
+  const LegAngles a_late = run.loop.Adjust(kLF, cmd_late[kLF]);
+  EXPECT_GT(ToeX(cmd_late[kLF]), ToeX(cmd[kLF]) + 0.01);  // the plan swings on
+  EXPECT_NEAR(ToeX(a_late), ToeX(a_hit) - g.speed_mps * (t_late - t_hit - 0.01), 1e-3);
+  EXPECT_NEAR(ToeZ(a_late), ToeZ(a_hit), 1e-3);  // and it stops descending
+}
+
+TEST(LoadFeedback, SwingStrikeIgnoresForcesBeforeItsSwingFraction) {
+  const Gait g = TrotWithSwingStrike();
+  Runner run(g);
+  const double t_swing = (1.0 - g.duty_factor) * g.period_s;
+  const double t_lo = TimeAtStance(g, kLF, 1.0, 2.0);
+  // 150 N over the first 15 % of the swing (the lift-off), nothing after it.
+  run.fx = [&](int leg, double t) {
+    return leg == kLF && t >= t_lo && t < t_lo + 0.15 * t_swing ? -150.0 : 0.0;
+  };
+  const auto force = [&](int leg, double t) { return leg == kLF ? 0.0 : Even(g, leg, t); };
+  run.Until(0.0, t_lo + 0.6 * t_swing, force);
+  EXPECT_EQ(run.loop.ShiftM(kLF), 0.0);
+}
+
+TEST(LoadFeedback, SwingStrikeShiftIsBoundedByMaxShift) {
+  Gait g = TrotWithSwingStrike();
+  g.load_feedback.strike_max_shift_m = 0.01;
+  Runner run(g);
+  const double t_swing = (1.0 - g.duty_factor) * g.period_s;
+  const double t_lo = TimeAtStance(g, kLF, 1.0, 2.0);
+  const double t_hit = t_lo + 0.25 * t_swing;
+  run.fx = [&](int leg, double t) { return leg == kLF && t >= t_hit ? -150.0 : 0.0; };
+  run.Until(0.0, t_lo + 0.95 * t_swing,
+            [&](int leg, double t) { return leg == kLF ? 0.0 : Even(g, leg, t); });
+  EXPECT_DOUBLE_EQ(run.loop.ShiftM(kLF), -0.01);
+}
+
+TEST(LoadFeedback, SwingStrikeShiftCarriesIntoTheStanceAndFadesInTheNextSwing) {
+  const Gait g = TrotWithSwingStrike();
+  Runner run(g);
+  const double t_swing = (1.0 - g.duty_factor) * g.period_s;
+  const double t_stance = g.duty_factor * g.period_s;
+  const double t_lo = TimeAtStance(g, kLF, 1.0, 2.0);
+  const double t_hit = t_lo + 0.5 * t_swing, t_td = t_lo + t_swing;
+  run.fx = [&](int leg, double t) { return leg == kLF && t >= t_hit && t < t_td ? -150.0 : 0.0; };
+  const auto force = [&](int leg, double t) { return Even(g, leg, t); };
+  run.Until(0.0, t_td + 0.1 * t_stance, force);
+  const double shift = run.loop.ShiftM(kLF);
+  ASSERT_LT(shift, -0.005);
+  run.Until(t_td + 0.1 * t_stance, t_td + 0.9 * t_stance, force);
+  EXPECT_DOUBLE_EQ(run.loop.ShiftM(kLF), shift);
+  run.Until(t_td + 0.9 * t_stance, t_td + t_stance + 0.6 * t_swing, force);
+  EXPECT_EQ(run.loop.ShiftM(kLF), 0.0);
 }
 
 TEST(LoadFeedback, LevellingExtendsTheLegsOfTheLowSide) {

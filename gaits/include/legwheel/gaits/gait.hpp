@@ -174,6 +174,14 @@ struct LoadFeedback {
   double swing_lift_rate_mps = 0.1;  ///< ... at this rate, m/s
   double swing_from = 0.1;           ///< ... between this swing fraction
   double swing_to = 0.9;             ///< ... and this one
+  /// Swing strike: a leg whose vertical force exceeds this (from strike_from of the swing on)
+  /// has met the ground in its path (a bump ahead of a swinging leg): its stance point stops
+  /// where it is in the world (it moves back in the hip frame at the gait's speed, at most
+  /// strike_max_shift_m behind the plan) and stops descending, for the rest of the swing; the
+  /// fore-aft shift carries into the stance and fades in the next swing. N; 0 = off.
+  double strike_contact_n = 0.0;
+  double strike_from = 0.2;          ///< ... from this swing fraction on
+  double strike_max_shift_m = 0.06;  ///< bound of the fore-aft shift, m
   double fade_fraction = 0.5;  ///< the offset returns to 0 over this first fraction of the swing
   double filter_s = 0.01;      ///< time constant of the force low-pass, s
   /// Levelling: every leg's offset gains level_pitch_gain x hip x sin(pitch) - level_roll_gain

@@ -14,6 +14,11 @@
 // - mid-swing (swing_from .. swing_to): a leg carrying more than swing_contact_n drags over the
 //   ground and lifts (at swing_lift_rate_mps, at most max_shorten_m) for the rest of the swing;
 //   the lift carries into the stance;
+// - swing strike (from strike_from of the swing): a leg carrying more than strike_contact_n has
+//   met the ground in its path; its stance point stops where it is in the world (moving back
+//   in the hip frame at the gait's speed, at most strike_max_shift_m behind the plan) and stops
+//   descending, so the swing does not push the leg through the bump; the fore-aft shift
+//   carries into the stance and fades in the next swing;
 // - levelling (level_roll_gain or level_pitch_gain > 0): every leg's offset also raises the low
 //   side of the body by the attitude's fast deviation from its slow mean (the ground's slope
 //   stays the attitude feedback's), beyond a dead band.
@@ -44,10 +49,13 @@ class LoadFeedbackLoop {
   void Update(double t_s, const SensorSample& sample,
               const std::array<LegAngles, kNumLegs>& commanded);
   /// `commanded` (the target of `leg` before this feedback) with its stance point moved
-  /// ExtensionM(leg) down along the hip frame's -z, through the toe IK or Newton on the rim
-  /// centre. Returns `commanded` when inactive, at offset 0 or when the moved point is out of
-  /// reach. No allocation.
+  /// ExtensionM(leg) down along the hip frame's -z and ShiftM(leg) along its x, through the toe IK
+  /// or Newton on the rim centre. Returns `commanded` when inactive, at offset 0 or when the moved
+  /// point is out of reach. No allocation.
   LegAngles Adjust(int leg, const LegAngles& commanded) const;
+  /// Fore-aft shift of `leg`'s stance point now (hip frame x), m: < 0 behind the plan (a swing
+  /// strike).
+  double ShiftM(int leg) const { return legs_[leg].dx_m * weight_; }
   /// Offset of `leg` now, m: > 0 extended (stance point lower), < 0 shortened.
   double ExtensionM(int leg) const {
     return std::clamp(legs_[leg].ext_m + level_m_[leg], -fb_.max_shorten_m, fb_.max_extend_m) *
@@ -60,18 +68,24 @@ class LoadFeedbackLoop {
 
  private:
   struct LegState {
-    double fz_n = 0.0;       // filtered vertical force, N
-    double ext_m = 0.0;      // offset, m (> 0: extended)
-    double ext_lo_m = 0.0;   // offset at the last lift-off, m
-    double lift_m = 0.0;     // swing: lift after a mid-swing contact, m (>= 0)
-    bool was_swing = false;  // in swing at the previous tick
-    bool holding = false;    // late swing: met the ground early, stance point held
-    bool extending = false;  // stance: fell below low_share, extends up to target_share
-    double z_hold_m = 0.0;   // ... at this height in the hip frame, m
+    double fz_n = 0.0;        // filtered vertical force, N
+    double f_norm_n = 0.0;    // filtered magnitude of the ground force, N (any direction)
+    double ext_m = 0.0;       // offset, m (> 0: extended)
+    double ext_lo_m = 0.0;    // offset at the last lift-off, m
+    double lift_m = 0.0;      // swing: lift after a mid-swing contact, m (>= 0)
+    bool was_swing = false;   // in swing at the previous tick
+    bool holding = false;     // late swing: met the ground early, stance point held
+    bool extending = false;   // stance: fell below low_share, extends up to target_share
+    double z_hold_m = 0.0;    // ... at this height in the hip frame, m
+    double dx_m = 0.0;        // fore-aft shift, hip frame, m (< 0: behind the plan)
+    double dx_lo_m = 0.0;     // shift at the last lift-off, m
+    bool striking = false;    // swing: met the ground in its path, world-stationary
+    double x_strike_m = 0.0;  // ... stance point x in the hip frame now, m
   };
-  /// Vertical ground force on `leg` (N) at measured angles `a` and body pitch (nose up > 0).
-  double VerticalForce(int leg, const LegAngles& a, double pitch_up_rad,
-                       const SensorSample& z) const;
+  /// Vertical ground force on `leg` (N) at measured angles `a` and body pitch (nose up > 0);
+  /// *norm_n: the magnitude of the whole force (N).
+  double VerticalForce(int leg, const LegAngles& a, double pitch_up_rad, const SensorSample& z,
+                       double* norm_n) const;
 
   RobotDescription robot_;
   Gait gait_;
