@@ -42,6 +42,14 @@ feedback:                   # IMU pitch only (attitude_feedback.hpp; the terrain
   filter_s: 1.0             # support follows the COM's line of gravity. Uphill 8 deg (seed 11):
   max_shift_m: 0.04         # trot 0.23 -> 0.37 m/s, hybrid 0.086 -> 0.124 m/s; gain 1.0 gave
                             # 0.34 m/s for the trot. Level ground stays inside the dead band.
+  heading_gain: 4.0         # heading hold (IMU yaw, low-passed over 0.5 s, against its value at
+  heading_deadband_deg: 3   # the start): beyond 3 deg the left / right strides are scaled by
+  heading_filter_s: 0.5     # 1 -+ 4 x the yaw beyond it (rad), at most 0.3, so the body turns
+  heading_max_scale: 0.3    # back. Rough ground turns the trot 10-30 deg (seeds 11, 12) and
+                            # its world-x speed falls with cos(yaw); level ground turns < 1 deg
+                            # in 20 s (truth.csv unchanged). Gain 1 / 2 (max 0.2) corrected
+                            # too slowly (31 deg on rough 2 cm seed 12); 3 (max 0.4, 0.3 s)
+                            # 0.279 m/s there (4: 0.326).
   # Load feedback (load_feedback.hpp): each leg's vertical force from its torques (F = -J^-T tau),
   # against the mean of the planned stance legs. Tuned on rough_1cm / rough_2cm, seeds 11, 12.
   load_extend_rate_mps: 0.3  # from 30 to 75 % of its stance a leg under 0.5 x the mean extends

@@ -42,12 +42,15 @@ feedback:                   # IMU pitch only (attitude_feedback.hpp; the terrain
                             # 0.34 m/s for the trot. Level ground stays inside the dead band.
   # Load feedback (load_feedback.hpp): each leg's vertical force from its torques (F = -J^-T tau),
   # against the mean of the planned stance legs. Tuned on rough_1cm / rough_2cm, seeds 11, 12.
-  load_extend_rate_mps: 0.15 # a stance leg under 0.15 x the mean (from 6 % of its stance on)
-  load_low_share: 0.15       # extends at up to 0.15 m/s until it carries 0.8 x the mean, at
-  load_target_share: 0.8     # most 2.5 cm; above 2.5 x the mean it shortens (at most 1.5 cm).
+  load_extend_rate_mps: 0.15 # a stance leg under 0.18 x the mean (from 6 % of its stance on)
+  load_low_share: 0.18       # extends at up to 0.15 m/s until it carries 0.6 x the mean, at
+  load_target_share: 0.6     # most 2.5 cm; above 2.5 x the mean it shortens (at most 1.5 cm).
   load_high_share: 2.5       # Level ground stays inside: a toe lands by 1 % of its stance and
-  load_stance_from: 0.06     # is not below 0.15 x the mean from 3 % on (from 0: nominal -0.8
+  load_stance_from: 0.06     # is not below 0.18 x the mean from 3 % on (from 0: nominal -0.8
   load_stance_to: 1.0        # points), the fronts dip to 0.19 x at 16-18 % (low share 0.2:
   load_early_contact_n: 12   # nominal -0.4). Rough 1 cm lands late on a dip: from 6 % instead
   load_early_from: 0.5       # of 12 % cuts its truth gaps in planned stance by 60 %. Late
                              # swing: a toe above 12 N stops descending (level: < 6 N in swing).
+                             # Low share 0.15 -> 0.18 and target 0.8 -> 0.6 (rough 1 cm, seeds
+                             # 11 / 12): 97.17 / 97.14 -> 97.38 / 97.70 % overall; 0.18 / 0.8
+                             # 97.15 / 97.34, 0.18 / 0.7 97.46 / 97.31, 0.17 / 0.8 97.16 / 97.10.

@@ -12,7 +12,10 @@ namespace legwheel::gaits {
 
 AttitudeFeedbackLoop::AttitudeFeedbackLoop(const RobotDescription& robot, const Gait& gait)
     : robot_(robot), fb_(gait.feedback), stand_height_m_(gait.stand_height_m) {
-  active_ = gait.kind == GaitKind::kLegged && fb_.foothold_pitch_gain > 0.0;
+  active_ =
+      gait.kind == GaitKind::kLegged && (fb_.foothold_pitch_gain > 0.0 || fb_.heading_gain > 0.0);
+  heading_ = gait.kind == GaitKind::kLegged && fb_.heading_gain > 0.0;
+  foot_x_m_ = gait.foot_x_m;
   for (int leg = 0; leg < kNumLegs; ++leg) segment_[leg] = StanceSegment(gait, leg);
 }
 
@@ -20,14 +23,32 @@ void AttitudeFeedbackLoop::Update(double t_s, const SensorSample& sample) {
   if (!active_) return;
   double roll, pitch;
   RollPitchOf(sample.q_WB, &roll, &pitch);
+  const auto& q = sample.q_WB;  // w, x, y, z
+  const double yaw =
+      std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
   if (!started_) {
     started_ = true;
     pitch_lp_rad_ = pitch;
+    yaw_ref_rad_ = yaw;
+    yaw_err_rad_ = 0.0;
   } else {
     const double dt = std::clamp(t_s - t_last_s_, 0.0, 0.1);
     pitch_lp_rad_ += dt / (fb_.filter_s + dt) * (pitch - pitch_lp_rad_);
+    const double err = std::remainder(yaw - yaw_ref_rad_, 2.0 * M_PI);
+    yaw_err_rad_ += dt / (fb_.heading_filter_s + dt) * (err - yaw_err_rad_);
   }
   t_last_s_ = t_s;
+  if (heading_) {
+    // Turned right (yaw < 0): the right legs' strides lengthen, the left legs' shorten.
+    const double beyond = std::copysign(
+        std::max(0.0, std::abs(yaw_err_rad_) - fb_.heading_deadband_rad), yaw_err_rad_);
+    const double k =
+        std::clamp(fb_.heading_gain * beyond, -fb_.heading_max_scale, fb_.heading_max_scale);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      stride_delta_[leg] = robot_.p_BoH_B[leg].y() > 0.0 ? k : -k;
+    }
+  }
+  if (fb_.foothold_pitch_gain <= 0.0) return;
   // The line of gravity through the COM meets the ground h tan(pitch) ahead of the point below
   // the body centre (pitch > 0: nose down, it falls forward); the stance points follow it. The
   // pitch inside the dead band (a level body's own pitching) is left to the plan.
@@ -62,15 +83,23 @@ LegAngles AttitudeFeedbackLoop::MoveRimCentre(int leg, const LegAngles& planned,
   return a;
 }
 
+double AttitudeFeedbackLoop::LegShiftXM(int leg, const LegAngles& planned) const {
+  if (stride_delta_[leg] == 0.0) return shift_x_m_;
+  const double x = ComputeSegmentPose(robot_, segment_[leg], planned).p_HoC_H.x();
+  return shift_x_m_ + (x - foot_x_m_) * stride_delta_[leg];
+}
+
 LegAngles AttitudeFeedbackLoop::Adjust(int leg, const LegAngles& planned) const {
-  if (!active_ || shift_x_m_ == 0.0) return planned;
+  if (!active_) return planned;
+  const double shift_x_m = LegShiftXM(leg, planned);
+  if (shift_x_m == 0.0) return planned;
   if (segment_[leg] == RimSegment::kToe) {
     const Vec2 g = ComputeSegmentPose(robot_, RimSegment::kToe, planned).p_HoC_H;
-    const IkResult ik = SolveToeIk(robot_, g + Vec2(shift_x_m_, 0.0));
+    const IkResult ik = SolveToeIk(robot_, g + Vec2(shift_x_m, 0.0));
     return ik.ok() ? ik.angles : planned;
   }
   bool ok = false;
-  const LegAngles full = MoveRimCentre(leg, planned, shift_x_m_, &ok);
+  const LegAngles full = MoveRimCentre(leg, planned, shift_x_m, &ok);
   if (!ok || fb_.min_rim_clearance_m <= 0.0) return full;
   // Opening the leg far enough brings the upper rim of the same side down to the ground: the
   // rim then rocks between two points ~0.1 m apart. Keep its clearance (or the plan's own,
@@ -82,7 +111,7 @@ LegAngles AttitudeFeedbackLoop::Adjust(int leg, const LegAngles& planned) const 
   LegAngles best = planned;
   for (int it = 0; it < 6; ++it) {
     const double mid = 0.5 * (lo + hi);
-    const LegAngles a = MoveRimCentre(leg, planned, mid * shift_x_m_, &ok);
+    const LegAngles a = MoveRimCentre(leg, planned, mid * shift_x_m, &ok);
     if (ok && UpperRimClearanceM(robot_, segment_[leg], a) >= need) {
       lo = mid;
       best = a;

@@ -55,6 +55,16 @@ void VisitFeedback(ConfigVisitor& v, Gait& g) {
             "lower-rim legs: the shift is reduced so that the upper rim stays this far above the "
             "lower rim's lowest point (or the plan's clearance); 0 = off"},
            f.min_rim_clearance_m, 0.0, 0.05);
+  v.Number({"feedback.heading_gain", "1/rad",
+            "heading hold: the left / right legs' stride scaled by 1 -+ gain x the yaw turned "
+            "since the start (beyond the dead band); 0 = off"},
+           f.heading_gain, 0.0, 5.0);
+  v.Angle({"feedback.heading_deadband_deg", "deg", "... of the yaw beyond this dead band"},
+          f.heading_deadband_rad, 0.0, 30.0);
+  v.Number({"feedback.heading_filter_s", "s", "... low-passed over this"}, f.heading_filter_s, 0.01,
+           10.0);
+  v.Number({"feedback.heading_max_scale", "", "... the stride scaled by at most this fraction"},
+           f.heading_max_scale, 0.0, 0.5);
   LoadFeedback& l = g.load_feedback;
   v.Number({"feedback.load_extend_rate_mps", "m/s",
             "load feedback: an under-loaded stance leg extends at up to this rate; 0 = off"},

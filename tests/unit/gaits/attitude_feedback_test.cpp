@@ -1,5 +1,5 @@
 // The gaits' attitude feedback: signs of the attitude, the fore-aft shift on a pitched body, its
-// dead band and bound, and no change with the gain at 0.
+// dead band and bound, no change with the gain at 0, and the heading hold.
 #include "legwheel/gaits/attitude_feedback.hpp"
 
 #include <gtest/gtest.h>
@@ -82,6 +82,65 @@ TEST(AttitudeFeedback, PitchInsideTheDeadBandLeavesThePlanAndBeyondItCounts) {
   EXPECT_EQ(loop.Adjust(kLF, planned).beta_rad, planned.beta_rad);
   Hold(&loop, Tilted(-3.0 * db, 0, 1, 0));
   EXPECT_NEAR(loop.ToeShiftXM(), g.stand_height_m * std::tan(-2.0 * db), 1e-6);
+}
+
+// The trot with the heading hold alone (no lean shift): gain 2 per rad beyond 3 deg, filter
+// 0.1 s, scale at most 0.3.
+Gait TrotWithHeadingHold() {
+  Gait g = TrotWith(0.0);
+  g.feedback.heading_gain = 2.0;
+  g.feedback.heading_deadband_rad = 3.0 * M_PI / 180.0;
+  g.feedback.heading_filter_s = 0.1;
+  g.feedback.heading_max_scale = 0.3;
+  return g;
+}
+
+// Starts the loop at yaw 0, then holds yaw_rad for 2 s (20 filter time constants).
+void TurnTo(AttitudeFeedbackLoop* loop, double yaw_rad) {
+  loop->Update(0.0, Tilted(0.0, 0, 0, 1));
+  for (int k = 1; k <= 2000; ++k) loop->Update(1e-3 * k, Tilted(yaw_rad, 0, 0, 1));
+}
+
+TEST(AttitudeFeedback, TurnedRightTheRightLegsStrideLongerAndTheLeftLegsShorter) {
+  const Gait g = TrotWithHeadingHold();
+  const GaitPlan plan = MakeGaitPlan(Robot(), g);
+  AttitudeFeedbackLoop loop(Robot(), g);
+  const double yaw = -0.2, db = g.feedback.heading_deadband_rad;
+  TurnTo(&loop, yaw);
+  const double k = g.feedback.heading_gain * (-yaw - db);
+  // A toe ahead of the hip (early stance) moves further ahead on the right, back on the left.
+  const double t = 3.0 + 0.05 * g.period_s;  // LF and RH at phase 0.05 (RF, LH 0.25 s later)
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const LegAngles planned =
+        PlannedLegAngles(plan, leg, t + (leg == kRF || leg == kLH ? 0.25 : 0));
+    const Vec2 toe = ToeOf(planned);
+    ASSERT_GT(toe.x(), 0.02) << kLegNames[leg];
+    const double want = (leg == kRF || leg == kRH ? k : -k) * (toe.x() - g.foot_x_m);
+    EXPECT_NEAR(loop.StrideScaleDelta(leg), leg == kRF || leg == kRH ? k : -k, 1e-4);
+    EXPECT_NEAR(ToeOf(loop.Adjust(leg, planned)).x() - toe.x(), want, 1e-4) << kLegNames[leg];
+  }
+}
+
+TEST(AttitudeFeedback, HeadingHoldIsBoundedByMaxScale) {
+  const Gait g = TrotWithHeadingHold();
+  AttitudeFeedbackLoop loop(Robot(), g);
+  TurnTo(&loop, 0.5);
+  EXPECT_DOUBLE_EQ(loop.StrideScaleDelta(kLF), g.feedback.heading_max_scale);
+  EXPECT_DOUBLE_EQ(loop.StrideScaleDelta(kRF), -g.feedback.heading_max_scale);
+}
+
+TEST(AttitudeFeedback, YawInsideTheHeadingDeadBandLeavesThePlan) {
+  const Gait g = TrotWithHeadingHold();
+  const GaitPlan plan = MakeGaitPlan(Robot(), g);
+  AttitudeFeedbackLoop loop(Robot(), g);
+  TurnTo(&loop, -0.9 * g.feedback.heading_deadband_rad);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    EXPECT_EQ(loop.StrideScaleDelta(leg), 0.0);
+    const LegAngles planned = PlannedLegAngles(plan, leg, 0.3);
+    const LegAngles got = loop.Adjust(leg, planned);
+    EXPECT_EQ(got.theta_rad, planned.theta_rad);
+    EXPECT_EQ(got.beta_rad, planned.beta_rad);
+  }
 }
 
 TEST(AttitudeFeedback, ZeroGainLeavesThePlanUnchanged) {

@@ -26,7 +26,8 @@ class AttitudeFeedbackLoop {
   /// Filters the measured pitch of `sample` at sim time t_s (s) and updates the shift.
   void Update(double t_s, const SensorSample& sample);
   /// The planned (theta, beta) of `leg` with its stance segment's centre (toe G, or the lower
-  /// rim's centre) moved fore-aft by ToeShiftXM() in the hip frame, through the toe IK or Newton
+  /// rim's centre) moved fore-aft by ToeShiftXM() in the hip frame (and, heading hold, its x
+  /// about foot_x scaled by 1 + StrideScaleDelta(leg)), through the toe IK or Newton
   /// on the rim centre. Returns `planned` when inactive or the moved target is out of reach.
   /// Lower-rim legs with feedback.min_rim_clearance_m > 0: the leg's shift is reduced (bisection
   /// on its fraction, 6 steps) until UpperRimClearanceM is at least that, or the plan's own
@@ -34,6 +35,9 @@ class AttitudeFeedbackLoop {
   LegAngles Adjust(int leg, const LegAngles& planned) const;
   /// Fore-aft shift of the stance points now (hip frame x, m; < 0: backward).
   double ToeShiftXM() const { return shift_x_m_; }
+  /// Heading hold: the scale of `leg`'s fore-aft excursion about foot_x minus 1 (> 0: a longer
+  /// stride).
+  double StrideScaleDelta(int leg) const { return stride_delta_[leg]; }
 
  private:
   RobotDescription robot_;
@@ -44,11 +48,20 @@ class AttitudeFeedbackLoop {
   /// *ok = false (and `planned` returned) when it does not converge or leaves the theta range.
   LegAngles MoveRimCentre(int leg, const LegAngles& planned, double shift_x_m, bool* ok) const;
 
+  /// The fore-aft shift of `leg`'s stance segment centre now (the lean's shift plus the heading
+  /// hold's stride scaling of the planned centre's x about foot_x), m.
+  double LegShiftXM(int leg, const LegAngles& planned) const;
+
   bool active_ = false;
+  bool heading_ = false;  // heading hold on (heading_gain > 0)
   bool started_ = false;
   double t_last_s_ = 0.0;
   double pitch_lp_rad_ = 0.0;
   double shift_x_m_ = 0.0;
+  double foot_x_m_ = 0.0;
+  double yaw_ref_rad_ = 0.0;  // yaw at the first update
+  double yaw_err_rad_ = 0.0;  // low-passed yaw minus yaw_ref (wrapped)
+  std::array<double, kNumLegs> stride_delta_{};
 };
 
 }  // namespace legwheel::gaits

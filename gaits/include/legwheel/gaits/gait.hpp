@@ -142,6 +142,15 @@ struct AttitudeFeedback {
   /// the lower rim's lowest point (along the body's vertical, m; or the plan's own clearance
   /// where that is less): its shift is reduced until it does. 0 = off.
   double min_rim_clearance_m = 0.0;
+  /// Heading hold: with the yaw (low-passed over heading_filter_s) turned from its value at the
+  /// start by more than heading_deadband_rad, the stance points' fore-aft excursion about
+  /// foot_x is scaled by 1 -+ heading_gain x (the yaw beyond the dead band, rad) on the left /
+  /// right legs (at most heading_max_scale): the outer side's legs push longer strides and the
+  /// body turns back. 0 = off.
+  double heading_gain = 0.0;
+  double heading_deadband_rad = 0.05;
+  double heading_filter_s = 0.5;
+  double heading_max_scale = 0.2;
 };
 
 /// Per-leg load feedback of a legged gait (file section `feedback:`, keys load_*; see
