@@ -9,6 +9,7 @@ add_library(legwheel_estimator
   src/localisation.cpp
   src/attitude_filter.cpp
   src/stop_fallback.cpp
+  src/still_window.cpp
   src/adaptation.cpp
   src/ground_plane.cpp
   src/estimator.cpp)

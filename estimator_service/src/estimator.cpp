@@ -12,6 +12,7 @@
 //      - M[:, t] a, a = R_W'B f_B - g e_z (IMU at the body COM), then the discrete GMO (eq. 11)
 //   6. DetectContacts: per-leg wrench -> detector (paper eq. 12 or the HMM), wheel-mode
 //      fallback at the theta0 stop
+//   6a. UpdateStillWindow: the stillness prior's window of angles and gyro (still_window.hpp)
 //   6b. UpdateGround: one leg's tyre point lowest along the ground normal; the ground plane
 //      through the stance legs' points (ground_plane.hpp); then the payload estimate
 //   7. Localise: stance legs -> localisation (eqs. 13-18), fast exact grid search + refinement
@@ -30,6 +31,7 @@
 #include "legwheel/estimator/localisation.hpp"
 #include "legwheel/estimator/observer.hpp"
 #include "legwheel/linkage.hpp"
+#include "still_window.hpp"
 #include "stop_fallback.hpp"
 
 namespace legwheel {
@@ -86,10 +88,8 @@ struct Estimator::Impl {
     warmup_samples =
         static_cast<long>(std::ceil(c.observer.warmup_time_constants / lambda / c.sample_period_s));
     stop_tol_rad = c.detector.stop_theta_tol_rad;
-    still_window = static_cast<int>(std::lround(c.localisation.still_window_s / c.sample_period_s));
-    still_average = std::max(
-        1, static_cast<int>(std::lround(c.localisation.still_average_s / c.sample_period_s)));
-    still_on = c.localisation.still_weight > 0.0;
+    still =
+        StillWindow(c.localisation, c.sample_period_s, model.p_BoH_B, r.linkage.R + r.linkage.r);
     stop_activity = JointRowActivity(static_cast<int>(
         std::max(1L, std::lround(c.detector.stop_activity_window_s / c.sample_period_s))));
     // Online adaptation (adaptation.hpp): the final detector's pipeline only.
@@ -120,12 +120,7 @@ struct Estimator::Impl {
     ground_leg = 0;
     for (auto& p : ground_p_W) p.setZero();
     leg_fz_W.fill(0.0);
-    still_count = 0;
-    still_head = 0;
-    for (auto& w : still_ring) w = StillSample{};
-    phi_B.setZero();
-    stance_age.fill(0);
-    contact_ok.fill(false);
+    still.Reset();
     noise_s = 1.0;
     samples = 0;
     have_prev_stamp = false;
@@ -328,14 +323,14 @@ struct Estimator::Impl {
       const bool st = le.state == ContactState::kStance;
       loc_output[leg] = st;
       StanceLegInput in{leg, q[ThetaIndex(leg)], q[BetaIndex(leg)], le.f_theta_nm, le.tau_beta_nm};
-      if (st) StillInput(leg, &in);
+      if (st) still.Input(leg, noise_s, &in);
       if (paper_score[leg] > 1.0) {
         stance[num_stance++] = in;
       } else if (st) {
         light[num_light++] = in;
       }
     }
-    contact_ok.fill(false);  // set again by Output for the legs localised now
+    still.ForgetContacts();  // remembered again by Output for the legs localised now
     out->residual = 0.0;
     const Vec4 w_body = observer.tau_hat().head<4>();
     const double roll = attitude.roll_rad(), pitch = attitude.pitch_rad();
@@ -388,95 +383,18 @@ struct Estimator::Impl {
     if (stop.any && config.localisation.stop_point_from_geometry) {
       AssignStopContacts(model, config.localisation, roll, pitch, stop, w_body, out);
       for (int leg = 0; leg < kNumLegs; ++leg)
-        contact_ok[leg] = contact_ok[leg] && !stop.at_stop[leg];
+        if (stop.at_stop[leg]) still.Forget(leg);
     }
     return ok ? kEstimateOk : kEstimateNotLocalised;
   }
 
-  /// Stage 6a (stillness prior). Reads q (theta, beta), s.gyro_B and the detected states in
-  /// out->legs; writes the window's ring buffer (angles and the integrated gyro), stance_age
-  /// (consecutive detected stance samples per leg) and clears contact_ok of the legs in swing.
+  /// Stage 6a (stillness prior, still_window.hpp). Reads q (theta, beta), s.gyro_B and the
+  /// detected states in out->legs; writes the stillness window.
   void UpdateStillWindow(const SensorSample& s, const ContactEstimate* out) {
-    if (!still_on) return;
-    phi_B += config.sample_period_s * Eigen::Vector3d(s.gyro_B[0], s.gyro_B[1], s.gyro_B[2]);
-    const StillSample& prev = still_ring[still_head];
-    still_head = (still_head + 1) % kMaxStillWindowSamples;
-    StillSample& w = still_ring[still_head];
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      w.theta[leg] = prev.theta[leg] + q[ThetaIndex(leg)];
-      w.beta[leg] = prev.beta[leg] + q[BetaIndex(leg)];
-      const bool st = out->legs[leg].state == ContactState::kStance;
-      stance_age[leg] = st ? stance_age[leg] + 1 : 0;
-      if (!st) contact_ok[leg] = false;
-    }
-    w.phi_B = prev.phi_B + phi_B;
-    still_count = std::min(still_count + 1, kMaxStillWindowSamples);
-  }
-
-  /// Stage 7 (stillness prior). For detected stance leg `leg`: writes into *in the angle and
-  /// pitch changes over a window and the hip's displacement over it relative to the world,
-  /// in {B}: each other leg's contact material point (the last sample's, contact_p_H,
-  /// contact_J) is taken as fixed, which gives the body's displacement; their per-component
-  /// median (the mean of two), moved to this hip by the body's rotation. The leg
-  /// and the other legs count only if in stance over the whole window, and the leg only if
-  /// localised at the last sample; otherwise no term (still_gain 0). Weight: 1 / s^2 (encoder
-  /// noise scale) times the leg's last contact force over still_force_n, at most 1.
-  void StillInput(int leg, StanceLegInput* in) const {
-    if (!still_on) return;
-    const long avail = std::min<long>(stance_age[leg], still_count) - still_average - 1;
-    if (avail < still_window) return;
-    // Means over the last still_average samples now and `lag` samples earlier, from the
-    // running sums (averaging the angles' noise out).
-    auto at = [&](int back) -> const StillSample& {
-      return still_ring[(still_head - back + kMaxStillWindowSamples) % kMaxStillWindowSamples];
-    };
-    const double inv_m = 1.0 / still_average;
-    const StillSample& a0 = at(0);
-    const StillSample& a1 = at(still_average);
-    const int lag = still_window;
-    const StillSample* b0 = &at(lag);
-    const StillSample* b1 = &at(lag + still_average);
-    const Eigen::Vector3d dphi = inv_m * (a0.phi_B - a1.phi_B - b0->phi_B + b1->phi_B);
-    // Leg j's change of (theta, beta) between the two means, rad.
-    auto angle_change = [&](int j) -> Eigen::Vector2d {
-      return inv_m * Eigen::Vector2d(a0.theta[j] - a1.theta[j] - b0->theta[j] + b1->theta[j],
-                                     a0.beta[j] - a1.beta[j] - b0->beta[j] + b1->beta[j]);
-    };
-    const Eigen::Vector2d dq_leg = angle_change(leg);
-    std::array<Eigen::Vector2d, kNumLegs> d_ref;  // body origin's displacement, (x, z) in {B}
-    int num_ref = 0;
-    for (int j = 0; j < kNumLegs; ++j) {
-      if (j == leg || !contact_ok[j] || stance_age[j] <= lag + still_average) continue;
-      const Eigen::Vector2d dq = angle_change(j);
-      const Eigen::Vector3d r =
-          model.p_BoH_B[j] + Eigen::Vector3d(contact_p_H[j].x(), 0.0, contact_p_H[j].y());
-      const Eigen::Vector3d rot = dphi.cross(r);
-      const Eigen::Vector2d joint = contact_J[j] * dq;
-      d_ref[num_ref++] = -Eigen::Vector2d(joint.x() + rot.x(), joint.y() + rot.z());
-    }
-    if (num_ref == 0) return;
-    // Per component the median of the other legs' (the mean of two): one leg on a wrong
-    // candidate does not move the reference.
-    Eigen::Vector2d d_body;
-    for (int c = 0; c < 2; ++c) {
-      std::array<double, kNumLegs> v{};
-      for (int r = 0; r < num_ref; ++r) v[r] = d_ref[r][c];
-      std::sort(v.begin(), v.begin() + num_ref);
-      d_body[c] = num_ref % 2 == 1 ? v[num_ref / 2] : 0.5 * (v[num_ref / 2 - 1] + v[num_ref / 2]);
-    }
-    const Eigen::Vector3d rot_h = dphi.cross(model.p_BoH_B[leg]);
-    in->d_hip_B = d_body + Eigen::Vector2d(rot_h.x(), rot_h.z());
-    in->dtheta_rad = dq_leg.x();
-    in->dbeta_rad = dq_leg.y();
-    in->dpitch_rad = dphi.y();
-    const double load = std::min(1.0, contact_f[leg] / config.localisation.still_force_n);
-    // A rim rolling fast: the material point in contact now was not in contact over the whole
-    // window; in pure rolling it moved by about (R + r) turn^2 / 2 (second order), so the term
-    // fades where that reaches still_rolling_tol_m.
-    const double turn = std::abs(dq_leg.x()) + std::abs(dq_leg.y()) + std::abs(dphi.y());
-    const double rolled = 0.5 * (robot.linkage.R + robot.linkage.r) * turn * turn /
-                          config.localisation.still_rolling_tol_m;
-    in->still_gain = contact_ok[leg] ? load / ((1.0 + rolled * rolled) * noise_s * noise_s) : 0.0;
+    std::array<bool, kNumLegs> st{};
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      st[leg] = out->legs[leg].state == ContactState::kStance;
+    still.Update(q, s.gyro_B, st);
   }
 
   /// Copies leg `leg` of a localisation result into out->legs, for detected stance legs only.
@@ -489,10 +407,7 @@ struct Estimator::Impl {
     le.p_contact_H = {cp.p_HoC_H.x(), cp.p_HoC_H.y()};
     le.p_contact_B = {cp.p_BoC_B.x(), cp.p_BoC_B.y(), cp.p_BoC_B.z()};
     le.f_contact_H = {cp.f_contact_H.x(), cp.f_contact_H.y()};
-    contact_ok[leg] = true;
-    contact_p_H[leg] = cp.p_HoC_H;
-    contact_J[leg] = cp.J_eta;
-    contact_f[leg] = cp.f_contact_H.norm();
+    still.Remember(leg, cp);
   }
 
   /// Stage 6b. Every kGroundDecimation samples one leg (round robin) gets its tyre point
@@ -572,23 +487,7 @@ struct Estimator::Impl {
   std::array<StanceLegInput, kNumLegs> stance, light;     // stage 7
   std::array<bool, kNumLegs> loc_output{};                // stage 7
   LocalisationResult loc, loc_light;                      // stage 7
-  // Stillness prior (stages 6a, 7): the last still_window samples' angles and integrated
-  // gyro, per leg its stance age and the last sample's torque-localised contact.
-  struct StillSample {
-    std::array<double, kNumLegs> theta{}, beta{};     // running sums of the angles, rad
-    Eigen::Vector3d phi_B = Eigen::Vector3d::Zero();  // running sum of the integrated gyro, rad
-  };
-  bool still_on = false;
-  int still_window = 0;   // samples between the two means
-  int still_average = 1;  // samples in each mean
-  std::array<StillSample, kMaxStillWindowSamples> still_ring;
-  int still_head = 0, still_count = 0;
-  Eigen::Vector3d phi_B = Eigen::Vector3d::Zero();
-  std::array<long, kNumLegs> stance_age{};
-  std::array<bool, kNumLegs> contact_ok{};  // by leg: contact_p_H/J from the last Localise
-  std::array<Vec2, kNumLegs> contact_p_H{};
-  std::array<Mat2, kNumLegs> contact_J{};
-  std::array<double, kNumLegs> contact_f{};  // its force's magnitude, N
+  StillWindow still;  // stages 6a, 7: the stillness prior's window and remembered contacts
   // Stream state.
   double prev_stamp = 0.0;
   bool have_prev_stamp = false;
