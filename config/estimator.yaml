@@ -75,6 +75,7 @@ adaptation:                    # online noise and payload estimates (final detec
   mass_min_time_s: 2.0         # stance time before the estimate is used
   mass_dead_band_kg: 0.5       # |payload| below this is zero (and this much is taken off)
   mass_max_kg: 20.0            # |payload| clamp
+  mass_force_away_m: 0.03      # a leg localised this far from its lowest tyre point: its force there
   payload_inertia_fraction: 0.0 # payload roll/pitch inertia: x (dm / m_body) I_body; 0 = point mass
 localisation:
   enabled: true

@@ -101,4 +101,12 @@ double VerticalGroundForceW(const Mat2& J_eta, double tau_theta, double tau_beta
   return -std::sin(pitch) * f_H.x() + std::cos(pitch) * std::cos(roll) * f_H.y();
 }
 
+double PayloadLegForceW(const RimPoint& lowest, double tau_theta, double tau_beta,
+                        bool contact_valid, const Vec2& p_contact_H, const Vec2& f_contact_H,
+                        double away_m, double roll, double pitch) {
+  if (away_m > 0.0 && contact_valid && (p_contact_H - lowest.p_H).norm() > away_m)
+    return -std::sin(pitch) * f_contact_H.x() + std::cos(pitch) * std::cos(roll) * f_contact_H.y();
+  return VerticalGroundForceW(lowest.J_eta, tau_theta, tau_beta, roll, pitch);
+}
+
 }  // namespace legwheel

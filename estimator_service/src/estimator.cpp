@@ -444,8 +444,14 @@ struct Estimator::Impl {
   void UpdatePayload(int leg, const ContactEstimate* out) {
     if (leg >= 0) {
       const LegEstimate& le = out->legs[leg];
-      leg_fz_W[leg] = VerticalGroundForceW(ground_tp[leg].rp.J_eta, le.f_theta_nm, le.tau_beta_nm,
-                                           attitude.roll_rad(), attitude.pitch_rad());
+      // Localised at the last sample away from its lowest point (a rim on a stair nosing):
+      // its force at that contact (PayloadLegForceW).
+      const LegEstimate& prev = last.legs[leg];
+      leg_fz_W[leg] = PayloadLegForceW(
+          ground_tp[leg].rp, le.f_theta_nm, le.tau_beta_nm, prev.segment != RimSegment::kNone,
+          Vec2(prev.p_contact_H[0], prev.p_contact_H[1]),
+          Vec2(prev.f_contact_H[0], prev.f_contact_H[1]), config.adaptation.mass_force_away_m,
+          attitude.roll_rad(), attitude.pitch_rad());
     }
     // A leg at the theta0 stop (wheel mode) carries its ground force through the stop, not
     // through its motor torques: the balance cannot be made then, and the estimate is held.

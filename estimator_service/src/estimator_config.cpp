@@ -217,6 +217,10 @@ void VisitEstimatorConfig(ConfigVisitor& v, EstimatorConfig& c) {
             "|payload| below this is zero (and this much is taken off above it)"},
            a.mass_dead_band_kg, 0.0, 100.0);
   v.Number({"adaptation.mass_max_kg", "kg", "|payload| clamp"}, a.mass_max_kg, 0.0, 100.0);
+  v.Number({"adaptation.mass_force_away_m", "m",
+            "payload balance: a leg localised further than this from its lowest tyre point counts "
+            "its force at the localised contact; 0 = always at the lowest point"},
+           a.mass_force_away_m, 0.0, 1.0);
   v.Number({"adaptation.payload_inertia_fraction", "",
             "payload roll/pitch inertia as a fraction of dm / m_body I_body (0: point mass)"},
            a.payload_inertia_fraction, 0.0, 2.0);

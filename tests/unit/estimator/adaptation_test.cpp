@@ -108,5 +108,39 @@ TEST(AdaptationConfig, KeysAreReadAndRangeChecked) {
                ConfigError);
 }
 
+// A lowest tyre point with J_eta = I straight below the hip: F_H = tau (60 N up).
+RimPoint LowestBelowHip() {
+  RimPoint rp;
+  rp.p_H = Vec2(0.0, -0.25);
+  rp.n_H = Vec2(0.0, -1.0);
+  rp.J_eta = Mat2::Identity();
+  rp.J_phi = Mat2::Identity();
+  return rp;
+}
+
+TEST(PayloadLegForceW, AContactNearTheLowestPointCountsTheLowestPointsForce) {
+  const RimPoint low = LowestBelowHip();
+  // Localised 1 cm from the lowest point (0.03 m allowed): its force (100 N) is not used.
+  const double f =
+      PayloadLegForceW(low, 0.0, 60.0, true, Vec2(0.01, -0.25), Vec2(0.0, 100.0), 0.03, 0.0, 0.0);
+  EXPECT_NEAR(f, 60.0, 1e-9);
+}
+
+TEST(PayloadLegForceW, AContactAwayFromTheLowestPointCountsItsOwnForce) {
+  const RimPoint low = LowestBelowHip();
+  // A rim on a nosing 7 cm forward and 4 cm up: its localised force, seen at 10 deg pitch.
+  const double pitch = DegToRad(10.0);
+  const double f = PayloadLegForceW(low, 0.0, 60.0, true, Vec2(0.07, -0.21), Vec2(10.0, 100.0),
+                                    0.03, 0.0, pitch);
+  EXPECT_NEAR(f, -std::sin(pitch) * 10.0 + std::cos(pitch) * 100.0, 1e-9);
+}
+
+TEST(PayloadLegForceW, WithoutALocalisedContactTheLowestPointsForceCounts) {
+  const RimPoint low = LowestBelowHip();
+  EXPECT_NEAR(
+      PayloadLegForceW(low, 0.0, 60.0, false, Vec2(0.07, -0.21), Vec2(10.0, 100.0), 0.03, 0.0, 0.0),
+      60.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace legwheel

@@ -17,6 +17,7 @@
 
 #include "legwheel/estimator/observer.hpp"
 #include "legwheel/linkage.hpp"
+#include "legwheel/rim.hpp"
 #include "legwheel/types.hpp"
 
 namespace legwheel {
@@ -39,6 +40,10 @@ struct AdaptationConfig {
   /// |m_hat - m_model| below this is treated as zero (and this much is taken off above it).
   double mass_dead_band_kg = 0.5;
   double mass_max_kg = 20.0;  ///< |payload| clamp, kg
+  /// A leg whose last localised contact lies further than this from its tyre point lowest
+  /// along the ground normal (a rim on a stair nosing) gives the payload balance its force
+  /// at that contact, not at the lowest point, m; 0 = always the lowest point.
+  double mass_force_away_m = 0.03;
   /// Roll/pitch inertia of the estimated payload dm, as a fraction of a payload spread like
   /// the body (dm / m_body I_body): 1 = like the body, 0 = a point mass at the COM.
   double payload_inertia_fraction = 0.0;
@@ -121,5 +126,17 @@ class PayloadEstimator {
 /// Returns 0 when J_eta is near singular.
 double VerticalGroundForceW(const Mat2& J_eta, double tau_theta, double tau_beta, double roll,
                             double pitch);
+
+/// The leg's vertical (world) ground force for the payload balance. Needs its tyre point
+/// lowest along the ground normal (`lowest`: p_H and J_eta, hip frame), its external
+/// generalized forces (tau_theta, tau_beta, N m), its last localised contact (`contact_valid`,
+/// `p_contact_H`, m, and the contact force `f_contact_H`, hip axes, N), away_m (m; 0 = off)
+/// and the attitude (rad). Returns the force at the localised contact when that lies further
+/// than away_m from the lowest point (a rim on a stair nosing: the lowest point's force reads
+/// the load wrong), else VerticalGroundForceW at the lowest point (which does not depend on
+/// the localiser, whose points depend on the payload), N.
+double PayloadLegForceW(const RimPoint& lowest, double tau_theta, double tau_beta,
+                        bool contact_valid, const Vec2& p_contact_H, const Vec2& f_contact_H,
+                        double away_m, double roll, double pitch);
 
 }  // namespace legwheel
