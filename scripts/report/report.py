@@ -181,7 +181,7 @@ def write_report(out_dir, folders, model_info, robot_yaml, estimator_yaml, seed)
             entry["windows"] = win.window_figures(truth, dds, sim["windows"], SETTLE_S)
         if name.startswith("wheel"):
             truth = plots.load_csv(os.path.join(folder, "truth.csv"))
-            entry["liftoffs"] = win.liftoff_delays(truth, dds, SETTLE_S)
+            entry["liftoffs"] = win.liftoff_counts(truth, dds, SETTLE_S)
         entry["warnings"] = sim.get("warnings", [])
         summary["scenarios"][name] = entry
         rows[name] = entry
@@ -375,7 +375,11 @@ def _moves_section(L, rows, missed):
                  f"(airborne >= {1000 * lo['min_airborne_s']:.0f} ms; "
                  f"{lo['shorter_liftoffs']} shorter ones not counted), "
                  f"{lo['detected']} detected within {1000 * lo['detected_within_s']:.0f} ms "
-                 f"(mean delay {mean}).")
+                 f"(mean delay {mean}); {lo['no_stance_liftoffs']} after no stance (mean force "
+                 f"under {lo['min_stance_force_n']:g} N over the "
+                 f"{1000 * lo['min_stance_s']:.0f} ms before) not counted; counting those: "
+                 f"{lo['without_stance_rule']['detected']} of "
+                 f"{lo['without_stance_rule']['true_liftoffs']}.")
         if name == "wheel_obstacles" and (lo["true_liftoffs"] < MIN_LIFTOFFS or
                                           lo["detected"] < lo["true_liftoffs"]):
             missed.append(f"{name}: {lo['detected']} of {lo['true_liftoffs']} true lift-offs "
