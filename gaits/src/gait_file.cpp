@@ -195,6 +195,10 @@ void VisitLift(ConfigVisitor& v, Gait& g) {
            l.roll_after_s, 0.0, 60.0);
   v.Number({"lift.accel_mps2", "m/s^2", "wheel speed changes at this rate"}, l.accel_mps2, 0.05,
            2.0);
+  v.Number({"lift.beta_return_fraction", "",
+            "share of the closing after which the legs beside the lifted one are back at the "
+            "rolling phase in beta (the rest of it lowers the body only)"},
+           l.beta_return_fraction, 0.5, 1.0);
 }
 
 // Ranges a gait was measured to work in; not stated = the whole range of the key.

@@ -103,14 +103,24 @@ LegAngles WheelLiftLegAngles(const WheelLiftPlan& p, int leg, double t_s) {
   double x = TrapezoidDistance(t_s - p.t_roll_s, v, a, p.cruise_s);
   if (t_s >= p.t_roll_on_s) x += TrapezoidDistance(t_s - p.t_roll_on_s, v, a, -1.0);
   const double beta_roll = -x / p.rho_m;
-  // Opening and closing blend the pose relative to the stop (beta_roll is then -2 pi k).
-  double u = 0.0;
+  // Opening and closing blend the pose relative to the stop (beta_roll is then -2 pi k). In
+  // the closing, beta is back at the rolling phase after beta_return_fraction of it: the
+  // support legs' theta sags under the load, so the lifted wheel touches before the closing
+  // ends, and a beta still short of the rolling phase then stays short (held by friction
+  // with four wheels down), the diagonals out of phase while rolling on.
+  double u = 0.0, u_beta = 0.0;
   if (t_s > p.t_open_s && t_s < p.t_down_s) {
-    u = t_s < p.t_close_s ? SmoothStep((t_s - p.t_open_s) / g.lift.open_s)
-                          : 1.0 - SmoothStep((t_s - p.t_close_s) / g.lift.open_s);
+    const double open_s = g.lift.open_s;
+    if (t_s < p.t_close_s) {
+      u = u_beta = SmoothStep((t_s - p.t_open_s) / open_s);
+    } else {
+      u = 1.0 - SmoothStep((t_s - p.t_close_s) / open_s);
+      u_beta = 1.0 - SmoothStep((t_s - p.t_close_s) / (g.lift.beta_return_fraction * open_s));
+    }
   }
   const LegAngles& to = p.lifted_pose[leg];
-  return {g.wheel_theta_rad + u * (to.theta_rad - g.wheel_theta_rad), beta_roll + u * to.beta_rad};
+  return {g.wheel_theta_rad + u * (to.theta_rad - g.wheel_theta_rad),
+          beta_roll + u_beta * to.beta_rad};
 }
 
 bool WheelLiftPlannedStance(const WheelLiftPlan& p, int leg, double t_s) {

@@ -96,6 +96,9 @@ struct LiftParams {
   double hold_s = 2.0;        ///< held lifted
   double roll_after_s = 2.0;  ///< rolling at full speed after putting it down
   double accel_mps2 = 0.3;    ///< wheel speed changes at this rate
+  /// Share of the closing after which the legs beside the lifted one are back at the rolling
+  /// phase in beta (< 1: before the lifted wheel touches, their theta sagging under the load).
+  double beta_return_fraction = 0.8;
 };
 
 /// Shape of a toe swing (legged gaits with toe stance; file section `swing:`), as fractions of

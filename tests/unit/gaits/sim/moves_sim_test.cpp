@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "legwheel/gaits/command_source.hpp"
+#include "legwheel/gaits/wheel_lift_plan.hpp"
 #include "legwheel/sim/obstacle_layout.hpp"
 #include "legwheel/sim/run_summary.hpp"
 #include "legwheel/sim/simulation.hpp"
@@ -89,6 +90,35 @@ TEST(WheelObstaclesSim, WheelLeavesTheGroundOffTheFourCentimetreBump) {
   }
   EXPECT_GT(body_x, drop_x + 0.5) << "the robot did not get over the 4 cm bump";
   EXPECT_GE(longest, 0.02) << "no wheel left the ground for 20 ms off the 4 cm bump";
+}
+
+// Wheel mode with one leg lifted on purpose: the lifted wheel leaves the ground during the
+// hold, and once it is put down every wheel stays on the ground while the robot rolls on (no
+// wheel off it for 10 ms or more: the legs beside the lifted one are back at the rolling phase,
+// so no diagonal rocks).
+TEST(WheelLiftSim, EveryWheelStaysDownAfterThePutDown) {
+  SimConfig cfg = LoadSimConfig(DefaultConfigPath("sim.yaml"));
+  const gaits::Gait g = gaits::LoadGait(gaits::GaitFilePath("wheel_lift"));
+  const gaits::WheelLiftPlan plan = gaits::MakeWheelLiftPlan(Robot(), g);
+  SimRunner runner(Robot(), cfg, gaits::CreateCommandSource("wheel_lift", Robot()));
+  std::array<double, kNumLegs> off_s{}, longest_after_s{};
+  double lifted_off_s = 0.0, t = 0.0;
+  for (int k = 0; k < 30000 && !runner.source().Done(t); ++k) {
+    const TickOutput& out = runner.Tick();
+    t = out.truth.stamp_s;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      off_s[leg] =
+          out.truth.legs[leg].contact ? 0.0 : off_s[leg] + 1.0 / cfg.physics.control_rate_hz;
+      if (t > plan.t_down_s) longest_after_s[leg] = std::max(longest_after_s[leg], off_s[leg]);
+      if (leg == g.lift.leg && t < plan.t_close_s)
+        lifted_off_s = std::max(lifted_off_s, off_s[leg]);
+    }
+  }
+  EXPECT_GT(t, plan.t_roll_on_s + 1.0);
+  EXPECT_GT(lifted_off_s, g.lift.hold_s) << "the lifted wheel did not leave the ground";
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    EXPECT_LT(longest_after_s[leg], 0.01)
+        << kLegNames[leg] << " left the ground after the put-down";
 }
 
 // The shipped sim config on a stair of the given rise and run, m.
