@@ -65,10 +65,10 @@ def liftoff_delays(truth, est, settle_s, max_delay_s=0.03, min_airborne_s=0.03,
       after its touchdown, and they cost accuracy in the sample figures anyway.
     - Ending a stance, the same rule the other way: over the min_stance_s before the lift-off
       the wheel's normal force averages at least min_stance_force_n (shipped 1 N, the truth's
-      contact threshold: the wheel carried it on average for that long). A touch of a few ms at
-      0-2 N in the middle of a flight (a wheel grazing the ground: mean 0.2-0.3 N over the 30 ms
-      before on wheel_lift and wheel_obstacles) ends no stance, and no detector can be asked to
-      see its end; those are counted apart (no_stance_liftoffs). min_stance_s = 0 turns the
+      contact threshold: the wheel carried it on average for that long). A touch of a few ms in
+      the middle of a flight (a wheel grazing the ground: mean 0.2-0.8 N over the 30 ms before,
+      peaks of 1.3-5 N, on wheel_lift and wheel_obstacles) ends no stance, and no detector can
+      be asked to see its end; those are counted apart (no_stance_liftoffs). min_stance_s = 0 turns the
       rule off (every lift-off followed by min_airborne_s off the ground counts, as before).
     The stance rule's count is the figure; callers report the count without it beside
     (liftoff_counts)."""
