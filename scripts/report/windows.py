@@ -68,8 +68,9 @@ def liftoff_delays(truth, est, settle_s, max_delay_s=0.03, min_airborne_s=0.03,
       contact threshold: the wheel carried it on average for that long). A touch of a few ms in
       the middle of a flight (a wheel grazing the ground: mean 0.2-0.8 N over the 30 ms before,
       peaks of 1.3-5 N, on wheel_lift and wheel_obstacles) ends no stance, and no detector can
-      be asked to see its end; those are counted apart (no_stance_liftoffs). min_stance_s = 0 turns the
-      rule off (every lift-off followed by min_airborne_s off the ground counts, as before).
+      be asked to see its end; those are counted apart (no_stance_liftoffs). min_stance_s = 0
+      turns the rule off (every lift-off followed by min_airborne_s off the ground counts, as
+      before 22 Dec 2026).
     The stance rule's count is the figure; callers report the count without it beside
     (liftoff_counts)."""
     truth, est = _aligned(truth, est)

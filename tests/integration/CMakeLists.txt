@@ -98,6 +98,11 @@ if(HAVE_DDS AND TARGET sim_server AND TARGET estimator_service AND TARGET estima
   set_tests_properties(evaluate_short_trot PROPERTIES LABELS "dds;integration" TIMEOUT 600)
 endif()
 
+# The report's lift-off count (scripts/report/windows.py) on small synthetic runs.
+add_test(NAME report_liftoff_count
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/liftoff_count_test.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(report_liftoff_count PROPERTIES LABELS integration TIMEOUT 60)
+
 # Wheel mode offline: every rolling leg on the theta0 stop is seen in stance by the final
 # detector of the shipped config.
 if(TARGET sim_server AND TARGET estimator_replay)
