@@ -19,7 +19,7 @@ lift:
   roll_after_s: 2.0
   accel_mps2: 0.3
   # beta back at the rolling phase after 0.8 of the closing, before the lifted wheel touches
-  # (the support legs' theta sags under the load: it touches at about 0.86 of the closing, and
+  # (the support legs' theta sags under the load: it touches at about 0.85 of the closing, and
   # with 1.0 the two legs beside it stayed 1.4 deg behind, their diagonal rocking while rolling
   # on; 0.7-0.85 give 0.01-0.05 deg, 0.9 0.27 deg)
   beta_return_fraction: 0.8
