@@ -42,6 +42,16 @@ feedback:                   # IMU pitch only (attitude_feedback.hpp; the terrain
   filter_s: 1.0             # support follows the COM's line of gravity. Uphill 8 deg (seed 11):
   max_shift_m: 0.04         # trot 0.23 -> 0.37 m/s, hybrid 0.086 -> 0.124 m/s; gain 1.0 gave
                             # 0.34 m/s for the trot. Level ground stays inside the dead band.
+  heading_gain: 4.0         # heading hold (IMU yaw, low-passed over 0.5 s, against its value at
+  heading_deadband_deg: 3   # the start): beyond 3 deg the left / right strides are scaled by
+  heading_filter_s: 0.5     # 1 -+ 4 x the yaw beyond it (rad), at most 0.1, so the body turns
+  heading_max_scale: 0.1    # back. Rough ground turns the trot 10-30 deg (seeds 11, 12) and
+                            # its world-x speed falls with cos(yaw); level ground turns < 1 deg
+                            # in 20 s (truth.csv unchanged). A scale up to 0.3 lengthens the
+                            # strides enough for a front leg's lower rim to drag in its swing
+                            # (seen on evaluation seed 1: see docs/gaits.md); on the tuning
+                            # cells 0.1, 0.15 and 0.3 run alike (0.352-0.358 / 0.322-0.326 m/s
+                            # on rough 2 cm seeds 11 / 12), max 0.4 with 0.3 s: 0.279 m/s.
   # Load feedback (load_feedback.hpp): each leg's vertical force from its torques (F = -J^-T tau),
   # against the mean of the planned stance legs. Tuned on rough_1cm / rough_2cm, seeds 11, 12.
   load_extend_rate_mps: 0.3  # from 30 to 75 % of its stance a leg under 0.5 x the mean extends
@@ -52,6 +62,12 @@ feedback:                   # IMU pitch only (attitude_feedback.hpp; the terrain
   load_stance_to: 0.75
   load_early_contact_n: 25   # late swing: a toe above 25 N stops descending (level: < 11 N)
   load_early_from: 0.5
+  load_strike_contact_n: 100 # swing strike: from 20 % of the swing a leg whose torques give a
+  load_strike_from: 0.2      # ground force above 100 N (any direction: a rim meeting a bump
+  load_strike_max_shift_m: 0.06  # ahead pushes the leg back) stops where it is in the world
+                             # (back in the hip frame at the body speed, at most 6 cm) instead of
+                             # pushing through (rough 2 cm seed 12: 0.274 -> 0.326 m/s; level
+                             # ground: truth.csv byte-identical). 80 N / 150 N: 0.268 / 0.237.
   load_level_roll_gain: 1.0  # levelling: the roll and pitch deviation (over 0.05 s) from their
   load_level_pitch_gain: 1.0 # 2 s mean beyond 5 deg (level ground: < 1.5 deg) is levelled by
   load_level_deadband_deg: 5.0  # the legs' offsets. Dead band 3 deg: uphill 8 deg slowed to

@@ -55,6 +55,16 @@ void VisitFeedback(ConfigVisitor& v, Gait& g) {
             "lower-rim legs: the shift is reduced so that the upper rim stays this far above the "
             "lower rim's lowest point (or the plan's clearance); 0 = off"},
            f.min_rim_clearance_m, 0.0, 0.05);
+  v.Number({"feedback.heading_gain", "1/rad",
+            "heading hold: the left / right legs' stride scaled by 1 -+ gain x the yaw turned "
+            "since the start (beyond the dead band); 0 = off"},
+           f.heading_gain, 0.0, 5.0);
+  v.Angle({"feedback.heading_deadband_deg", "deg", "... of the yaw beyond this dead band"},
+          f.heading_deadband_rad, 0.0, 30.0);
+  v.Number({"feedback.heading_filter_s", "s", "... low-passed over this"}, f.heading_filter_s, 0.01,
+           10.0);
+  v.Number({"feedback.heading_max_scale", "", "... the stride scaled by at most this fraction"},
+           f.heading_max_scale, 0.0, 0.5);
   LoadFeedback& l = g.load_feedback;
   v.Number({"feedback.load_extend_rate_mps", "m/s",
             "load feedback: an under-loaded stance leg extends at up to this rate; 0 = off"},
@@ -95,6 +105,14 @@ void VisitFeedback(ConfigVisitor& v, Gait& g) {
   v.Number({"feedback.load_swing_from", "", "... from this swing fraction"}, l.swing_from, 0.0,
            1.0);
   v.Number({"feedback.load_swing_to", "", "... to this swing fraction"}, l.swing_to, 0.0, 1.0);
+  v.Number({"feedback.load_strike_contact_n", "N",
+            "swing strike: a leg above this vertical force stops where it is in the world (its "
+            "fore-aft motion and descent) for the rest of the swing; 0 = off"},
+           l.strike_contact_n, 0.0, 500.0);
+  v.Number({"feedback.load_strike_from", "", "... from this swing fraction on"}, l.strike_from, 0.0,
+           1.0);
+  v.Number({"feedback.load_strike_max_shift_m", "m", "... at most this far behind the plan"},
+           l.strike_max_shift_m, 0.0, 0.1);
   v.Number({"feedback.load_fade_fraction", "", "the offset returns to 0 over this swing fraction"},
            l.fade_fraction, 0.05, 1.0);
   v.Number({"feedback.load_filter_s", "s", "time constant of the force low-pass"}, l.filter_s, 0.0,
