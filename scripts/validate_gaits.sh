@@ -14,7 +14,7 @@
 #   - hybrid: >= 80 % of the true stance samples on a lower rim;
 #   - wheel: every leg's true contact covers all 36 ten-degree sectors of the rim and all four
 #     rims;
-#   - climb (stairs terrain): no fall and steps_climbed = 3;
+#   - climb_toe (stairs terrain): no fall and steps_climbed = 3;
 #   - transform: no fall, every leg from theta0 (wheel mode) to the legged stance and back, and
 #     the true contacts inside the two transition windows (summary.json "windows") on all five
 #     rim segments;
@@ -129,7 +129,7 @@ if scenario == "climb_toe":
 if full and scenario == "climb_toe":
     extra = "steps_climbed %d" % s["steps_climbed"]
     if s["steps_climbed"] != 3:
-        misses.append("climb: steps_climbed %d" % s["steps_climbed"])
+        misses.append("climb_toe: steps_climbed %d" % s["steps_climbed"])
 if full and scenario == "transform":
     rows = list(csv.DictReader(open(d + "/truth.csv")))
     names = ["upper_L", "lower_L", "toe", "lower_R", "upper_R"]
@@ -181,7 +181,7 @@ for g in walk hybrid trot wheel; do
   run "$g" "$g" 20 "$GAIT_SRC" && check "$g" "$g" full
 done
 echo "== climb_toe (stairs terrain, until on top or 60 s)"
-run climb climb_toe 60 "$GAIT_SRC" --terrain stairs && check climb climb_toe full
+run climb_toe climb_toe 60 "$GAIT_SRC" --terrain stairs && check climb_toe climb_toe full
 echo "== transform (wheel -> walk -> wheel, until the plan ends or 60 s)"
 run transform transform 60 "$GAIT_SRC" && check transform transform full
 
@@ -189,14 +189,14 @@ echo "== robustness: seed 2"
 for g in walk hybrid trot wheel transform; do
   run "${g}_seed2" "$g" 20 "$GAIT_SRC" --seed 2 && check "${g}_seed2" "$g" fall
 done
-run climb_seed2 climb_toe 60 "$GAIT_SRC" --terrain stairs --seed 2 && check climb_seed2 climb_toe fall
+run climb_toe_seed2 climb_toe 60 "$GAIT_SRC" --terrain stairs --seed 2 && check climb_toe_seed2 climb_toe fall
 for f in 0.75 1.25; do
   echo "== robustness: speed x$f"
   dir="$(scaled_dir "$f")"
   for g in walk hybrid trot wheel transform; do
     run "${g}_x$f" "$g" 20 "$dir" && check "${g}_x$f" "$g" fall
   done
-  run "climb_x$f" climb_toe 80 "$dir" --terrain stairs && check "climb_x$f" climb_toe fall
+  run "climb_toe_x$f" climb_toe 80 "$dir" --terrain stairs && check "climb_toe_x$f" climb_toe fall
 done
 
 if [[ $FAILS -gt 0 ]]; then
