@@ -93,19 +93,29 @@ double PayloadEstimator::raw_delta_mass_kg() const {
   return mean_a_ > 1.0 ? mean_f_ / mean_a_ - model_mass_ : 0.0;
 }
 
+namespace {
+
+// World-vertical component of a ground force given in the hip frame's (x, z) axes, N, at the
+// body attitude (rad).
+double VerticalOfHipForceW(const Vec2& f_H, double roll, double pitch) {
+  return -std::sin(pitch) * f_H.x() + std::cos(pitch) * std::cos(roll) * f_H.y();
+}
+
+}  // namespace
+
 double VerticalGroundForceW(const Mat2& J_eta, double tau_theta, double tau_beta, double roll,
                             double pitch) {
   const double det = J_eta.determinant();
   if (std::abs(det) < 1e-6) return 0.0;
   const Vec2 f_H = J_eta.transpose().inverse() * Vec2(tau_theta, tau_beta);
-  return -std::sin(pitch) * f_H.x() + std::cos(pitch) * std::cos(roll) * f_H.y();
+  return VerticalOfHipForceW(f_H, roll, pitch);
 }
 
 double PayloadLegForceW(const RimPoint& lowest, double tau_theta, double tau_beta,
                         bool contact_valid, const Vec2& p_contact_H, const Vec2& f_contact_H,
                         double away_m, double roll, double pitch) {
   if (away_m > 0.0 && contact_valid && (p_contact_H - lowest.p_H).norm() > away_m)
-    return -std::sin(pitch) * f_contact_H.x() + std::cos(pitch) * std::cos(roll) * f_contact_H.y();
+    return VerticalOfHipForceW(f_contact_H, roll, pitch);
   return VerticalGroundForceW(lowest.J_eta, tau_theta, tau_beta, roll, pitch);
 }
 

@@ -23,9 +23,7 @@ void AttitudeFeedbackLoop::Update(double t_s, const SensorSample& sample) {
   if (!active_) return;
   double roll, pitch;
   RollPitchOf(sample.q_WB, &roll, &pitch);
-  const auto& q = sample.q_WB;  // w, x, y, z
-  const double yaw =
-      std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
+  const double yaw = YawOf(sample.q_WB);
   if (!started_) {
     started_ = true;
     pitch_lp_rad_ = pitch;

@@ -106,8 +106,9 @@ void VisitFeedback(ConfigVisitor& v, Gait& g) {
            1.0);
   v.Number({"feedback.load_swing_to", "", "... to this swing fraction"}, l.swing_to, 0.0, 1.0);
   v.Number({"feedback.load_strike_contact_n", "N",
-            "swing strike: a leg above this vertical force stops where it is in the world (its "
-            "fore-aft motion and descent) for the rest of the swing; 0 = off"},
+            "swing strike: a leg whose ground force (magnitude, from its torques) exceeds this "
+            "stops where it is in the world (its fore-aft motion and descent) for the rest of "
+            "the swing; 0 = off"},
            l.strike_contact_n, 0.0, 500.0);
   v.Number({"feedback.load_strike_from", "", "... from this swing fraction on"}, l.strike_from, 0.0,
            1.0);

@@ -49,6 +49,17 @@ TEST(AttitudeFeedback, NoseDownIsPositivePitchAndLeftUpIsPositiveRoll) {
   EXPECT_NEAR(pitch, 0.0, 1e-12);
 }
 
+TEST(AttitudeFeedback, TurnedLeftIsPositiveYawUnderPitch) {
+  // Yaw 0.3 rad about z, then pitch 0.1 rad about y (Z-Y-X): q = q_z(0.3) q_y(0.1).
+  const double cz = std::cos(0.15), sz = std::sin(0.15), cy = std::cos(0.05), sy = std::sin(0.05);
+  const std::array<double, 4> q = {cz * cy, -sz * sy, cz * sy, sz * cy};
+  EXPECT_NEAR(YawOf(q), 0.3, 1e-12);
+  double roll, pitch;
+  RollPitchOf(q, &roll, &pitch);
+  EXPECT_NEAR(pitch, 0.1, 1e-12);
+  EXPECT_NEAR(roll, 0.0, 1e-12);
+}
+
 TEST(AttitudeFeedback, NoseUpMovesEveryToeBackByHeightTimesTanPitch) {
   const Gait g = TrotWith(1.0);
   const GaitPlan plan = MakeGaitPlan(Robot(), g);

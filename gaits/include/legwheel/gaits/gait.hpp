@@ -186,7 +186,9 @@ struct LoadFeedback {
   double swing_lift_rate_mps = 0.1;  ///< ... at this rate, m/s
   double swing_from = 0.1;           ///< ... between this swing fraction
   double swing_to = 0.9;             ///< ... and this one
-  /// Swing strike: a leg whose vertical force exceeds this (from strike_from of the swing on)
+  /// Swing strike: a leg whose ground force (the whole force's magnitude from its torques, not
+  /// only its vertical part: a rim meeting a bump ahead is pushed back) exceeds this (from
+  /// strike_from of the swing on)
   /// has met the ground in its path (a bump ahead of a swinging leg): its stance point stops
   /// where it is in the world (it moves back in the hip frame at the gait's speed, at most
   /// strike_max_shift_m behind the plan) and stops descending, for the rest of the swing; the

@@ -14,7 +14,8 @@
 // - mid-swing (swing_from .. swing_to): a leg carrying more than swing_contact_n drags over the
 //   ground and lifts (at swing_lift_rate_mps, at most max_shorten_m) for the rest of the swing;
 //   the lift carries into the stance;
-// - swing strike (from strike_from of the swing): a leg carrying more than strike_contact_n has
+// - swing strike (from strike_from of the swing): a leg whose ground force's magnitude exceeds
+//   strike_contact_n has
 //   met the ground in its path; its stance point stops where it is in the world (moving back
 //   in the hip frame at the gait's speed, at most strike_max_shift_m behind the plan) and stops
 //   descending, so the swing does not push the leg through the bump; the fore-aft shift
